@@ -1,0 +1,17 @@
+# Project-wide warning and sanitizer flags as INTERFACE targets: link them PRIVATE.
+add_library(granclock_warnings INTERFACE)
+add_library(granclock::warnings ALIAS granclock_warnings)
+target_compile_options(granclock_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wnon-virtual-dtor
+  -Wold-style-cast -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion)
+
+add_library(granclock_options INTERFACE)
+add_library(granclock::options ALIAS granclock_options)
+if(GRANCLOCK_SANITIZE)
+  target_compile_options(granclock_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                     -fno-sanitize-recover=undefined)
+  target_link_options(granclock_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(GRANCLOCK_NATIVE)
+  target_compile_options(granclock_options INTERFACE -march=native)
+endif()

@@ -1,0 +1,32 @@
+#pragma once
+// Each sub-command registers itself on the CLI11 app; its callback runs the command.
+// Errors: throw ConfigError for bad input (exit 2), std::runtime_error for run failures (exit 1).
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "io/ConfigFile.hpp"
+
+namespace granclock::cli {
+
+// The options every run-like command shares: [CONFIG] [--set k=v ...] --out DIR.
+struct RunOptions {
+  std::string config_file;
+  std::vector<std::string> overrides;
+  std::string out_dir;
+  [[nodiscard]] ConfigSource source() const;
+};
+void add_run_options(CLI::App& cmd, RunOptions& opt, bool out_required = true);
+
+void register_flux_command(CLI::App& app);
+void register_stability_command(CLI::App& app);
+void register_analyze_command(CLI::App& app);
+void register_plot_command(CLI::App& app);
+void register_reproduce_command(CLI::App& app);
+void register_sweep_command(CLI::App& app);
+void register_md_command(CLI::App& app);     // cli/MdCommand.cpp
+void register_bench_command(CLI::App& app);  // cli/BenchCommand.cpp
+void register_config_command(CLI::App& app);
+
+}  // namespace granclock::cli

@@ -1,0 +1,81 @@
+// `granclock flux` (run the flux model) and `granclock stability` (linear stability of HOM).
+#include <fmt/format.h>
+
+#include "cli/Commands.hpp"
+#include "flux/FluxRun.hpp"
+#include "flux/Stability.hpp"
+#include "io/Plot.hpp"
+#include "io/RunOutput.hpp"
+
+namespace granclock::cli {
+
+nlohmann::json flux_stats_json(const flux::FluxRunStats& s) {
+  return {{"integrator", s.integrator},   {"dt_effective", s.dt_effective},
+          {"steps", s.steps},             {"rhs_calls", s.rhs_calls},
+          {"clipped_steps", s.clipped_steps}, {"max_total_drift", s.max_total_drift},
+          {"min_count", s.min_count},     {"wall_seconds", s.wall_seconds}};
+}
+
+nlohmann::json run_flux_to_dir(const Config& cfg, const std::filesystem::path& dir, bool plot) {
+  const auto res = flux::run_flux_model(cfg);
+  auto summary = write_run_outputs(dir, cfg, res.counts, "flux:" + to_string(cfg.flux.law), flux_stats_json(res.stats));
+  if (plot)
+    plot_counts(dir,
+                fmt::format("flux model ({}), v'={}, phi_h={}, noise K={}", to_string(cfg.flux.law), cfg.drive.v_prime,
+                            cfg.gas.phi_h, cfg.flux.noise_K),
+                cfg.cell.K);
+  return summary;
+}
+
+void register_flux_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("flux", "integrate the flux model (deterministic or noisy)");
+  auto opt = std::make_shared<RunOptions>();
+  auto no_plot = std::make_shared<bool>(false);
+  add_run_options(*cmd, *opt);
+  cmd->add_flag("--no-plot", *no_plot, "do not draw counts.png/svg");
+  cmd->callback([opt, no_plot] {
+    const Config cfg = load_config(opt->source());
+    const auto s = run_flux_to_dir(cfg, opt->out_dir, !*no_plot);
+    fmt::print("{}: state {}, {} switches, sequence {}\n", opt->out_dir, s["state"].get<std::string>(),
+               s["switches"].get<int>(), s["sequence"].dump());
+  });
+}
+
+void register_stability_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("stability", "linear stability of the homogeneous state of the flux model");
+  auto opt = std::make_shared<RunOptions>();
+  auto json = std::make_shared<bool>(false);
+  add_run_options(*cmd, *opt, false);
+  cmd->add_flag("--json", *json, "print JSON instead of text");
+  cmd->callback([opt, json] {
+    const Config cfg = load_config(opt->source());
+    const auto r = flux::homogeneous_stability(cfg);
+    nlohmann::json j{{"Nl", r.Nl},
+                     {"Nh", r.Nh},
+                     {"T", r.T},
+                     {"G", {{r.G.ll, r.G.lh}, {r.G.hl, r.G.hh}}},
+                     {"growth_rate", r.growth_rate},
+                     {"oscillatory", r.oscillatory},
+                     {"onset_period", r.onset_period},
+                     {"prediction", r.prediction}};
+    for (const auto& m : r.modes)
+      j["modes"].push_back({{"j", m.j}, {"laplacian", m.laplacian_eigenvalue}, {"re", m.eigenvalue.real()},
+                            {"im", m.eigenvalue.imag()}});
+    if (*json) {
+      fmt::print("{}\n", j.dump(2));
+      return;
+    }
+    fmt::print("homogeneous state: N_l = {:.6g}, N_h = {:.6g} per compartment, T = {:.6g}\n", r.Nl, r.Nh, r.T);
+    fmt::print("flux Jacobian G = dF_i/dN_j (T's dependence included):\n  [{:+.6e} {:+.6e}]\n  [{:+.6e} {:+.6e}]\n",
+               r.G.ll, r.G.lh, r.G.hl, r.G.hh);
+    fmt::print("eigenvalues of the system Jacobian J = -(L x G), Laplacian mode j:\n");
+    for (const auto& m : r.modes)
+      fmt::print("  j={} lambda_L={:.4f}: {:+.6e} {:+.6e}i\n", m.j, m.laplacian_eigenvalue, m.eigenvalue.real(),
+                 m.eigenvalue.imag());
+    fmt::print("prediction: {}", r.prediction);
+    if (r.prediction == "oscillation") fmt::print(" (onset period {:.4g})", r.onset_period);
+    fmt::print(" (max growth rate {:+.4e})\n", r.growth_rate);
+  });
+}
+
+}  // namespace granclock::cli

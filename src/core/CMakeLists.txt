@@ -1,0 +1,5 @@
+add_library(granclock_core STATIC ConfigKeys.cpp MdConfigKeys.cpp)
+add_library(granclock::core ALIAS granclock_core)
+target_include_directories(granclock_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_compile_features(granclock_core PUBLIC cxx_std_20)
+target_link_libraries(granclock_core PUBLIC fmt::fmt granclock::options PRIVATE granclock::warnings)

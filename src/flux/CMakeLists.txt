@@ -1,0 +1,4 @@
+add_library(granclock_flux STATIC EnergyBalance.cpp FluxLaws.cpp CompartmentGraph.cpp FluxRun.cpp Stability.cpp)
+add_library(granclock::flux ALIAS granclock_flux)
+target_link_libraries(granclock_flux PUBLIC granclock::core granclock::analysis
+                      PRIVATE random123 Boost::headers granclock::warnings)

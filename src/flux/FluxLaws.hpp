@@ -1,0 +1,64 @@
+#pragma once
+// Flux laws: the number of spheres of each species that leave a compartment per unit time through
+// ONE window, as a function of the compartment's content (N_l, N_h). Each law is a small value
+// type with the same three members (an evaluator in HOOMD's sense):
+//   SpeciesPair flux(double Nl, double Nh) const;
+//   FluxJacobian jacobian(double Nl, double Nh) const;   // dF_i/dN_j, analytic
+//   double temperature(double Nl, double Nh) const;      // NaN where the law has none
+// To add a law: write such a type, add it to FluxLaw below and to the flux.law key.
+#include <cmath>
+#include <limits>
+#include <variant>
+
+#include "core/Config.hpp"
+#include "flux/EnergyBalance.hpp"
+
+namespace granclock::flux {
+
+struct SpeciesPair {
+  double l = 0, h = 0;
+};
+
+struct FluxJacobian {  // d[row]/d[col]: ll = dF_l/dN_l, lh = dF_l/dN_h, ...
+  double ll = 0, lh = 0, hl = 0, hh = 0;
+};
+
+// Paper Eq. (2) with the temperature of Eq. (3):
+// F_i = (b N_i / Omega) sqrt(T / (2 pi m_i)) exp(-m_i g h / T) (1 - exp(-m_i g H / T)).
+class PaperFluxLaw {
+ public:
+  explicit PaperFluxLaw(const Config& cfg);
+  [[nodiscard]] SpeciesPair flux(double Nl, double Nh) const;
+  [[nodiscard]] FluxJacobian jacobian(double Nl, double Nh) const;
+  [[nodiscard]] double temperature(double Nl, double Nh) const { return balance_.temperature(Nl, Nh); }
+  [[nodiscard]] const EnergyBalance& balance() const { return balance_; }
+
+ private:
+  // Flux of one species per sphere at temperature T, and its derivative in T.
+  [[nodiscard]] double per_sphere(double m, double T) const;
+  [[nodiscard]] double dlog_per_sphere_dT(double m, double T) const;
+  EnergyBalance balance_;
+  double b_over_omega_, h_, H_;
+};
+
+// Eggers (1999): F(n) = A n^2 exp(-B n^2) per window, n = N / N0 the fraction of all spheres in
+// the compartment, F in fractions of N0 per unit time. Species leave in proportion to their share
+// (F_i = N0 F(n) N_i / N), so for a single species it is exactly Eggers' law.
+class EggersFluxLaw {
+ public:
+  explicit EggersFluxLaw(const Config& cfg);
+  EggersFluxLaw(double A, double B, double N0) : A_(A), B_(B), N0_(N0) {}
+  [[nodiscard]] SpeciesPair flux(double Nl, double Nh) const;
+  [[nodiscard]] FluxJacobian jacobian(double Nl, double Nh) const;
+  [[nodiscard]] double temperature(double, double) const { return std::numeric_limits<double>::quiet_NaN(); }
+  [[nodiscard]] double F(double n) const { return A_ * n * n * std::exp(-B_ * n * n); }
+  [[nodiscard]] double dF(double n) const { return 2 * A_ * n * std::exp(-B_ * n * n) * (1 - B_ * n * n); }
+
+ private:
+  double A_, B_, N0_;
+};
+
+using FluxLaw = std::variant<PaperFluxLaw, EggersFluxLaw>;
+[[nodiscard]] FluxLaw make_flux_law(const Config& cfg);
+
+}  // namespace granclock::flux

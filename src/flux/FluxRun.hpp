@@ -1,0 +1,39 @@
+#pragma once
+// Running the flux model: initial condition, deterministic (RK4 / adaptive Dormand-Prince)
+// and noisy (Euler-Maruyama on every directed window flux) integration, sampled every dt_sample.
+#include <cstdint>
+#include <string>
+
+#include "analysis/Counts.hpp"
+#include "core/Config.hpp"
+#include "flux/FluxModel.hpp"
+
+namespace granclock::flux {
+
+struct FluxRunStats {
+  std::string integrator;      // "rk4", "adaptive" or "euler-maruyama"
+  double dt_effective = 0;     // fixed step actually used (dt_sample / steps per sample)
+  std::int64_t steps = 0;      // accepted steps
+  std::int64_t rhs_calls = 0;
+  std::int64_t clipped_steps = 0;  // noisy: steps in which a compartment's outflow was capped
+  double max_total_drift = 0;      // max |sum_s N_i,s - N_i0| over samples and species
+  double min_count = 0;            // smallest count ever sampled (never negative)
+  double wall_seconds = 0;
+};
+
+struct FluxRunResult {
+  CountSeries counts;
+  FluxRunStats stats;
+};
+
+// All spheres in compartment 1; initial_asymmetry light spheres moved to compartment 2
+// (a negative value moves |a| to compartment K, the other neighbour on a ring).
+[[nodiscard]] State initial_state(const Config& cfg);
+
+[[nodiscard]] FluxRunResult run_flux_model(const Config& cfg);
+
+// Standard normal variates from a counter-based generator (Philox4x32-10): the value for
+// (seed, step, stream) never depends on how many others were drawn before it.
+void philox_normals4(std::uint64_t seed, std::uint64_t step, std::uint32_t stream, double out[4]);
+
+}  // namespace granclock::flux

@@ -1,0 +1,38 @@
+#include "io/RunOutput.hpp"
+
+#include "io/ConfigFile.hpp"
+#include "io/CountsCsv.hpp"
+#include "io/OutputLayout.hpp"
+#include "io/Summary.hpp"
+
+namespace granclock {
+
+nlohmann::json write_run_outputs(const std::filesystem::path& dir, const Config& cfg, const CountSeries& counts,
+                                 const std::string& model, const nlohmann::json& run_stats) {
+  std::filesystem::create_directories(dir);
+  write_resolved_config(cfg, dir / layout::kConfig.name);
+  write_counts_csv(counts, dir / layout::kCounts.name);
+  auto j = clustering_json(analysis::analyse_clustering(counts, clustering_params(cfg)));
+  j["model"] = model;
+  j["run"] = run_stats;
+  write_json(j, dir / layout::kSummary.name);
+  return j;
+}
+
+nlohmann::json reanalyse_run(const std::filesystem::path& dir) {
+  ConfigSource src;
+  src.file = dir / layout::kConfig.name;
+  const Config cfg = load_config(src);
+  const auto counts = read_counts_csv(dir / layout::kCounts.name);
+  auto j = clustering_json(analysis::analyse_clustering(counts, clustering_params(cfg)));
+  const auto old_path = dir / layout::kSummary.name;
+  if (std::filesystem::exists(old_path)) {
+    const auto old = read_json(old_path);
+    for (const char* k : {"model", "run"})
+      if (old.contains(k)) j[k] = old[k];
+  }
+  write_json(j, old_path);
+  return j;
+}
+
+}  // namespace granclock

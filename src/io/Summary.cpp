@@ -1,0 +1,53 @@
+#include "io/Summary.hpp"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "io/ConfigFile.hpp"
+
+namespace granclock {
+
+analysis::ClusteringParams clustering_params(const Config& cfg) {
+  analysis::ClusteringParams p;
+  p.K = cfg.cell.K;
+  p.cyclic = cfg.cell.cyclic;
+  p.N0 = cfg.gas.N0;
+  p.f_c = cfg.analysis.f_c;
+  p.hom_tol = cfg.analysis.hom_tol;
+  p.t_skip = cfg.run.t_skip;
+  return p;
+}
+
+nlohmann::json clustering_json(const analysis::ClusteringSummary& s) {
+  nlohmann::json j;
+  j["state"] = analysis::to_string(s.state);
+  j["switches"] = s.switches;
+  j["sequence"] = s.sequence;
+  j["steps"] = s.steps;
+  j["reversal_fraction"] = s.reversal_fraction ? nlohmann::json(*s.reversal_fraction) : nlohmann::json();
+  j["mean_dwell"] = s.mean_dwell ? nlohmann::json(*s.mean_dwell) : nlohmann::json();
+  j["dwell_times"] = s.dwell_times;
+  auto times = nlohmann::json::array();
+  for (const auto& sw : s.switch_list) times.push_back(sw.t);
+  j["switch_times"] = times;
+  j["clustered_fraction"] = s.clustered_fraction;
+  j["mean_max_fraction"] = s.mean_max_fraction;
+  j["samples"] = s.samples;
+  j["t_analysed"] = {s.t_first, s.t_last};
+  return j;
+}
+
+void write_json(const nlohmann::json& j, const std::filesystem::path& file) {
+  write_file_atomic(file, j.dump(2) + "\n");
+}
+
+nlohmann::json read_json(const std::filesystem::path& file) {
+  try {
+    return nlohmann::json::parse(read_file(file));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(fmt::format("'{}': not valid JSON: {}", file.string(), e.what()));
+  }
+}
+
+}  // namespace granclock
