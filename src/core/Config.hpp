@@ -37,15 +37,15 @@ struct GasConfig {
 };
 
 struct DriveConfig {
-  double v_prime = 1.0;  // normalised plate speed v / sqrt(4 g r); plate speed V = 2 v'
+  double v_prime = 0.85;  // normalised plate speed v / sqrt(4 g r); plate speed V = 2 v'
   [[nodiscard]] double plate_speed() const { return 2.0 * v_prime; }
 };
 
 struct RunConfig {
-  double t_end = 2000.0;    // simulated time [sqrt(r/g)]
-  double dt_sample = 1.0;   // interval between rows of counts.csv
+  double t_end = 200000.0;  // simulated time [sqrt(r/g)]
+  double dt_sample = 50.0;  // interval between rows of counts.csv
   std::uint64_t seed = 1;   // master seed of every random stream
-  double t_skip = 0.0;      // transient excluded from the state analysis
+  double t_skip = 20000.0;  // transient excluded from the state analysis
 };
 
 enum class FluxLawKind { Paper, Eggers };
@@ -56,7 +56,7 @@ struct FluxConfig {
   double A = 1.0;                    // Eggers law amplitude (flux per unit time at n = 1)
   double B = 10.0;                   // Eggers law exponent coefficient
   IntegratorKind integrator = IntegratorKind::RK4;
-  double dt = 0.01;                  // RK4 / Euler-Maruyama step; initial step of the adaptive one
+  double dt = 0.5;                   // RK4 / Euler-Maruyama step; initial step of the adaptive one
   double rtol = 1e-9;                // adaptive integrator: relative tolerance
   double atol = 1e-9;                // adaptive integrator: absolute tolerance (particles)
   double noise_K = 0.0;              // noise amplitude K_i on every directed flux (0: deterministic)
