@@ -12,6 +12,29 @@ std::vector<KeySpec> md_config_keys() {
                    "TC model: a collision within t_c of either sphere's previous one is elastic",
                    non_negative()));
   k.push_back(real("md.T0", &C::md, &MdConfig::T0, "m_l g r", "initial granular temperature", positive()));
+  k.push_back(choice("md.geometry", &C::md, &MdConfig::geometry,
+                     "MD box: the compartment cell (floor, walls, gravity) or a fully periodic box (validation)",
+                     {"cell", "periodic"}, {MdGeometry::Cell, MdGeometry::Periodic}));
+  k.push_back(choice("md.floor", &C::md, &MdConfig::floor,
+                     "cell floor: driven saw-tooth plate (u' = -e_w u + (1+e_w) V) or a fixed wall",
+                     {"sawtooth", "fixed"}, {FloorKind::Sawtooth, FloorKind::Fixed}));
+  k.push_back(real("md.g", &C::md, &MdConfig::g, "g", "gravitational acceleration along -z", non_negative()));
+  k.push_back(real("md.Lz", &C::md, &MdConfig::Lz, "r", "periodic box: extent along z", closed(6.0, kInf)));
+  k.push_back(real("md.phi", &C::md, &MdConfig::phi, "",
+                   "periodic box: packing fraction of a cube (overrides cell.Lx, cell.Ly, md.Lz); 0 = off",
+                   {0.0, 0.6, false, true}));
+  k.push_back(real("md.init_phi", &C::md, &MdConfig::init_phi, "",
+                   "cell: packing fraction of the slab at the floor of compartment 1 where spheres start",
+                   {0.0, 0.35, true, false}));
+  k.push_back(real("md.grid_height", &C::md, &MdConfig::grid_height, "r",
+                   "cell: height covered by the cell grid; higher spheres share wrapped cells", closed(6.0, 1e6)));
+  k.push_back(integer("md.check_every", &C::md, &MdConfig::check_every, "events",
+                      "check every invariant (overlaps, walls, cells, queue) every this many events; 0 = never",
+                      closed(0, 9e18)));
+  k.push_back(real("md.rebase_interval", &C::md, &MdConfig::rebase_interval, "sqrt(r/g)",
+                   "shift the time origin this often so long runs keep their time resolution", closed(1e-3, 1e6)));
+  k.push_back(real("md.progress_interval", &C::md, &MdConfig::progress_interval, "s",
+                   "wall-clock seconds between progress lines of 'granclock md'; 0 = none", non_negative()));
   return k;
 }
 

@@ -1,4 +1,9 @@
-# The event-driven MD engine. (Placeholder until the engine lands: an empty library.)
-add_library(granclock_md INTERFACE)
+# The event-driven MD engine (part 1: spheres, walls, saw-tooth floor, cell grid, tournament tree).
+# No file I/O and no CLI here; granclock md / bench live in src/cli.
+add_library(granclock_md STATIC
+  Simulation.cpp
+  MdSystem.cpp
+  events/EventTree.cpp
+  cells/CellGrid.cpp)
 add_library(granclock::md ALIAS granclock_md)
-target_link_libraries(granclock_md INTERFACE granclock::core)
+target_link_libraries(granclock_md PUBLIC granclock::core random123 PRIVATE granclock::warnings)

@@ -1,0 +1,5 @@
+# Google Benchmark micro-benchmarks of the MD engine's hot paths (pair prediction, event queue).
+# Whole-engine throughput is `granclock bench` (docs/PERFORMANCE.md).
+add_executable(granclock_microbench md_microbench.cpp)
+target_link_libraries(granclock_microbench PRIVATE granclock::md benchmark::benchmark benchmark::benchmark_main
+                      granclock::warnings)

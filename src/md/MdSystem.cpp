@@ -1,0 +1,203 @@
+#include "md/MdSystem.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include "md/Random.hpp"
+
+namespace granclock::md {
+
+namespace {
+constexpr double kRadius = 1.0;  // MODEL.md §1: lengths in sphere radii
+constexpr std::uint64_t kStreamPositions = 1, kStreamSpecies = 2, kStreamVelocities = 3;
+}  // namespace
+
+BoxShape box_shape(const Config& cfg) {
+  BoxShape b;
+  b.K = cfg.cell.K;
+  if (cfg.md.geometry == MdGeometry::Periodic) {
+    if (cfg.md.phi > 0.0) {
+      const double L = std::cbrt(cfg.gas.N0 * (4.0 / 3.0) * std::numbers::pi / cfg.md.phi);
+      b.X = b.Y = b.Z = L;
+    } else {
+      b.X = cfg.cell.K * cfg.cell.Lx;
+      b.Y = cfg.cell.Ly;
+      b.Z = cfg.md.Lz;
+    }
+    b.periodic_z = true;
+  } else {
+    b.X = cfg.cell.K * cfg.cell.Lx;
+    b.Y = cfg.cell.Ly;
+    b.Z = cfg.md.grid_height;
+  }
+  b.compartment_length = b.X / b.K;
+  return b;
+}
+
+SimulationSetup make_setup(const Config& cfg) {
+  const BoxShape b = box_shape(cfg);
+  SimulationSetup s;
+  s.radius = kRadius;
+  s.g = cfg.md.g;
+  s.pair_rule = InelasticSpheres{cfg.gas.e, cfg.md.t_c};
+  s.check_every = cfg.md.check_every;
+  s.rebase_interval = cfg.md.rebase_interval;
+  s.extent = {b.X, b.Y, b.Z};
+  if (cfg.md.geometry == MdGeometry::Periodic) {
+    for (double L : s.extent)
+      if (L < 6.0 * kRadius) throw std::invalid_argument("periodic box: every side must be at least 3 diameters");
+    s.periodic = {true, true, true};
+    return s;
+  }
+  s.periodic = {cfg.cell.cyclic, false, false};
+  const double ew = cfg.gas.e_wall;
+  PlaneWall floor{2, 0.0, +1, BoundaryCategory::Floor, cfg.md.floor == FloorKind::Sawtooth, ew,
+                  cfg.drive.plate_speed()};
+  s.container.add(floor);
+  s.container.add(PlaneWall{1, 0.0, +1, BoundaryCategory::LateralWall, false, ew, 0.0});
+  s.container.add(PlaneWall{1, b.Y, -1, BoundaryCategory::LateralWall, false, ew, 0.0});
+  const BoundaryCategory ends = cfg.cell.cyclic ? BoundaryCategory::Partition : BoundaryCategory::EndWall;
+  s.container.add(PlaneWall{0, 0.0, +1, ends, false, ew, 0.0});
+  s.container.add(PlaneWall{0, b.X, -1, ends, false, ew, 0.0});
+  for (int k = 1; k < b.K; ++k) {
+    const double xw = k * b.compartment_length;
+    s.container.add(PlaneWall{0, xw, -1, BoundaryCategory::Partition, false, ew, 0.0});
+    s.container.add(PlaneWall{0, xw, +1, BoundaryCategory::Partition, false, ew, 0.0});
+  }
+  return s;
+}
+
+std::vector<SphereInit> initial_state(const Config& cfg) {
+  const BoxShape b = box_shape(cfg);
+  const int n = cfg.gas.N0;
+  const bool periodic = cfg.md.geometry == MdGeometry::Periodic;
+  const double r = kRadius, sigma = 2.0 * r;
+  // Region of the centres.
+  double lo[3], hi[3];
+  if (periodic) {
+    lo[0] = lo[1] = lo[2] = 0.0;
+    hi[0] = b.X, hi[1] = b.Y, hi[2] = b.Z;
+  } else {
+    lo[0] = r, hi[0] = b.compartment_length - r;
+    lo[1] = r, hi[1] = b.Y - r;
+    const double area = (hi[0] - lo[0] + sigma) * (hi[1] - lo[1] + sigma);
+    const double height = n * (4.0 / 3.0) * std::numbers::pi * r * r * r / (cfg.md.init_phi * area);
+    lo[2] = r, hi[2] = r + std::max(height, sigma);
+  }
+  // Random sequential addition with a hash grid of cell size sigma.
+  int nc[3];
+  double cs[3];
+  for (int d = 0; d < 3; ++d) {
+    nc[d] = std::max(1, static_cast<int>((hi[d] - lo[d]) / sigma));
+    cs[d] = (hi[d] - lo[d]) / nc[d];
+  }
+  std::vector<std::vector<int>> cells(static_cast<std::size_t>(nc[0]) * nc[1] * nc[2]);
+  auto cell_coord = [&](int d, double q) { return std::clamp(static_cast<int>((q - lo[d]) / cs[d]), 0, nc[d] - 1); };
+  const double L[3] = {b.X, b.Y, b.Z};
+  std::vector<SphereInit> out(static_cast<std::size_t>(n));
+  PhiloxStream pos(cfg.run.seed, kStreamPositions);
+  const std::uint64_t max_tries = 2000ULL * static_cast<std::uint64_t>(n) + 100000ULL;
+  std::uint64_t tries = 0;
+  for (int i = 0; i < n; ++i) {
+    for (;;) {
+      if (++tries > max_tries)
+        throw std::runtime_error(fmt::format("MD: could not place {} non-overlapping spheres (placed {})", n, i));
+      double p[3];
+      for (int d = 0; d < 3; ++d) p[d] = lo[d] + (hi[d] - lo[d]) * pos.uniform();
+      int c[3];
+      for (int d = 0; d < 3; ++d) c[d] = cell_coord(d, p[d]);
+      bool ok = true;
+      for (int dx = -1; dx <= 1 && ok; ++dx)
+        for (int dy = -1; dy <= 1 && ok; ++dy)
+          for (int dz = -1; dz <= 1 && ok; ++dz) {
+            int q[3] = {c[0] + dx, c[1] + dy, c[2] + dz};
+            bool skip = false;
+            for (int d = 0; d < 3; ++d) {
+              if (periodic) q[d] = (q[d] + nc[d]) % nc[d];
+              else if (q[d] < 0 || q[d] >= nc[d]) skip = true;
+            }
+            if (skip) continue;
+            for (int j : cells[(static_cast<std::size_t>(q[2]) * nc[1] + q[1]) * nc[0] + q[0]]) {
+              double dr[3] = {out[j].x - p[0], out[j].y - p[1], out[j].z - p[2]};
+              if (periodic)
+                for (int d = 0; d < 3; ++d) dr[d] -= L[d] * std::round(dr[d] / L[d]);
+              if (dr[0] * dr[0] + dr[1] * dr[1] + dr[2] * dr[2] < sigma * sigma) {
+                ok = false;
+                break;
+              }
+            }
+          }
+      if (!ok) continue;
+      out[i].x = p[0], out[i].y = p[1], out[i].z = p[2];
+      cells[(static_cast<std::size_t>(c[2]) * nc[1] + c[1]) * nc[0] + c[0]].push_back(i);
+      break;
+    }
+  }
+  // Exactly round(phi_h N0) heavy spheres, chosen by a Fisher-Yates shuffle.
+  std::vector<int> order(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) order[i] = i;
+  PhiloxStream pick(cfg.run.seed, kStreamSpecies);
+  for (int i = n - 1; i > 0; --i) {
+    const auto j = static_cast<int>(pick.next_u64() % static_cast<std::uint64_t>(i + 1));
+    std::swap(order[i], order[j]);
+  }
+  const int nh = cfg.gas.n_heavy();
+  for (int k = 0; k < n; ++k) {
+    auto& s = out[order[k]];
+    s.species = k < nh ? 1 : 0;
+    s.mass = k < nh ? cfg.gas.m_heavy() : cfg.gas.m_light();
+  }
+  // Maxwellian velocities at T0.
+  PhiloxStream vel(cfg.run.seed, kStreamVelocities);
+  for (auto& s : out) {
+    const double w = std::sqrt(cfg.md.T0 / s.mass);
+    s.vx = w * vel.normal();
+    s.vy = w * vel.normal();
+    s.vz = w * vel.normal();
+  }
+  if (periodic) {  // zero total momentum, then exactly T0 = sum m v^2 / (3 N)
+    double P[3] = {0, 0, 0}, M = 0;
+    for (const auto& s : out) {
+      P[0] += s.mass * s.vx, P[1] += s.mass * s.vy, P[2] += s.mass * s.vz;
+      M += s.mass;
+    }
+    double twoE = 0;
+    for (auto& s : out) {
+      s.vx -= P[0] / M, s.vy -= P[1] / M, s.vz -= P[2] / M;
+      twoE += s.mass * (s.vx * s.vx + s.vy * s.vy + s.vz * s.vz);
+    }
+    const double f = n > 1 ? std::sqrt(3.0 * n * cfg.md.T0 / twoE) : 1.0;
+    for (auto& s : out) s.vx *= f, s.vy *= f, s.vz *= f;
+  }
+  return out;
+}
+
+int compartment_of(double x, const BoxShape& box) {
+  return std::clamp(static_cast<int>(std::floor(x / box.compartment_length)), 0, box.K - 1);
+}
+
+CompartmentSample sample_compartments(const Simulation& sim, const BoxShape& box) {
+  CompartmentSample c;
+  c.Nl.assign(box.K, 0.0);
+  c.Nh.assign(box.K, 0.0);
+  std::vector<double> twoE(box.K, 0.0);
+  for (std::uint32_t i = 0; i < sim.size(); ++i) {
+    const Kinematics k = sim.state(i);
+    const int s = compartment_of(k.x, box);
+    (sim.species(i) == 1 ? c.Nh : c.Nl)[s] += 1.0;
+    twoE[s] += sim.mass(i) * (k.vx * k.vx + k.vy * k.vy + k.vz * k.vz);
+  }
+  c.T.resize(box.K);
+  for (int s = 0; s < box.K; ++s) {
+    const double n = c.Nl[s] + c.Nh[s];
+    c.T[s] = n > 0 ? twoE[s] / (3.0 * n) : std::numeric_limits<double>::quiet_NaN();
+  }
+  return c;
+}
+
+}  // namespace granclock::md

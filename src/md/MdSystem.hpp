@@ -1,0 +1,39 @@
+#pragma once
+// From a Config to an engine: the box (compartment cell or periodic validation box), its walls,
+// the initial state (MODEL.md §3: all spheres in compartment 1, exact heavy count, Maxwellian), and
+// the compartment observables of MODEL.md §4 that part 1 provides.
+#include <cstdint>
+#include <vector>
+
+#include "core/Config.hpp"
+#include "md/Simulation.hpp"
+
+namespace granclock::md {
+
+// Box lengths of the run: x spans K compartments (cell) or K slabs (periodic box).
+struct BoxShape {
+  double X = 0, Y = 0, Z = 0;  // Z: periodic length, or the grid height of the cell
+  bool periodic_z = false;
+  double compartment_length = 0;  // x extent of one compartment / slab
+  int K = 1;
+};
+[[nodiscard]] BoxShape box_shape(const Config& cfg);
+
+// The engine's setup: grid, gravity, rules, and walls. Cell: floor (saw-tooth or fixed), lateral
+// walls at y = 0 and y = Ly, end walls (non-cyclic) and solid partitions at every compartment
+// boundary (part 1 has no window slots: part 2 replaces them by PartitionWall with a window).
+[[nodiscard]] SimulationSetup make_setup(const Config& cfg);
+
+// Random non-overlapping positions (random sequential addition), exactly round(phi_h N0) heavy
+// spheres chosen at random, Maxwellian velocities at T0. Periodic box: whole box, zero momentum.
+// Cell: a slab at the floor of compartment 1 of packing fraction md.init_phi. Philox, run.seed.
+[[nodiscard]] std::vector<SphereInit> initial_state(const Config& cfg);
+
+// Per compartment: light and heavy counts and granular temperature (NaN when empty).
+struct CompartmentSample {
+  std::vector<double> Nl, Nh, T;
+};
+[[nodiscard]] CompartmentSample sample_compartments(const Simulation& sim, const BoxShape& box);
+[[nodiscard]] int compartment_of(double x, const BoxShape& box);
+
+}  // namespace granclock::md

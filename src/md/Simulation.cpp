@@ -1,0 +1,379 @@
+#include "md/Simulation.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace granclock::md {
+
+const char* to_string(EventKind k) {
+  switch (k) {
+    case EventKind::None: return "none";
+    case EventKind::Pair: return "pair";
+    case EventKind::Boundary: return "boundary";
+    case EventKind::CellTransit: return "cell_transit";
+    case EventKind::Stale: return "stale";
+    case EventKind::System: return "system";
+    case EventKind::Count: break;
+  }
+  return "?";
+}
+
+const char* to_string(BoundaryCategory c) {
+  switch (c) {
+    case BoundaryCategory::Floor: return "floor";
+    case BoundaryCategory::LateralWall: return "lateral_wall";
+    case BoundaryCategory::EndWall: return "end_wall";
+    case BoundaryCategory::Partition: return "partition";
+    case BoundaryCategory::Rim: return "rim";
+    case BoundaryCategory::Count: break;
+  }
+  return "?";
+}
+
+std::uint64_t EventStats::total() const {
+  std::uint64_t s = 0;
+  for (int k = 0; k < static_cast<int>(EventKind::Count); ++k)
+    if (k != static_cast<int>(EventKind::System)) s += events[k];
+  return s;
+}
+
+namespace {
+inline double& coord_ref(Kinematics& k, int a) { return a == 0 ? k.x : a == 1 ? k.y : k.z; }
+inline double coord_of(const Kinematics& k, int a) { return a == 0 ? k.x : a == 1 ? k.y : k.z; }
+inline double vel_of(const Kinematics& k, int a) { return a == 0 ? k.vx : a == 1 ? k.vy : k.vz; }
+}  // namespace
+
+Simulation::Simulation(SimulationSetup setup, const std::vector<SphereInit>& spheres) : setup_(std::move(setup)) {
+  const std::size_t n = spheres.size();
+  if (n == 0) throw std::invalid_argument("MD: no spheres");
+  if (n >= (std::size_t{1} << 31)) throw std::invalid_argument("MD: too many spheres");
+  const double sigma = 2.0 * setup_.radius;
+  sigma2_ = sigma * sigma;
+  grid_ = CellGrid(setup_.extent, setup_.periodic, sigma, n);
+  kin_.resize(n);
+  mass_.resize(n);
+  species_.resize(n);
+  count_.assign(n, 0);
+  last_contact_.assign(n, -kNever);
+  events_.assign(n, ParticleEvent{});
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& s = spheres[i];
+    kin_[i] = Kinematics{s.x, s.y, s.z, 0.0, s.vx, s.vy, s.vz, 0.0};
+    mass_[i] = s.mass;
+    species_[i] = static_cast<std::uint8_t>(s.species);
+    std::array<int, 3> c{};
+    for (int a = 0; a < 3; ++a) c[a] = grid_.coordinate(a, coord_of(kin_[i], a));
+    grid_.insert(static_cast<std::uint32_t>(i), c);
+  }
+  system_leaf_ = static_cast<std::uint32_t>(n);
+  tree_.reset(n + 1);
+  for (std::uint32_t i = 0; i < n; ++i) predict(i);
+  push_system(setup_.rebase_interval, SystemEventKind::Rebase);
+}
+
+void Simulation::push_system(double t, SystemEventKind kind) {
+  system_.push(SystemEvent{t, system_seq_++, kind});
+  tree_.set(system_leaf_, system_.top().t);
+}
+
+void Simulation::advance(std::uint32_t i) {
+  Kinematics& k = kin_[i];
+  const double dt = now_ - k.t;
+  if (dt != 0.0) free_flight(k, dt, setup_.g);
+  k.t = now_;
+}
+
+Kinematics Simulation::state(std::uint32_t i) const {
+  Kinematics k = kin_[i];
+  const double dt = now_ - k.t;
+  if (dt != 0.0) free_flight(k, dt, setup_.g);
+  k.t = now_;
+  return k;
+}
+
+void Simulation::predict(std::uint32_t i) {
+  advance(i);
+  const Kinematics& k = kin_[i];
+  const double g = setup_.g;
+  ParticleEvent best;
+  double best_dt = kNever;
+
+  // Cell transits: the sphere leaves its cell through one of six planes.
+  const auto& c = grid_.coord(i);
+  for (int a = 0; a < 3; ++a) {
+    const double q = coord_of(k, a), u = vel_of(k, a), acc = a == 2 ? -g : 0.0;
+    const double size = grid_.cell_size(a);
+    const double lo = c[a] * size, hi = lo + size;
+    const bool bounded = a < 2 || grid_.periodic(a);
+    const bool up_ok = !bounded || grid_.periodic(a) || c[a] < grid_.cells(a) - 1;
+    const bool down_ok = grid_.periodic(a) || c[a] > 0;
+    if (up_ok) {
+      const double dt = gap_closing_time(hi - q, -u, -acc);
+      if (dt < best_dt) {
+        best_dt = dt;
+        best.kind = EventKind::CellTransit;
+        best.axis = static_cast<std::uint8_t>(a);
+        best.dir = +1;
+      }
+    }
+    if (down_ok) {
+      const double dt = gap_closing_time(q - lo, u, acc);
+      if (dt < best_dt) {
+        best_dt = dt;
+        best.kind = EventKind::CellTransit;
+        best.axis = static_cast<std::uint8_t>(a);
+        best.dir = -1;
+      }
+    }
+  }
+
+  // Boundaries (walls, floor; part 2: partition faces and rims).
+  const BoundaryHit hit = setup_.container.next_contact(k, setup_.radius, g, best_dt);
+  if (hit.dt < best_dt) {
+    best_dt = hit.dt;
+    best.kind = EventKind::Boundary;
+    best.boundary = hit.id;
+  }
+
+  // Spheres in the 27 neighbouring cells; only contacts before the current best matter.
+  std::uint32_t cells[27];
+  const int nc = grid_.neighbourhood(c, cells);
+  const bool px = grid_.periodic(0), py = grid_.periodic(1), pz = grid_.periodic(2);
+  const double Lx = grid_.extent(0), Ly = grid_.extent(1), Lz = grid_.extent(2);
+  const double hx = 0.5 * Lx, hy = 0.5 * Ly, hz = 0.5 * Lz;
+  std::uint32_t best_j = 0;
+  bool pair = false;
+  for (int ci = 0; ci < nc; ++ci) {
+    for (std::int32_t jj = grid_.head(cells[ci]); jj >= 0; jj = grid_.next(static_cast<std::uint32_t>(jj))) {
+      const auto j = static_cast<std::uint32_t>(jj);
+      if (j == i) continue;
+      const Kinematics& o = kin_[j];
+      const double dtj = now_ - o.t;
+      double rx = o.x + o.vx * dtj - k.x;
+      double ry = o.y + o.vy * dtj - k.y;
+      double rz = o.z + (o.vz - 0.5 * g * dtj) * dtj - k.z;
+      const double vx = o.vx - k.vx, vy = o.vy - k.vy, vz = o.vz - g * dtj - k.vz;
+      if (px) rx = rx > hx ? rx - Lx : (rx < -hx ? rx + Lx : rx);
+      if (py) ry = ry > hy ? ry - Ly : (ry < -hy ? ry + Ly : ry);
+      if (pz) rz = rz > hz ? rz - Lz : (rz < -hz ? rz + Lz : rz);
+      const double dt = pair_contact_time(rx, ry, rz, vx, vy, vz, sigma2_);
+      if (dt < best_dt) {
+        best_dt = dt;
+        best_j = j;
+        pair = true;
+      }
+    }
+  }
+  if (pair) {
+    best.kind = EventKind::Pair;
+    best.partner = best_j;
+    best.partner_count = count_[best_j];
+  }
+  best.t = now_ + best_dt;  // best_dt >= 0: never in the past
+  events_[i] = best;
+  tree_.set(i, best.t);
+}
+
+void Simulation::collide_pair(std::uint32_t i, std::uint32_t j) {
+  advance(i);
+  advance(j);
+  Kinematics& a = kin_[i];
+  Kinematics& b = kin_[j];
+  double r[3] = {b.x - a.x, b.y - a.y, b.z - a.z};
+  for (int d = 0; d < 3; ++d)
+    if (grid_.periodic(d)) {
+      const double L = grid_.extent(d);
+      if (r[d] > 0.5 * L) r[d] -= L;
+      else if (r[d] < -0.5 * L) r[d] += L;
+    }
+  const double dist = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  const double n[3] = {r[0] / dist, r[1] / dist, r[2] / dist};
+  const bool tc = setup_.pair_rule.tc_fires(now_, last_contact_[i], last_contact_[j]);
+  double vi[3] = {a.vx, a.vy, a.vz}, vj[3] = {b.vx, b.vy, b.vz};
+  const PairImpulse p = collide_spheres(setup_.pair_rule.restitution(tc), mass_[i], mass_[j], n, vi, vj);
+  a.vx = vi[0], a.vy = vi[1], a.vz = vi[2];
+  b.vx = vj[0], b.vy = vj[1], b.vz = vj[2];
+  ++count_[i];
+  ++count_[j];
+  last_contact_[i] = last_contact_[j] = now_;
+  ++stats_.events[static_cast<int>(EventKind::Pair)];
+  if (tc) ++stats_.tc_fired;
+  stats_.virial += -p.impulse * dist;
+  stats_.pair_energy_loss += p.energy_loss;
+  predict(i);
+  predict(j);
+  notify({EventKind::Pair, time(), i, j, BoundaryCategory::Floor, tc});
+}
+
+void Simulation::transit(std::uint32_t i, int axis, int dir) {
+  advance(i);
+  std::array<int, 3> c = grid_.coord(i);
+  c[axis] += dir;
+  if (grid_.periodic(axis)) {
+    const int n = grid_.cells(axis);
+    const double L = grid_.extent(axis);
+    if (c[axis] >= n) {
+      c[axis] = 0;
+      coord_ref(kin_[i], axis) -= L;
+    } else if (c[axis] < 0) {
+      c[axis] = n - 1;
+      coord_ref(kin_[i], axis) += L;
+    }
+  }
+  grid_.remove(i);
+  grid_.insert(i, c);
+  ++stats_.events[static_cast<int>(EventKind::CellTransit)];
+  predict(i);  // the trajectory is unchanged: events of others that name i stay valid
+}
+
+void Simulation::process(std::uint32_t i) {
+  const ParticleEvent ev = events_[i];
+  switch (ev.kind) {
+    case EventKind::Pair:
+      if (count_[ev.partner] != ev.partner_count) {  // the partner moved on: re-predict only
+        ++stats_.events[static_cast<int>(EventKind::Stale)];
+        predict(i);
+        return;
+      }
+      collide_pair(i, ev.partner);
+      return;
+    case EventKind::Boundary: {
+      advance(i);
+      const BoundaryCategory cat = setup_.container.collide(ev.boundary, kin_[i]);
+      ++count_[i];
+      last_contact_[i] = now_;
+      ++stats_.events[static_cast<int>(EventKind::Boundary)];
+      ++stats_.boundary[static_cast<int>(cat)];
+      predict(i);
+      notify({EventKind::Boundary, time(), i, i, cat, false});
+      return;
+    }
+    case EventKind::CellTransit:
+      transit(i, ev.axis, ev.dir);
+      return;
+    default:
+      throw std::logic_error(fmt::format("MD: sphere {} popped with no event at t = {}", i, time()));
+  }
+}
+
+void Simulation::rebase() {
+  // Shift the time origin to now so local times stay small: a run of 1e6 time units keeps the
+  // resolution of its start. Spheres are synchronised first (the only place besides events).
+  const double shift = now_;
+  for (std::uint32_t i = 0; i < kin_.size(); ++i) {
+    advance(i);
+    kin_[i].t = 0.0;
+    last_contact_[i] -= shift;
+    events_[i].t -= shift;
+  }
+  std::vector<SystemEvent> pending;
+  while (!system_.empty()) {
+    SystemEvent e = system_.top();
+    system_.pop();
+    e.t -= shift;
+    pending.push_back(e);
+  }
+  for (const auto& e : pending) system_.push(e);
+  tree_.shift(shift);
+  epoch_ += shift;
+  now_ = 0.0;
+  ++stats_.rebases;
+}
+
+void Simulation::run_until(double t_abs) {
+  const double t_stop = std::max(t_abs - epoch_, now_);
+  push_system(t_stop, SystemEventKind::Stop);
+  for (;;) {
+    const std::uint32_t leaf = tree_.top();
+    now_ = tree_.top_time();
+    if (leaf == system_leaf_) {
+      const SystemEvent e = system_.top();
+      system_.pop();
+      tree_.set(system_leaf_, system_.empty() ? kNever : system_.top().t);
+      ++stats_.events[static_cast<int>(EventKind::System)];
+      if (e.kind == SystemEventKind::Stop) {
+        now_ = e.t;
+        return;
+      }
+      rebase();
+      push_system(setup_.rebase_interval, SystemEventKind::Rebase);
+      continue;
+    }
+    process(leaf);
+    ++processed_;
+    if (setup_.check_every > 0 && processed_ % static_cast<std::uint64_t>(setup_.check_every) == 0) {
+      ++stats_.checks;
+      const std::string err = check_invariants();
+      if (!err.empty()) throw std::logic_error(fmt::format("MD invariant violated after {} events: {}", processed_, err));
+    }
+  }
+}
+
+double Simulation::kinetic_energy() const {
+  double e = 0;
+  for (std::uint32_t i = 0; i < kin_.size(); ++i) {
+    const Kinematics k = state(i);
+    e += 0.5 * mass_[i] * (k.vx * k.vx + k.vy * k.vy + k.vz * k.vz);
+  }
+  return e;
+}
+
+double Simulation::potential_energy() const {
+  double e = 0;
+  for (std::uint32_t i = 0; i < kin_.size(); ++i) e += mass_[i] * setup_.g * state(i).z;
+  return e;
+}
+
+std::array<double, 3> Simulation::momentum() const {
+  std::array<double, 3> p{0, 0, 0};
+  for (std::uint32_t i = 0; i < kin_.size(); ++i) {
+    const Kinematics k = state(i);
+    p[0] += mass_[i] * k.vx;
+    p[1] += mass_[i] * k.vy;
+    p[2] += mass_[i] * k.vz;
+  }
+  return p;
+}
+
+std::string Simulation::check_invariants() const {
+  const std::size_t n = kin_.size();
+  std::vector<Kinematics> s(n);
+  for (std::uint32_t i = 0; i < n; ++i) s[i] = state(i);
+  const double tol = 1e-9;
+  // Overlaps, all pairs, minimum image on periodic axes.
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      double r[3] = {s[j].x - s[i].x, s[j].y - s[i].y, s[j].z - s[i].z};
+      for (int d = 0; d < 3; ++d)
+        if (grid_.periodic(d)) r[d] -= grid_.extent(d) * std::round(r[d] / grid_.extent(d));
+      const double d2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+      if (d2 < sigma2_ * (1.0 - tol))
+        return fmt::format("spheres {} and {} overlap: distance {} < sigma at t = {}", i, j, std::sqrt(d2), time());
+    }
+  for (std::uint32_t i = 0; i < n; ++i) {
+    for (std::uint16_t b = 0; b < setup_.container.size(); ++b)
+      if (setup_.container.clearance(b, s[i], setup_.radius) < -tol)
+        return fmt::format("sphere {} is through boundary {} ({}) at t = {}", i, b,
+                           to_string(setup_.container.category(b)), time());
+    const auto& c = grid_.coord(i);
+    for (int a = 0; a < 3; ++a) {
+      const double q = coord_of(s[i], a), size = grid_.cell_size(a);
+      const double lo = c[a] * size, hi = lo + size;
+      const bool bounded = a < 2 || grid_.periodic(a);
+      const bool at_lo_edge = !grid_.periodic(a) && c[a] == 0;
+      const bool at_hi_edge = bounded && !grid_.periodic(a) && c[a] == grid_.cells(a) - 1;
+      if ((q < lo - tol && !at_lo_edge) || (q > hi + tol && !at_hi_edge))
+        return fmt::format("sphere {} at {} = {} is outside its cell [{}, {}] at t = {}", i, "xyz"[a], q, lo, hi, time());
+    }
+    if (grid_.cell_of(i) != grid_.linear(c[0], c[1], c[2])) return fmt::format("sphere {}: stale cell index", i);
+    if (events_[i].t < now_) return fmt::format("sphere {} has an event in the past", i);
+    if (tree_.time(i) != events_[i].t) return fmt::format("sphere {}: queue key differs from its event", i);
+  }
+  if (!grid_.lists_consistent(n)) return "cell lists inconsistent";
+  if (!tree_.consistent()) return "event tree inconsistent";
+  return {};
+}
+
+}  // namespace granclock::md

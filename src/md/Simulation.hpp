@@ -1,0 +1,126 @@
+#pragma once
+// The event-driven MD engine: exact dynamics of smooth inelastic hard spheres under uniform gravity,
+// one pending event per sphere in a tournament tree, a cell grid for the neighbour search, lazy
+// (time-stamped) particle updates, and periodic re-basing of the time origin.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <queue>
+#include <string>
+#include <vector>
+
+#include "md/Kinematics.hpp"
+#include "md/cells/CellGrid.hpp"
+#include "md/events/Event.hpp"
+#include "md/events/EventTree.hpp"
+#include "md/geometry/Container.hpp"
+#include "md/rules/PairCollision.hpp"
+
+namespace granclock::md {
+
+struct SimulationSetup {
+  std::array<double, 3> extent{10, 10, 10};  // box lengths; z: periodic length or covered grid height
+  std::array<bool, 3> periodic{true, true, true};
+  double g = 0.0;       // gravity along -z
+  double radius = 1.0;  // all spheres have this radius
+  InelasticSpheres pair_rule;
+  Container container;
+  std::int64_t check_every = 0;  // invariant checks every this many events (0: never)
+  double rebase_interval = 64.0;
+};
+
+struct SphereInit {
+  double x = 0, y = 0, z = 0, vx = 0, vy = 0, vz = 0;
+  double mass = 1.0;
+  int species = 0;  // 0 = light, 1 = heavy
+};
+
+struct EventStats {
+  std::array<std::uint64_t, static_cast<int>(EventKind::Count)> events{};  // processed, by kind
+  std::array<std::uint64_t, static_cast<int>(BoundaryCategory::Count)> boundary{};
+  std::uint64_t tc_fired = 0;      // pair collisions made elastic by the TC model
+  std::uint64_t checks = 0;        // invariant checks run
+  std::uint64_t rebases = 0;
+  double virial = 0.0;             // sum over pair collisions of r_ij . Delta p_j (pressure)
+  double pair_energy_loss = 0.0;   // kinetic energy removed by pair collisions
+  [[nodiscard]] std::uint64_t pairs() const { return events[static_cast<int>(EventKind::Pair)]; }
+  [[nodiscard]] std::uint64_t total() const;  // every processed event except system ones
+};
+
+// What an observer sees after each processed event (tests, event logs).
+struct EventInfo {
+  EventKind kind = EventKind::None;
+  double t = 0;  // absolute time
+  std::uint32_t i = 0, j = 0;
+  BoundaryCategory category = BoundaryCategory::Floor;
+  bool tc = false;
+};
+
+class Simulation {
+ public:
+  Simulation(SimulationSetup setup, const std::vector<SphereInit>& spheres);
+
+  // Processes every event up to absolute time t, then stops the clock at t (spheres stay lazy).
+  void run_until(double t);
+  [[nodiscard]] double time() const { return epoch_ + now_; }
+
+  [[nodiscard]] std::size_t size() const { return kin_.size(); }
+  // State of sphere i at the current time (computed, the stored lazy state is not touched).
+  [[nodiscard]] Kinematics state(std::uint32_t i) const;
+  [[nodiscard]] double mass(std::uint32_t i) const { return mass_[i]; }
+  [[nodiscard]] int species(std::uint32_t i) const { return species_[i]; }
+  [[nodiscard]] const SimulationSetup& setup() const { return setup_; }
+  [[nodiscard]] const CellGrid& grid() const { return grid_; }
+
+  [[nodiscard]] const EventStats& stats() const { return stats_; }
+  void reset_stats() { stats_ = {}; }
+  [[nodiscard]] std::uint64_t events_processed() const { return processed_; }
+
+  [[nodiscard]] double kinetic_energy() const;
+  [[nodiscard]] double potential_energy() const;  // sum m g z
+  [[nodiscard]] std::array<double, 3> momentum() const;
+
+  // Empty when every invariant holds; else a description of the first violation. Brute force: all
+  // pairs overlap-free (tolerance), no centre through a wall, every sphere in the cell its position
+  // says and in that cell's list, the queue's winners consistent, no event in the past.
+  [[nodiscard]] std::string check_invariants() const;
+
+  void set_observer(std::function<void(const EventInfo&)> f) { observer_ = std::move(f); }
+
+ private:
+  struct SystemEvent {
+    double t;
+    std::uint64_t seq;
+    SystemEventKind kind;
+    bool operator>(const SystemEvent& o) const { return t > o.t || (t == o.t && seq > o.seq); }
+  };
+
+  void advance(std::uint32_t i);
+  void predict(std::uint32_t i);
+  void process(std::uint32_t i);
+  void collide_pair(std::uint32_t i, std::uint32_t j);
+  void transit(std::uint32_t i, int axis, int dir);
+  void push_system(double t, SystemEventKind kind);
+  void rebase();
+  void notify(const EventInfo& e) { if (observer_) observer_(e); }
+
+  SimulationSetup setup_;
+  double sigma2_ = 4.0;
+  std::vector<Kinematics> kin_;
+  std::vector<double> mass_;
+  std::vector<std::uint8_t> species_;
+  std::vector<std::uint32_t> count_;   // event counter: bumps when the trajectory changes
+  std::vector<double> last_contact_;   // local time of the latest collision (TC model)
+  std::vector<ParticleEvent> events_;
+  CellGrid grid_;
+  EventTree tree_;
+  std::uint32_t system_leaf_ = 0;
+  std::priority_queue<SystemEvent, std::vector<SystemEvent>, std::greater<>> system_;
+  std::uint64_t system_seq_ = 0;
+  double now_ = 0.0, epoch_ = 0.0;
+  std::uint64_t processed_ = 0;
+  EventStats stats_;
+  std::function<void(const EventInfo&)> observer_;
+};
+
+}  // namespace granclock::md

@@ -1,0 +1,60 @@
+#pragma once
+// The static boundaries of the MD box. The scheduler sees only "boundary event, id": part 2 adds
+// partition walls with window slots and their rims as further boundary types here (a new member
+// vector and a new id range in predict/collide), without touching the event loop.
+#include <cstdint>
+#include <vector>
+
+#include "md/geometry/PlaneWall.hpp"
+
+namespace granclock::md {
+
+struct BoundaryHit {
+  double dt = kNever;
+  std::uint16_t id = 0;
+};
+
+class Container {
+ public:
+  void add(const PlaneWall& w) { planes_.push_back(w); }
+  [[nodiscard]] const std::vector<PlaneWall>& planes() const { return planes_; }
+  [[nodiscard]] std::size_t size() const { return planes_.size(); }
+
+  // Earliest boundary contact after k.t (relative time), searching only below `limit`.
+  [[nodiscard]] BoundaryHit next_contact(const Kinematics& k, double r, double g, double limit) const {
+    BoundaryHit h;
+    h.dt = limit;
+    bool found = false;
+    for (std::size_t b = 0; b < planes_.size(); ++b) {
+      const double dt = planes_[b].contact_time(k, r, g);
+      if (dt < h.dt) {
+        h.dt = dt;
+        h.id = static_cast<std::uint16_t>(b);
+        found = true;
+      }
+    }
+    if (!found) h.dt = kNever;
+    return h;
+  }
+  // Resolves a contact with boundary id; returns its category for the statistics.
+  BoundaryCategory collide(std::uint16_t id, Kinematics& k) const {
+    planes_[id].collide(k);
+    return planes_[id].category;
+  }
+  [[nodiscard]] BoundaryCategory category(std::uint16_t id) const { return planes_[id].category; }
+  // Signed clearance of a sphere from boundary id (negative: it has gone through). For the checker.
+  [[nodiscard]] double clearance(std::uint16_t id, const Kinematics& k, double r) const {
+    const auto& w = planes_[id];
+    const double q = w.axis == 0 ? k.x : w.axis == 1 ? k.y : k.z;
+    const double s = static_cast<double>(w.side);
+    // A partition face does not see spheres on the other side (its twin face does); an outer wall
+    // does: a centre behind it has gone through.
+    if (w.category == BoundaryCategory::Partition && s * (q - w.position) < 0.0) return kNever;
+    return s * (q - w.position) - r;
+  }
+
+ private:
+  std::vector<PlaneWall> planes_;
+};
+
+}  // namespace granclock::md

@@ -1,0 +1,47 @@
+#pragma once
+// An axis-aligned plane that spheres meet from one side: the floor, a lateral wall, an end wall, or
+// one face of a solid partition (a partition is two PlaneWalls, one per side).
+#include <cstdint>
+
+#include "md/Kinematics.hpp"
+#include "md/rules/WallRules.hpp"
+
+namespace granclock::md {
+
+// What a boundary is, for the event statistics (summary.json "events by kind").
+enum class BoundaryCategory : std::uint8_t { Floor, LateralWall, EndWall, Partition, Rim, Count };
+const char* to_string(BoundaryCategory c);
+
+struct PlaneWall {
+  int axis = 2;         // 0 = x, 1 = y, 2 = z
+  double position = 0;  // the plane is {q_axis = position}
+  int side = +1;        // +1: spheres live at q > position; -1: at q < position
+  BoundaryCategory category = BoundaryCategory::Floor;
+  bool sawtooth = false;  // a driven saw-tooth plate (else a fixed inelastic wall)
+  double e_w = 1.0;
+  double plate_speed = 0.0;
+
+  // Time from k.t until the sphere (radius r) touches the plane; kNever if it does not. A sphere
+  // whose centre is on the other side of the plane never sees it.
+  [[nodiscard]] double contact_time(const Kinematics& k, double r, double g) const {
+    const double q = axis == 0 ? k.x : axis == 1 ? k.y : k.z;
+    const double u = axis == 0 ? k.vx : axis == 1 ? k.vy : k.vz;
+    const double s = static_cast<double>(side);
+    if (s * (q - position) < 0.0) return kNever;
+    const double accel = axis == 2 ? -g : 0.0;
+    return gap_closing_time(s * (q - position) - r, s * u, s * accel);
+  }
+
+  // Applies the wall rule to a sphere at contact. Returns the change of its normal velocity.
+  double collide(Kinematics& k) const {
+    double& v = axis == 0 ? k.vx : axis == 1 ? k.vy : k.vz;
+    const double s = static_cast<double>(side);
+    const double u = s * v;
+    if (u >= 0.0) return 0.0;  // already leaving (contact found by round-off): leave it alone
+    const double u_out = sawtooth ? SawtoothFloor{e_w, plate_speed}.rebound(u) : InelasticWall{e_w}.rebound(u);
+    v = s * u_out;
+    return u_out - u;
+  }
+};
+
+}  // namespace granclock::md
