@@ -1,1 +1,1 @@
-# tests of src/analysis
+granclock_add_test(test_clustering SOURCES test_clustering.cpp LIBS granclock::analysis LABELS analysis)

@@ -1,1 +1,2 @@
-# tests of src/cli
+granclock_add_test(test_cli_flux SOURCES test_cli_flux.cpp LIBS granclock::io LABELS cli e2e)
+add_dependencies(test_cli_flux granclock)

@@ -1,1 +1,6 @@
-# tests of src/flux
+set(libs granclock::flux granclock::io)
+granclock_add_test(test_energy_balance SOURCES test_energy_balance.cpp LIBS ${libs} LABELS flux)
+granclock_add_test(test_flux_laws SOURCES test_flux_laws.cpp LIBS ${libs} LABELS flux)
+granclock_add_test(test_flux_run SOURCES test_flux_run.cpp LIBS ${libs} LABELS flux)
+granclock_add_test(test_stability SOURCES test_stability.cpp LIBS ${libs} LABELS flux)
+granclock_add_test(test_paper_claims SOURCES test_paper_claims.cpp LIBS ${libs} LABELS flux physics)

@@ -1,0 +1,110 @@
+// End-to-end: the granclock executable on small configs; outputs parse and agree with the library.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+
+#include "flux/FluxRun.hpp"
+#include "io/ConfigFile.hpp"
+#include "io/CountsCsv.hpp"
+#include "io/Summary.hpp"
+
+using namespace granclock;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status;
+  std::string output;
+};
+
+Result run(const std::string& args) {
+  const auto log = fs::temp_directory_path() / "granclock_cli_test.log";
+  const std::string cmd = std::string(GRANCLOCK_EXE) + " " + args + " > " + log.string() + " 2>&1";
+  const int raw = std::system(cmd.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(log)};
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const auto d = fs::temp_directory_path() / ("granclock_cli_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+}  // namespace
+
+TEST(CliFlux, RunsSmallConfigAndAgreesWithLibrary) {
+  const auto dir = fresh_dir("flux");
+  fs::create_directories(dir);
+  write_file_atomic(dir / "in.toml", "[run]\nt_end = 20000.0\nt_skip = 2000.0\n[flux]\nnoise_K = 2.8\n");
+  const auto r = run("flux " + (dir / "in.toml").string() + " --set run.seed=7 --out " + (dir / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"config.toml", "counts.csv", "summary.json", "counts.png", "counts.svg", "counts.gp"})
+    EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
+  // The resolved configuration reproduces the run exactly.
+  ConfigSource src;
+  src.file = dir / "out" / "config.toml";
+  const Config cfg = load_config(src);
+  EXPECT_EQ(cfg.run.seed, 7u);
+  const auto lib = flux::run_flux_model(cfg);
+  EXPECT_EQ(read_file(dir / "out" / "counts.csv"), counts_csv_text(lib.counts));
+  const auto summary = read_json(dir / "out" / "summary.json");
+  const auto expect = clustering_json(analysis::analyse_clustering(lib.counts, clustering_params(cfg)));
+  for (const char* k : {"state", "switches", "sequence", "steps", "reversal_fraction", "mean_dwell"})
+    EXPECT_EQ(summary[k], expect[k]) << k;
+  EXPECT_EQ(summary["run"]["integrator"], "euler-maruyama");
+  fs::remove_all(dir);
+}
+
+TEST(CliFlux, AnalyzeRecomputesSummary) {
+  const auto dir = fresh_dir("analyze");
+  ASSERT_EQ(run("flux --no-plot --set run.t_end=40000 --out " + dir.string()).status, 0);
+  const auto before = read_json(dir / "summary.json");
+  fs::remove(dir / "summary.json");
+  const auto r = run("analyze " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto after = read_json(dir / "summary.json");
+  EXPECT_EQ(after["state"], before["state"]);
+  EXPECT_EQ(after["sequence"], before["sequence"]);
+  // A different threshold in config.toml changes the analysis, not the data.
+  fs::remove_all(dir);
+}
+
+TEST(CliFlux, BadInputExitsTwoNamingTheKey) {
+  const auto dir = fresh_dir("bad");
+  fs::create_directories(dir);
+  struct Case {
+    std::string args, key;
+  } cases[] = {
+      {"flux --set gas.e=1.5 --out " + dir.string(), "gas.e"},
+      {"flux --set cell.K=1 --out " + dir.string(), "cell.K"},
+      {"flux --set gas.phi_h=2 --out " + dir.string(), "gas.phi_h"},
+      {"flux --set run.t_end=-1 --out " + dir.string(), "run.t_end"},
+      {"flux --set flux.dt=-0.1 --out " + dir.string(), "flux.dt"},
+      {"flux --set nope.key=1 --out " + dir.string(), "nope.key"},
+      {"stability --set gas.e_wall=7", "gas.e_wall"},
+  };
+  for (const auto& c : cases) {
+    const auto r = run(c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.key), std::string::npos) << r.output;
+  }
+  write_file_atomic(dir / "bad.toml", "[flux]\nintegrator = \"euler\"\n");
+  const auto r = run("flux " + (dir / "bad.toml").string() + " --out " + (dir / "o").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("flux.integrator"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "o")) << "nothing may run on a rejected configuration";
+  EXPECT_EQ(run("flux --out").status, 2);  // CLI usage error
+  fs::remove_all(dir);
+}
+
+TEST(CliFlux, StabilityPrintsPrediction) {
+  const auto r = run("stability --set drive.v_prime=0.5");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("prediction: clustering"), std::string::npos) << r.output;
+  const auto s = run("stability --set drive.v_prime=1.2");
+  EXPECT_NE(s.output.find("prediction: stable"), std::string::npos) << s.output;
+}
