@@ -8,7 +8,7 @@ add_library(granclock_app STATIC
   BenchCommand.cpp
   SweepCommand.cpp)
 add_library(granclock::app ALIAS granclock_app)
-target_link_libraries(granclock_app PUBLIC granclock::io CLI11::CLI11 PRIVATE granclock::warnings)
+target_link_libraries(granclock_app PUBLIC granclock::io granclock::sweep CLI11::CLI11 PRIVATE granclock::warnings)
 
 add_executable(granclock main.cpp)
 target_link_libraries(granclock PRIVATE granclock::app granclock::warnings)

@@ -1,14 +1,248 @@
-// Placeholder: `granclock sweep` is not implemented yet (issue #3). It fails loudly.
+// `granclock sweep PLAN --out DIR`: parameter sweeps on local cores or as Slurm job arrays, with
+// resumption, collection into phase_diagram.csv and the phase diagram figure (docs/SWEEP.md).
+#include <fmt/format.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
 #include <stdexcept>
 
 #include "cli/Commands.hpp"
+#include "sweep/Collect.hpp"
+#include "sweep/LocalRunner.hpp"
+#include "sweep/Plan.hpp"
+#include "sweep/RunStore.hpp"
+#include "sweep/Slurm.hpp"
 
 namespace granclock::cli {
 
+namespace {
+
+namespace fs = std::filesystem;
+using namespace granclock::sweep;
+
+struct SweepOptions {
+  std::string plan_file;
+  std::string out_dir;
+  int jobs = 0;  // 0: every usable core
+  bool retry_failed = false;
+  bool collect = false;
+  bool no_plot = false;
+  bool status = false;
+  bool slurm = false;
+  bool dry_run = false;
+  bool wait = false;
+  int task = -1;
+  int chunk = 0;  // 0: sweep.chunk of the plan
+  SlurmOptions slurm_opt;
+};
+
+std::string axes_text(const SweepPlan& plan, const SweepRun& run) {
+  std::string s;
+  for (std::size_t a = 0; a < plan.axes.size(); ++a)
+    s += fmt::format("{}{}={}", a ? " " : "", plan.axes[a].key, value_text(run.axis_values[a]));
+  if (plan.replicas > 1) s += fmt::format("{}replica={}", s.empty() ? "" : " ", run.replica);
+  return s;
+}
+
+// A typo in sweep.model should fail once, before hundreds of runs fail one by one.
+void check_model(const SweepPlan& plan, const fs::path& exe) {
+  if (plan.command != kDefaultCommand) return;  // a custom command: the user knows what it runs
+  const auto out = run_capture({exe.string(), plan.model, "--help"});
+  if (!WIFEXITED(out.status) || WEXITSTATUS(out.status) != 0)
+    throw ConfigError(fmt::format("sweep.model = \"{}\": not a granclock sub-command ('granclock {} --help' failed)",
+                                  plan.model, plan.model));
+}
+
+void report_failures(const SweepPlan& plan, const std::vector<SweepRun>& runs, const RunStore& store,
+                     const std::vector<int>& failed) {
+  for (int i : failed) {
+    const auto& run = runs[static_cast<std::size_t>(i)];
+    const auto f = store.failure(run).value_or(nlohmann::json::object());
+    fmt::print(stderr, "  FAILED run {} [{}] {}: {}\n    log: {}\n", run.index, axes_text(plan, run), run.id,
+               f.value("reason", std::string("?")), (store.run_dir(run) / files::kLog).string());
+    std::string tail = tail_lines(store.run_dir(run) / files::kLog, 5);
+    for (std::size_t pos = 0; pos < tail.size();) {
+      const auto end = tail.find('\n', pos);
+      fmt::print(stderr, "      | {}\n", tail.substr(pos, end - pos));
+      pos = end == std::string::npos ? tail.size() : end + 1;
+    }
+  }
+}
+
+[[noreturn]] void exit_on_signal(int sig) {
+  fmt::print(stderr, "sweep: stopped by signal {}; run the same command again to resume\n", sig);
+  std::fflush(nullptr);
+  std::exit(128 + sig);
+}
+
+int finish_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, const RunStore& store,
+                 const LocalResult& r) {
+  if (r.signal) exit_on_signal(r.signal);
+  report_failures(plan, runs, store, r.failed_runs);
+  const int failed = r.failed + r.failed_before;
+  if (r.all_complete()) return 0;
+  std::string msg = fmt::format("{} of {} runs not complete", r.total - r.complete_before - r.completed, r.total);
+  if (failed) msg += fmt::format(" ({} failed; redo them with --retry-failed)", failed);
+  if (r.busy) msg += fmt::format(" ({} held by another process)", r.busy);
+  throw std::runtime_error(msg);
+}
+
+void run_collect(const SweepOptions& o, const SweepPlan& plan, const std::vector<SweepRun>& runs,
+                 const RunStore& store) {
+  const auto res = collect(plan, runs, store, !o.no_plot);
+  fmt::print("collected {} of {} runs into {}\n", res.rows, runs.size(), res.table.string());
+  fmt::print("majority state per point: {}\n", res.states.string());
+  if (res.plotted) fmt::print("phase diagram: {} (.png, .svg)\n", (store.dir() / kPlotScript).string());
+  if (!res.plot_note.empty()) fmt::print("{}\n", res.plot_note);
+  if (res.failed || res.pending)
+    fmt::print(stderr, "sweep: not collected: {} failed, {} not complete (see granclock sweep ... --status)\n",
+               res.failed, res.pending);
+  if (res.rows == 0) throw std::runtime_error("nothing to collect: no run of the plan is complete in " + o.out_dir);
+}
+
+void run_status(const SweepPlan& plan, const std::vector<SweepRun>& runs, const RunStore& store) {
+  int counts[3] = {0, 0, 0};
+  std::vector<int> failed;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const auto st = store.status(runs[i]);
+    ++counts[static_cast<int>(st)];
+    if (st == RunStatus::Failed) failed.push_back(static_cast<int>(i));
+  }
+  fmt::print("{}: {} runs ({} points x {} replicas): {} complete, {} failed, {} pending\n", store.dir().string(),
+             runs.size(), point_count(plan), plan.replicas, counts[1], counts[2], counts[0]);
+  report_failures(plan, runs, store, failed);
+}
+
+int jobs_for_task(int requested) {
+  if (requested > 0) return requested;
+  if (const char* c = std::getenv("SLURM_CPUS_PER_TASK")) {
+    const int n = std::atoi(c);
+    if (n > 0) return n;
+  }
+  return 1;
+}
+
+void run_slurm(const SweepOptions& o, const SweepPlan& plan, const std::vector<SweepRun>& runs, const RunStore& store,
+               const fs::path& exe) {
+  SlurmOptions so = o.slurm_opt;
+  so.chunk = o.chunk > 0 ? o.chunk : plan.chunk;
+  so.retry_failed = o.retry_failed;
+  check_slurm_options(so);
+  check_model(plan, exe);
+  store.write_manifest(plan, runs);
+  const auto tasks = tasks_with_work(runs, store, so.chunk, so.retry_failed);
+  const int n_tasks = task_count(runs.size(), so.chunk);
+  if (tasks.empty()) {
+    fmt::print("all {} runs are complete or failed (failed ones are redone with --retry-failed); nothing to submit\n",
+               runs.size());
+    return;
+  }
+  const auto script = write_sbatch_script(plan, store, so, tasks, exe);
+  fmt::print("wrote {}: {} of {} array tasks ({} run{} each), --array={}\n", script.string(), tasks.size(), n_tasks,
+             so.chunk, so.chunk > 1 ? "s" : "", array_spec(tasks, so.array_limit));
+  if (o.dry_run) {
+    fmt::print("dry run: submit with\n  sbatch {}\nthen, when it has finished,\n  granclock sweep {} --out {} --collect\n",
+               shell_quote(script.string()), shell_quote(o.plan_file), shell_quote(o.out_dir));
+    return;
+  }
+  const auto sbatch = find_in_path("sbatch");
+  if (!sbatch)
+    throw std::runtime_error(fmt::format("sbatch not found in PATH: submit {} on a machine with Slurm (sbatch {}), or "
+                                         "use --dry-run to only write the script",
+                                         script.string(), shell_quote(script.string())));
+  std::vector<std::string> argv{sbatch->string(), "--parsable"};
+  if (o.wait) argv.emplace_back("--wait");
+  argv.push_back(script.string());
+  if (o.wait) fmt::print("submitting and waiting for the array to finish...\n");
+  std::fflush(stdout);
+  const auto out = run_capture(argv);
+  const bool ok = WIFEXITED(out.status) && WEXITSTATUS(out.status) == 0;
+  std::string job = out.output.substr(0, out.output.find_first_of(";\n"));
+  if (!ok && !o.wait) throw std::runtime_error(fmt::format("sbatch failed ({}): {}", describe_wait_status(out.status), out.output));
+  if (!o.wait) {
+    fmt::print("submitted job array {}; follow it with `squeue -j {}`; task logs in {}\n", job, job,
+               (store.dir() / kSlurmDir).string());
+    return;
+  }
+  // sbatch --wait returns when every task has ended; its status is the array's worst.
+  fmt::print("job array finished ({}): {}", describe_wait_status(out.status), out.output);
+  run_status(plan, runs, store);
+  for (const auto& r : runs)
+    if (store.status(r) != RunStatus::Complete) throw std::runtime_error("the job array left runs not complete");
+}
+
+void run_sweep(const SweepOptions& o) {
+  const SweepPlan plan = load_plan(o.plan_file);
+  const auto runs = expand_plan(plan);
+  const RunStore store(o.out_dir);
+  const fs::path exe = self_executable();
+  if (o.collect) return run_collect(o, plan, runs, store);
+  if (o.status) return run_status(plan, runs, store);
+  if (o.slurm) return run_slurm(o, plan, runs, store, exe);
+
+  LocalOptions lo;
+  lo.exe = exe;
+  lo.retry_failed = o.retry_failed;
+  if (o.task >= 0) {
+    const int chunk = o.chunk > 0 ? o.chunk : plan.chunk;
+    const int n = task_count(runs.size(), chunk);
+    if (o.task >= n)
+      throw ConfigError(fmt::format("--task {}: the plan has {} runs, i.e. tasks 0..{} with --chunk {}", o.task,
+                                    runs.size(), n - 1, chunk));
+    const auto [first, last] = task_range(runs.size(), chunk, o.task);
+    const std::vector<SweepRun> mine(runs.begin() + static_cast<std::ptrdiff_t>(first),
+                                     runs.begin() + static_cast<std::ptrdiff_t>(last));
+    lo.jobs = jobs_for_task(o.jobs);
+    fmt::print(stderr, "sweep: task {} of {}: runs {}..{} on {} worker(s)\n", o.task, n, first, last - 1, lo.jobs);
+    const auto r = run_local(plan, mine, store, lo);
+    if (finish_local(plan, mine, store, r) != 0) throw std::runtime_error("task incomplete");
+    return;
+  }
+  check_model(plan, exe);
+  store.write_manifest(plan, runs);
+  lo.jobs = o.jobs > 0 ? o.jobs : available_cpus();
+  lo.redraw = ::isatty(STDERR_FILENO) != 0;
+  fmt::print(stderr, "sweep: {} runs ({} points x {} replicas) of '{}' in {} on {} worker(s)\n", runs.size(),
+             point_count(plan), plan.replicas, plan.model, store.dir().string(), lo.jobs);
+  const auto r = run_local(plan, runs, store, lo);
+  finish_local(plan, runs, store, r);
+  fmt::print("all {} runs complete ({} now, {} before); collect with: granclock sweep {} --out {} --collect\n", r.total,
+             r.completed, r.complete_before, o.plan_file, o.out_dir);
+}
+
+}  // namespace
+
 void register_sweep_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("sweep", "(not implemented yet: issue #3)");
-  cmd->allow_extras();
-  cmd->callback([] { throw std::runtime_error("'granclock sweep' is not implemented yet (issue #3)"); });
+  auto* cmd = app.add_subcommand("sweep", "parameter sweep: local workers or a Slurm job array, resumable (docs/SWEEP.md)");
+  auto o = std::make_shared<SweepOptions>();
+  cmd->add_option("plan", o->plan_file, "sweep plan (TOML: base configuration + [sweep] table)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out,-o", o->out_dir, "sweep directory (created; holds one directory per run)")->required();
+  cmd->add_option("-j,--jobs", o->jobs, "concurrent runs (default: every usable core; --task: $SLURM_CPUS_PER_TASK or 1)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--retry-failed", o->retry_failed, "also redo runs whose last attempt failed");
+  auto* collect = cmd->add_flag("--collect", o->collect, "gather complete runs into phase_diagram.csv and draw it");
+  cmd->add_flag("--no-plot", o->no_plot, "with --collect: the tables only");
+  auto* status = cmd->add_flag("--status", o->status, "count complete / failed / pending runs and show failures");
+  auto* slurm = cmd->add_flag("--slurm", o->slurm, "write DIR/sweep.sbatch (a job array) and submit it with sbatch");
+  auto* task = cmd->add_option("--task", o->task, "run array task ID's chunk of runs (what the job array calls)")
+                   ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--chunk", o->chunk, "runs per array task (default: sweep.chunk, 1)")->check(CLI::PositiveNumber);
+  cmd->add_option("--array-limit", o->slurm_opt.array_limit, "--slurm: at most M array tasks at once")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--partition", o->slurm_opt.partition, "--slurm: partition");
+  cmd->add_option("--time", o->slurm_opt.time_limit, "--slurm: time limit per task, e.g. 01:00:00");
+  cmd->add_option("--cpus-per-task", o->slurm_opt.cpus_per_task, "--slurm: CPUs (and workers) per task")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--job-name", o->slurm_opt.job_name, "--slurm: job name (default granclock-sweep)");
+  cmd->add_flag("--dry-run", o->dry_run, "--slurm: write the script and print how to submit it");
+  cmd->add_flag("--wait", o->wait, "--slurm: wait until the array has finished (sbatch --wait)");
+  collect->excludes(status)->excludes(slurm)->excludes(task);
+  status->excludes(slurm)->excludes(task);
+  slurm->excludes(task);
+  cmd->callback([o] { run_sweep(*o); });
 }
 
 }  // namespace granclock::cli

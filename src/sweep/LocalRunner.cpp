@@ -1,0 +1,364 @@
+#include "sweep/LocalRunner.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <sched.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <csignal>
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <deque>
+#include <map>
+#include <stdexcept>
+#include <thread>
+
+#include "io/ConfigFile.hpp"
+
+namespace granclock::sweep {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+
+// Installs the SIGINT/SIGTERM handlers for the lifetime of a run_local call.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+  for (std::size_t pos = 0; (pos = s.find(from, pos)) != std::string::npos; pos += to.size()) s.replace(pos, from.size(), to);
+  return s;
+}
+
+std::string duration_text(double seconds) {
+  const auto s = static_cast<long>(seconds + 0.5);
+  return fmt::format("{}:{:02}:{:02}", s / 3600, (s / 60) % 60, s % 60);
+}
+
+std::string axes_text(const SweepPlan& plan, const SweepRun& run) {
+  std::string s;
+  for (std::size_t a = 0; a < plan.axes.size(); ++a)
+    s += fmt::format("{}{}={}", a ? " " : "", plan.axes[a].key, value_text(run.axis_values[a]));
+  if (plan.replicas > 1) s += fmt::format("{}replica={}", s.empty() ? "" : " ", run.replica);
+  return s;
+}
+
+nlohmann::json scheduler_json() {
+  nlohmann::json j = nlohmann::json::object();
+  for (const char* v : {"SLURM_JOB_ID", "SLURM_ARRAY_JOB_ID", "SLURM_ARRAY_TASK_ID"})
+    if (const char* x = std::getenv(v)) j[v] = x;
+  return j;
+}
+
+bool valid_summary(const fs::path& file) {
+  try {
+    return nlohmann::json::parse(read_file(file)).is_object();
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+// fork + exec with the child's stdout/stderr in log and the run's claim inherited (so that the
+// claim lives as long as the child does). The child dies with the sweep (PR_SET_PDEATHSIG):
+// after a SIGKILL of the sweep no orphan keeps writing into a run directory that a restart redoes.
+pid_t spawn(const std::vector<std::string>& args, const fs::path& log, int claim_fd) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const int log_fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (log_fd < 0) throw std::runtime_error(fmt::format("cannot write '{}': {}", log.string(), std::strerror(errno)));
+  const int null_fd = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(log_fd);
+    if (null_fd >= 0) ::close(null_fd);
+    throw std::runtime_error(fmt::format("fork failed: {}", std::strerror(errno)));
+  }
+  if (pid == 0) {  // child: async-signal-safe calls only
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(125);  // the sweep died before prctl took effect
+    sigset_t none;
+    sigemptyset(&none);
+    ::sigprocmask(SIG_SETMASK, &none, nullptr);
+    ::signal(SIGINT, SIG_DFL);
+    ::signal(SIGTERM, SIG_DFL);
+    if (null_fd >= 0) ::dup2(null_fd, 0);
+    ::dup2(log_fd, 1);
+    ::dup2(log_fd, 2);
+    if (claim_fd >= 0) ::fcntl(claim_fd, F_SETFD, 0);  // keep the claim across exec
+    ::execvp(argv[0], argv.data());
+    const char* msg = "granclock sweep: cannot execute the run command: ";
+    (void)!::write(2, msg, std::strlen(msg));
+    (void)!::write(2, argv[0], std::strlen(argv[0]));
+    (void)!::write(2, "\n", 1);
+    ::_exit(127);
+  }
+  ::close(log_fd);
+  if (null_fd >= 0) ::close(null_fd);
+  return pid;
+}
+
+struct Active {
+  int position = 0;  // in the runs vector
+  RunClaim claim;
+  Clock::time_point start;
+};
+
+struct Deferred {
+  int position = 0;
+  Clock::time_point first_busy;
+  Clock::time_point next_try;
+};
+
+}  // namespace
+
+std::string describe_wait_status(int status) {
+  if (WIFEXITED(status)) return fmt::format("exit status {}", WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return fmt::format("killed by signal {} ({})", WTERMSIG(status), strsignal(WTERMSIG(status)));
+  return fmt::format("wait status {}", status);
+}
+
+int available_cpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+fs::path self_executable() {
+  std::error_code ec;
+  auto p = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error("cannot resolve /proc/self/exe: " + ec.message());
+  return p;
+}
+
+std::vector<std::string> run_command(const SweepPlan& plan, const SweepRun& run, const RunStore& store,
+                                     const fs::path& exe) {
+  const auto dir = store.run_dir(run);
+  std::vector<std::string> args;
+  for (auto a : plan.command) {
+    a = replace_all(a, "{exe}", exe.string());
+    a = replace_all(a, "{model}", plan.model);
+    a = replace_all(a, "{config}", (dir / files::kConfig).string());
+    a = replace_all(a, "{out}", (dir / files::kOut).string());
+    a = replace_all(a, "{dir}", dir.string());
+    args.push_back(std::move(a));
+  }
+  return args;
+}
+
+LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, const RunStore& store,
+                      const LocalOptions& opt) {
+  LocalResult res;
+  res.total = static_cast<int>(runs.size());
+  const int jobs = std::max(1, opt.jobs);
+  std::deque<int> queue;
+  for (int i = 0; i < res.total; ++i) {
+    const auto st = store.status(runs[i]);
+    if (st == RunStatus::Complete) {
+      ++res.complete_before;
+    } else if (st == RunStatus::Failed && !opt.retry_failed) {
+      ++res.failed_before;
+      res.failed_runs.push_back(i);
+    } else {
+      queue.push_back(i);
+    }
+  }
+
+  StopSignals signals;
+  std::map<pid_t, Active> running;
+  std::deque<Deferred> deferred;
+  const auto t0 = Clock::now();
+  auto last_line = t0 - std::chrono::hours(1);
+  bool line_open = false;  // a redrawn progress line is on the terminal
+  int finished_now = 0;
+
+  auto print = [&](const std::string& text) {
+    if (!opt.progress) return;
+    if (line_open) std::fputs("\r\033[K", opt.progress);
+    std::fputs(text.c_str(), opt.progress);
+    std::fflush(opt.progress);
+    line_open = false;
+  };
+  auto progress_line = [&] {
+    const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+    const int done = res.complete_before + res.completed;
+    const int left = static_cast<int>(queue.size() + deferred.size() + running.size());
+    std::string eta = "--";
+    if (finished_now > 0 && left > 0) eta = duration_text(elapsed / finished_now * left);
+    if (left == 0) eta = "0:00:00";
+    return fmt::format("sweep: {}/{} complete, {} running, {} failed, {} to do | {} elapsed, ETA {}", done, res.total,
+                       running.size(), res.failed + res.failed_before, left - static_cast<int>(running.size()),
+                       duration_text(elapsed), eta);
+  };
+  auto show_progress = [&](bool force) {
+    if (!opt.progress) return;
+    const auto now = Clock::now();
+    const auto interval = opt.redraw ? std::chrono::milliseconds(250) : std::chrono::milliseconds(30000);
+    if (!force && now - last_line < interval) return;
+    last_line = now;
+    if (opt.redraw) {
+      print(progress_line());
+      line_open = true;
+    } else {
+      print(progress_line() + "\n");
+    }
+  };
+
+  auto launch = [&](int i) -> bool {  // false: held by another process
+    const auto& run = runs[i];
+    const auto dir = store.run_dir(run);
+    auto claim = RunClaim::try_claim(dir);
+    if (!claim.held()) return false;
+    const auto st = store.status(run);  // again, now that no one else can change it
+    if (st == RunStatus::Complete) {
+      ++res.complete_before;
+      return true;
+    }
+    if (st == RunStatus::Failed && !opt.retry_failed) {
+      ++res.failed_before;
+      res.failed_runs.push_back(i);
+      return true;
+    }
+    prepare_attempt(dir, run);
+    const pid_t pid = spawn(run_command(plan, run, store, opt.exe), dir / files::kLog, claim.fd());
+    append_history(dir, "start", fmt::format("pid={} sweep_pid={}", pid, ::getpid()));
+    running.emplace(pid, Active{i, std::move(claim), Clock::now()});
+    return true;
+  };
+
+  auto finish = [&](pid_t pid, int status) {
+    auto node = running.extract(pid);
+    Active& a = node.mapped();
+    const auto& run = runs[a.position];
+    const auto dir = store.run_dir(run);
+    const double wall = std::chrono::duration<double>(Clock::now() - a.start).count();
+    const bool exited_ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    ++finished_now;
+    if (exited_ok && valid_summary(store.summary_file(run))) {
+      mark_complete(dir, run,
+                    {{"status", "complete"}, {"wall_seconds", wall}, {"host", host_name()}, {"finished", utc_now()},
+                     {"scheduler", scheduler_json()}});
+      append_history(dir, "complete", fmt::format("pid={} wall_seconds={:.3f}", pid, wall));
+      ++res.completed;
+      if (!opt.redraw)
+        print(fmt::format("sweep: run {} [{}] {} complete in {:.1f} s\n", run.index, axes_text(plan, run), run.id, wall));
+      return;
+    }
+    if (g_stop_signal != 0 && !exited_ok) {
+      append_history(dir, "interrupted", fmt::format("pid={} {}", pid, describe_wait_status(status)));
+      ++res.interrupted;
+      return;
+    }
+    const std::string why = exited_ok ? fmt::format("exit status 0 but no valid {}/{}", files::kOut, files::kSummary)
+                                      : describe_wait_status(status);
+    const auto log = dir / files::kLog;
+    mark_failed(dir, run,
+                {{"status", "failed"},
+                 {"reason", why},
+                 {"exit_status", WIFEXITED(status) ? nlohmann::json(WEXITSTATUS(status)) : nlohmann::json()},
+                 {"signal", WIFSIGNALED(status) ? nlohmann::json(WTERMSIG(status)) : nlohmann::json()},
+                 {"log", log.string()},
+                 {"log_tail", tail_lines(log, 20)},
+                 {"wall_seconds", wall},
+                 {"host", host_name()},
+                 {"finished", utc_now()},
+                 {"scheduler", scheduler_json()}});
+    append_history(dir, "failed", fmt::format("pid={} {}", pid, why));
+    ++res.failed;
+    res.failed_runs.push_back(a.position);
+    print(fmt::format("sweep: run {} [{}] {} FAILED ({}); log: {}\n", run.index, axes_text(plan, run), run.id, why,
+                      log.string()));
+  };
+
+  bool forwarded = false;
+  while (true) {
+    if (g_stop_signal != 0 && !forwarded) {
+      // A terminal's Ctrl-C reaches the children itself; SIGTERM (kill, scancel) is passed on.
+      for (const auto& [pid, a] : running) ::kill(pid, SIGTERM);
+      forwarded = true;
+    }
+    const auto now = Clock::now();
+    while (g_stop_signal == 0 && static_cast<int>(running.size()) < jobs) {
+      int i = -1;
+      if (!queue.empty()) {
+        i = queue.front();
+        queue.pop_front();
+        if (!launch(i)) deferred.push_back({i, now, now + std::chrono::milliseconds(500)});
+        continue;
+      }
+      // Runs another process held: try again from time to time.
+      auto it = std::find_if(deferred.begin(), deferred.end(), [&](const Deferred& d) { return d.next_try <= now; });
+      if (it == deferred.end()) break;
+      Deferred d = *it;
+      deferred.erase(it);
+      if (!launch(d.position)) {
+        const bool give_up = running.empty() && queue.empty() &&
+                             std::chrono::duration<double>(now - d.first_busy).count() > opt.busy_grace_s;
+        if (give_up) {
+          ++res.busy;
+          print(fmt::format("sweep: run {} {} is being run by another process; left to it\n", runs[d.position].index,
+                            runs[d.position].id));
+        } else {
+          d.next_try = now + std::chrono::milliseconds(500);
+          deferred.push_back(d);
+        }
+      }
+    }
+    if (running.empty() && (g_stop_signal != 0 || (queue.empty() && deferred.empty()))) break;
+
+    bool reaped = false;
+    for (auto it = running.begin(); it != running.end();) {
+      int status = 0;
+      const pid_t pid = it->first;
+      const pid_t r = ::waitpid(pid, &status, WNOHANG);
+      ++it;
+      if (r == pid) {
+        finish(pid, status);
+        reaped = true;
+      } else if (r < 0 && errno != EINTR) {
+        throw std::runtime_error(fmt::format("waitpid({}) failed: {}", pid, std::strerror(errno)));
+      }
+    }
+    show_progress(reaped && opt.redraw);
+    if (!reaped) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  res.signal = g_stop_signal;
+  if (opt.progress) {
+    print(progress_line() + "\n");
+  }
+  return res;
+}
+
+}  // namespace granclock::sweep
