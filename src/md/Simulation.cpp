@@ -282,10 +282,15 @@ void Simulation::rebase() {
   ++stats_.rebases;
 }
 
-void Simulation::run_until(double t_abs) {
+bool Simulation::run_until(double t_abs, std::uint64_t max_events) {
   const double t_stop = std::max(t_abs - epoch_, now_);
   push_system(t_stop, SystemEventKind::Stop);
+  const std::uint64_t budget_end = max_events > UINT64_MAX - processed_ ? UINT64_MAX : processed_ + max_events;
   for (;;) {
+    if (processed_ >= budget_end) {
+      drop_stop_events();
+      return false;
+    }
     const std::uint32_t leaf = tree_.top();
     now_ = tree_.top_time();
     if (leaf == system_leaf_) {
@@ -295,7 +300,7 @@ void Simulation::run_until(double t_abs) {
       ++stats_.events[static_cast<int>(EventKind::System)];
       if (e.kind == SystemEventKind::Stop) {
         now_ = e.t;
-        return;
+        return true;
       }
       rebase();
       push_system(setup_.rebase_interval, SystemEventKind::Rebase);
@@ -309,6 +314,16 @@ void Simulation::run_until(double t_abs) {
       if (!err.empty()) throw std::logic_error(fmt::format("MD invariant violated after {} events: {}", processed_, err));
     }
   }
+}
+
+void Simulation::drop_stop_events() {
+  std::vector<SystemEvent> keep;
+  while (!system_.empty()) {
+    if (system_.top().kind != SystemEventKind::Stop) keep.push_back(system_.top());
+    system_.pop();
+  }
+  for (const auto& e : keep) system_.push(e);
+  tree_.set(system_leaf_, system_.empty() ? kNever : system_.top().t);
 }
 
 double Simulation::kinetic_energy() const {

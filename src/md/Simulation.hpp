@@ -61,7 +61,8 @@ class Simulation {
   Simulation(SimulationSetup setup, const std::vector<SphereInit>& spheres);
 
   // Processes every event up to absolute time t, then stops the clock at t (spheres stay lazy).
-  void run_until(double t);
+  // With an event budget, returns false (clock at the last event) when it runs out first.
+  bool run_until(double t, std::uint64_t max_events = UINT64_MAX);
   [[nodiscard]] double time() const { return epoch_ + now_; }
 
   [[nodiscard]] std::size_t size() const { return kin_.size(); }
@@ -102,6 +103,7 @@ class Simulation {
   void transit(std::uint32_t i, int axis, int dir);
   void push_system(double t, SystemEventKind kind);
   void rebase();
+  void drop_stop_events();
   void notify(const EventInfo& e) { if (observer_) observer_(e); }
 
   SimulationSetup setup_;

@@ -1,1 +1,13 @@
-# tests of src/md
+# Tests of src/md (the EDMD engine) and of `granclock md` / `granclock bench`. Labels: md; slow (> 1 min).
+granclock_add_test(md_kinematics_test SOURCES KinematicsTest.cpp LIBS granclock::md LABELS md)
+granclock_add_test(md_event_tree_test SOURCES EventTreeTest.cpp LIBS granclock::md LABELS md)
+granclock_add_test(md_cell_grid_test SOURCES CellGridTest.cpp LIBS granclock::md LABELS md)
+if(rapidcheck_FOUND)
+  granclock_add_test(md_rules_test SOURCES RulesTest.cpp LIBS granclock::md rapidcheck rapidcheck_gtest LABELS md)
+else()
+  message(STATUS "rapidcheck not found: md_rules_test (property tests) is skipped")
+endif()
+granclock_add_test(md_engine_test SOURCES EngineTest.cpp LIBS granclock::md LABELS md)
+granclock_add_test(md_physics_test SOURCES PhysicsTest.cpp LIBS granclock::md LABELS md)
+granclock_add_test(md_cli_test SOURCES MdCliTest.cpp LIBS nlohmann_json::nlohmann_json LABELS md)
+add_dependencies(md_cli_test granclock)

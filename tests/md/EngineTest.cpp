@@ -1,0 +1,180 @@
+// The engine: invariants under long runs, determinism, exact single-sphere trajectories (saw-tooth
+// floor, time resolution of long runs), spheres above the grid, round-off overlaps.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "MdTestUtil.hpp"
+
+namespace granclock::md {
+namespace {
+
+using testing::make_simulation;
+using testing::periodic_config;
+
+Config cell_config(int K, int n, std::uint64_t seed = 3) {
+  Config c;
+  c.cell.K = K;
+  c.gas.N0 = n;
+  c.run.seed = seed;
+  c.drive.v_prime = 0.6;
+  return c;
+}
+
+// A cell with one sphere placed by hand.
+Simulation single_sphere(Config c, SphereInit s) { return Simulation(make_setup(c), {s}); }
+
+TEST(Engine, InvariantsHoldInADensePeriodicBox) {
+  Config c = periodic_config(300, 0.3);
+  c.md.check_every = 97;
+  Simulation sim = make_simulation(c);
+  EXPECT_EQ(sim.check_invariants(), "");
+  sim.run_until(20.0);  // throws on the first violation
+  EXPECT_GT(sim.stats().checks, 100u);
+  EXPECT_GT(sim.stats().pairs(), 10000u);
+  EXPECT_EQ(sim.check_invariants(), "");
+}
+
+TEST(Engine, InvariantsHoldInADrivenCellWithGravityAndPartitions) {
+  Config c = cell_config(3, 400);
+  c.md.check_every = 211;
+  c.md.grid_height = 16;  // small grid: many spheres live in wrapped layers
+  Simulation sim = make_simulation(c);
+  sim.run_until(30.0);
+  EXPECT_GT(sim.stats().checks, 100u);
+  const auto& s = sim.stats();
+  EXPECT_GT(s.boundary[static_cast<int>(BoundaryCategory::Floor)], 0u);
+  EXPECT_GT(s.boundary[static_cast<int>(BoundaryCategory::LateralWall)], 0u);
+  EXPECT_GT(s.boundary[static_cast<int>(BoundaryCategory::Partition)], 0u);
+  // Solid partitions: every sphere is still in compartment 1.
+  const BoxShape box = box_shape(c);
+  for (std::uint32_t i = 0; i < sim.size(); ++i) EXPECT_EQ(compartment_of(sim.state(i).x, box), 0);
+}
+
+std::vector<double> snapshot(const Simulation& sim) {
+  std::vector<double> v;
+  for (std::uint32_t i = 0; i < sim.size(); ++i) {
+    const Kinematics k = sim.state(i);
+    for (double q : {k.x, k.y, k.z, k.vx, k.vy, k.vz}) v.push_back(q);
+  }
+  return v;
+}
+
+TEST(Engine, SameConfigAndSeedGiveBitIdenticalTrajectories) {
+  const Config c = cell_config(2, 500, 11);
+  Simulation a = make_simulation(c), b = make_simulation(c);
+  a.run_until(40.0);
+  for (int k = 1; k <= 40; ++k) b.run_until(k * 1.0);  // observation schedule must not matter
+  const auto sa = snapshot(a), sb = snapshot(b);
+  ASSERT_EQ(sa.size(), sb.size());
+  EXPECT_EQ(std::memcmp(sa.data(), sb.data(), sa.size() * sizeof(double)), 0);
+  EXPECT_EQ(a.stats().pairs(), b.stats().pairs());
+  Config other = c;
+  other.run.seed = 12;
+  Simulation d = make_simulation(other);
+  d.run_until(40.0);
+  EXPECT_NE(snapshot(d), sa);
+}
+
+TEST(Engine, SingleSphereOnSawtoothFloorFollowsTheAnalyticSequence) {
+  Config c = cell_config(1, 1);
+  c.gas.e_wall = 0.9;
+  c.drive.v_prime = 0.5;  // V = 1
+  const double g = 1.0, r = 1.0, z0 = 11.0, V = c.drive.plate_speed(), ew = c.gas.e_wall;
+  Simulation sim = single_sphere(c, {30, 30, z0, 0, 0, 0, 1.0, 0});
+  std::vector<double> bounce_t, leave_u;
+  sim.set_observer([&](const EventInfo& e) {
+    if (e.kind == EventKind::Boundary && e.category == BoundaryCategory::Floor) {
+      bounce_t.push_back(e.t);
+      leave_u.push_back(sim.state(0).vz);
+    }
+  });
+  sim.run_until(2000.0);
+  // Analytic: t1 = sqrt(2 (z0 - r) / g); u_k' = e_w g dt + (1 + e_w) V; next bounce 2 u'/g later.
+  double t = std::sqrt(2.0 * (z0 - r) / g), u_in = -g * t;
+  ASSERT_GT(bounce_t.size(), 40u);
+  for (std::size_t k = 0; k < bounce_t.size(); ++k) {
+    const double u_out = -ew * u_in + (1.0 + ew) * V;
+    ASSERT_NEAR(bounce_t[k], t, 1e-11 * (1.0 + t)) << "bounce " << k;
+    ASSERT_NEAR(leave_u[k], u_out, 1e-11 * u_out) << "bounce " << k;
+    const double apex = r + u_out * u_out / (2.0 * g);  // above the 128-high grid: wraps
+    if (k + 1 == bounce_t.size()) {
+      EXPECT_NEAR(apex, r + 19.0 * 19.0 / 2.0, 1.0);  // fixed point (1+e)V/(1-e) = 19
+    }
+    t += 2.0 * u_out / g;
+    u_in = -u_out;
+  }
+}
+
+TEST(Engine, LongRunsKeepTheirTimeResolution) {
+  // Elastic fixed floor: the sphere bounces with period 2 sqrt(2 h / g) forever. After 1e5 time
+  // units (2.5e4 bounces and ~1500 re-basings) the bounce times are still exact to 1e-9.
+  Config c = cell_config(1, 1);
+  c.md.floor = FloorKind::Fixed;
+  c.gas.e_wall = 1.0;
+  const double h = 2.0, P = 2.0 * std::sqrt(2.0 * h);
+  Simulation sim = single_sphere(c, {30, 30, 1.0 + h, 0, 0, 0, 1.0, 0});
+  double last = 0, worst = 0;
+  std::uint64_t k = 0;
+  sim.set_observer([&](const EventInfo& e) {
+    if (e.kind != EventKind::Boundary) return;
+    const double expect = std::sqrt(2.0 * h) + static_cast<double>(k) * P;
+    worst = std::max(worst, std::abs(e.t - expect));
+    last = e.t;
+    ++k;
+  });
+  sim.run_until(1e5);
+  EXPECT_GT(k, 24000u);
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_GT(sim.stats().rebases, 1000u);
+  EXPECT_DOUBLE_EQ(sim.time(), 1e5);
+  EXPECT_NEAR(sim.state(0).z - 1.0 + 0.5 * sim.state(0).vz * sim.state(0).vz, h, 1e-9);  // energy
+  (void)last;
+}
+
+TEST(Engine, SpheresFarAboveTheGridStillCollide) {
+  Config c = cell_config(1, 2);
+  c.gas.e = 1.0;
+  c.md.grid_height = 10;
+  Simulation sim(make_setup(c), {{20, 30, 1000, 1, 0, 0, 1.0, 0}, {30, 30, 1000, -1, 0, 0, 1.0, 0}});
+  std::vector<double> pair_t;
+  sim.set_observer([&](const EventInfo& e) {
+    if (e.kind == EventKind::Pair) pair_t.push_back(e.t);
+  });
+  sim.run_until(6.0);
+  ASSERT_EQ(pair_t.size(), 1u);
+  EXPECT_NEAR(pair_t[0], 4.0, 1e-12);  // gap 10 - 2 closed at relative speed 2
+  EXPECT_NEAR(sim.state(0).vx, -1.0, 1e-12);
+  EXPECT_NEAR(sim.state(1).vx, 1.0, 1e-12);
+}
+
+TEST(Engine, RoundOffOverlapsCollideIfApproachingAndAreLeftAloneIfReceding) {
+  Config c = periodic_config(2, 0.0);
+  c.md.phi = 0.0;
+  c.cell.Lx = c.cell.Ly = c.md.Lz = 20;
+  const double d = 2.0 * (1.0 - 1e-13);
+  {
+    Simulation sim(make_setup(c), {{5, 5, 5, 1, 0, 0, 1.0, 0}, {5 + d, 5, 5, -1, 0, 0, 1.0, 0}});
+    sim.run_until(0.5);
+    EXPECT_EQ(sim.stats().pairs(), 1u);
+    EXPECT_LT(sim.state(0).vx, 0.0);
+  }
+  {
+    Simulation sim(make_setup(c), {{5, 5, 5, -1, 0, 0, 1.0, 0}, {5 + d, 5, 5, 1, 0, 0, 1.0, 0}});
+    sim.run_until(0.5);
+    EXPECT_EQ(sim.stats().pairs(), 0u);
+    EXPECT_LT(sim.state(0).vx, 0.0);
+  }
+}
+
+TEST(Engine, RunUntilStopsExactlyAndNeverGoesBack) {
+  Simulation sim = make_simulation(periodic_config(100, 0.1));
+  sim.run_until(1.25);
+  EXPECT_EQ(sim.time(), 1.25);
+  sim.run_until(1.0);  // in the past: the clock stays
+  EXPECT_EQ(sim.time(), 1.25);
+}
+
+}  // namespace
+}  // namespace granclock::md
