@@ -251,8 +251,18 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
       res.failed_runs.push_back(i);
       return true;
     }
-    prepare_attempt(dir, run);
-    const pid_t pid = spawn(run_command(plan, run, store, opt.exe), dir / files::kLog, claim.fd());
+    pid_t pid = -1;
+    try {
+      prepare_attempt(dir, run);
+      pid = spawn(run_command(plan, run, store, opt.exe), dir / files::kLog, claim.fd());
+    } catch (const std::exception& e) {  // this run cannot start; the others still can
+      mark_failed(dir, run, {{"status", "failed"}, {"reason", e.what()}, {"host", host_name()}, {"finished", utc_now()}});
+      append_history(dir, "failed", fmt::format("not started: {}", e.what()));
+      ++res.failed;
+      res.failed_runs.push_back(i);
+      print(fmt::format("sweep: run {} [{}] {} FAILED to start: {}\n", run.index, axes_text(plan, run), run.id, e.what()));
+      return true;
+    }
     append_history(dir, "start", fmt::format("pid={} sweep_pid={}", pid, ::getpid()));
     running.emplace(pid, Active{i, std::move(claim), Clock::now()});
     return true;
@@ -303,6 +313,7 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
   };
 
   bool forwarded = false;
+  try {
   while (true) {
     if (g_stop_signal != 0 && !forwarded) {
       // A terminal's Ctrl-C reaches the children itself; SIGTERM (kill, scancel) is passed on.
@@ -353,6 +364,14 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
     }
     show_progress(reaped && opt.redraw);
     if (!reaped) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  } catch (...) {
+    // Leave no child behind: it would keep writing into a run directory nobody watches.
+    for (const auto& [pid, a] : running) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, nullptr, 0);
+    }
+    throw;
   }
   res.signal = g_stop_signal;
   if (opt.progress) {
