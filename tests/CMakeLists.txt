@@ -1,17 +1,17 @@
 find_package(GTest REQUIRED)
 find_package(rapidcheck QUIET)
-include(GoogleTest)
 
-# granclock_add_test(NAME SOURCES... [LIBS ...] [LABELS ...]): one GoogleTest executable per unit.
+# granclock_add_test(NAME SOURCES... [LIBS ...] [LABELS ...]): one GoogleTest executable per unit,
+# registered as one CTest test carrying the labels "unit" and LABELS (select with ctest -L).
 function(granclock_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main granclock::warnings)
   target_compile_definitions(${name} PRIVATE GRANCLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              GRANCLOCK_EXE="$<TARGET_FILE:granclock>")
-  # A list value must reach the generated script with its semicolons escaped.
-  string(REPLACE ";" "\\;" labels "unit;${T_LABELS}")
-  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+  # One CTest test per unit (test executable): labels are then plain test properties.
+  add_test(NAME ${name} COMMAND ${name} --gtest_color=no)
+  set_tests_properties(${name} PROPERTIES LABELS "unit;${T_LABELS}" TIMEOUT 1800)
 endfunction()
 
 # One directory per subsystem, mirroring src/. (A developer may build a subset while working.)

@@ -95,8 +95,8 @@ std::string KeySpec::range_text() const {
     for (std::size_t i = 0; i < choices.size(); ++i) s += (i ? ", \"" : " \"") + choices[i] + "\"";
     return s;
   }
-  return fmt::format("{}{}, {}{}", min_open ? "(" : "[", number_text(min), number_text(max),
-                     max_open ? ")" : "]");
+  return fmt::format("{}{}, {}{}", min_open || std::isinf(min) ? "(" : "[", number_text(min), number_text(max),
+                     max_open || std::isinf(max) ? ")" : "]");
 }
 
 const std::vector<KeySpec>& config_keys() {

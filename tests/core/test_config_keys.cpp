@@ -1,6 +1,9 @@
 // The key table: defaults, ranges, types, overrides and cross-key validation.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include "core/ConfigKeys.hpp"
 
 using namespace granclock;
@@ -76,4 +79,13 @@ TEST(ConfigKeys, FormatValueRoundTrips) {
     assign(c, k, parse_value_text(k, format_value(v)));
     EXPECT_EQ(format_value(k.get(c)), format_value(v)) << k.name;
   }
+}
+
+TEST(ConfigKeys, EveryKeyIsDocumentedInConfigMd) {
+  std::ifstream in(std::string(GRANCLOCK_SOURCE_DIR) + "/docs/CONFIG.md");
+  ASSERT_TRUE(in) << "docs/CONFIG.md missing";
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const auto& k : config_keys())
+    EXPECT_NE(doc.find("`" + k.name + "`"), std::string::npos)
+        << k.name << " is not in docs/CONFIG.md (regenerate the table: granclock config --keys)";
 }

@@ -137,3 +137,17 @@ TEST(LinearNoise, StationaryVarianceMatchesOrnsteinUhlenbeck) {
   EXPECT_NEAR(m, predicted, 4 * err + 0.005 * predicted);
   EXPECT_LT(err, 0.05 * predicted);  // the test has the power to see a 20 % discrepancy
 }
+
+TEST(EggersBifurcation, SaddleNodeValueForThreeCompartments) {
+  // Independent evaluation: scan B(n1) on a fine grid (documented in docs/FLUX_MODEL.md).
+  double best = 1e300, at = 0;
+  for (int i = 1; i < 200000; ++i) {
+    const double n1 = 1.0 / 3 + (2.0 / 3) * i / 200000.0, n2 = (1 - n1) / 2;
+    const double B = 2 * std::log(n1 / n2) / (n1 * n1 - n2 * n2);
+    if (B < best) best = B, at = n1;
+  }
+  const auto sn = eggers_one_cluster_saddle_node(3);
+  EXPECT_NEAR(sn.B, best, 1e-8);
+  EXPECT_NEAR(sn.n1, at, 1e-4);
+  EXPECT_NEAR(sn.B, 6.5527, 1e-4);
+}
