@@ -7,3 +7,5 @@ add_library(granclock_md STATIC
   cells/CellGrid.cpp)
 add_library(granclock::md ALIAS granclock_md)
 target_link_libraries(granclock_md PUBLIC granclock::core random123 PRIVATE granclock::warnings)
+# sqrt without errno lets the contact-time loop vectorise; results are unchanged (IEEE sqrt).
+target_compile_options(granclock_md PRIVATE -fno-math-errno)

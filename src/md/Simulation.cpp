@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -58,6 +59,8 @@ Simulation::Simulation(SimulationSetup setup, const std::vector<SphereInit>& sph
   count_.assign(n, 0);
   last_contact_.assign(n, -kNever);
   events_.assign(n, ParticleEvent{});
+  pair_cache_.assign(n, PairCache{});
+  wall_cache_.assign(n, BoundaryHit{});
   for (std::size_t i = 0; i < n; ++i) {
     const auto& s = spheres[i];
     kin_[i] = Kinematics{s.x, s.y, s.z, 0.0, s.vx, s.vy, s.vz, 0.0};
@@ -93,14 +96,65 @@ Kinematics Simulation::state(std::uint32_t i) const {
   return k;
 }
 
+// Earliest contact of sphere i (at now_) with the spheres of the given cells, folded into its pair
+// cache. Contacts are computed without any time limit, so the cache is the minimum over every
+// pair examined since i's last full prediction (what transit() relies on).
+void Simulation::scan_cells(std::uint32_t i, const std::uint32_t* cells, int nc) {
+  const Kinematics& k = kin_[i];
+  const double g = setup_.g;
+  const double Lx = grid_.extent(0), Ly = grid_.extent(1), Lz = grid_.extent(2);
+  // Minimum image on periodic axes; infinite half-lengths on bounded axes mean "no image".
+  const double hx = grid_.periodic(0) ? 0.5 * Lx : kNever, hy = grid_.periodic(1) ? 0.5 * Ly : kNever,
+               hz = grid_.periodic(2) ? 0.5 * Lz : kNever;
+  PairCache& pc = pair_cache_[i];
+  double best_dt = pc.t - now_;
+  std::int64_t best_j = -1;
+  for (int ci = 0; ci < nc; ++ci) {
+    for (std::int32_t jj = grid_.head(cells[ci]); jj >= 0; jj = grid_.next(static_cast<std::uint32_t>(jj))) {
+      const auto j = static_cast<std::uint32_t>(jj);
+      if (j == i) continue;
+      const Kinematics& o = kin_[j];
+      const double dtj = now_ - o.t;
+      double rx = o.x + o.vx * dtj - k.x;
+      double ry = o.y + o.vy * dtj - k.y;
+      double rz = o.z + (o.vz - 0.5 * g * dtj) * dtj - k.z;
+      rx += rx < -hx ? Lx : 0.0;
+      rx -= rx > hx ? Lx : 0.0;
+      ry += ry < -hy ? Ly : 0.0;
+      ry -= ry > hy ? Ly : 0.0;
+      rz += rz < -hz ? Lz : 0.0;
+      rz -= rz > hz ? Lz : 0.0;
+      const double dt = pair_contact_time(rx, ry, rz, o.vx - k.vx, o.vy - k.vy, o.vz - g * dtj - k.vz, sigma2_);
+      if (dt < best_dt) {
+        best_dt = dt;
+        best_j = jj;
+      }
+    }
+  }
+  if (best_j >= 0) {
+    pc.t = now_ + best_dt;
+    pc.partner = static_cast<std::uint32_t>(best_j);
+    pc.partner_count = count_[pc.partner];
+  }
+}
+
 void Simulation::predict(std::uint32_t i) {
   advance(i);
+  wall_cache_[i] = setup_.container.next_contact(kin_[i], setup_.radius, setup_.g, kNever);
+  wall_cache_[i].dt += now_;  // stored as an absolute local time
+  pair_cache_[i] = PairCache{};
+  std::uint32_t cells[27];
+  const int nc = grid_.neighbourhood(grid_.coord(i), cells);
+  scan_cells(i, cells, nc);
+  schedule(i);
+}
+
+// The sphere's next event from its caches and its next cell transit (always recomputed: cheap).
+void Simulation::schedule(std::uint32_t i) {
   const Kinematics& k = kin_[i];
   const double g = setup_.g;
   ParticleEvent best;
   double best_dt = kNever;
-
-  // Cell transits: the sphere leaves its cell through one of six planes.
   const auto& c = grid_.coord(i);
   for (int a = 0; a < 3; ++a) {
     const double q = coord_of(k, a), u = vel_of(k, a), acc = a == 2 ? -g : 0.0;
@@ -128,50 +182,20 @@ void Simulation::predict(std::uint32_t i) {
       }
     }
   }
-
-  // Boundaries (walls, floor; part 2: partition faces and rims).
-  const BoundaryHit hit = setup_.container.next_contact(k, setup_.radius, g, best_dt);
-  if (hit.dt < best_dt) {
-    best_dt = hit.dt;
+  double best_t = now_ + best_dt;  // best_dt >= 0: never in the past
+  if (wall_cache_[i].dt < best_t) {
+    best_t = wall_cache_[i].dt;
     best.kind = EventKind::Boundary;
-    best.boundary = hit.id;
+    best.boundary = wall_cache_[i].id;
   }
-
-  // Spheres in the 27 neighbouring cells; only contacts before the current best matter.
-  std::uint32_t cells[27];
-  const int nc = grid_.neighbourhood(c, cells);
-  const bool px = grid_.periodic(0), py = grid_.periodic(1), pz = grid_.periodic(2);
-  const double Lx = grid_.extent(0), Ly = grid_.extent(1), Lz = grid_.extent(2);
-  const double hx = 0.5 * Lx, hy = 0.5 * Ly, hz = 0.5 * Lz;
-  std::uint32_t best_j = 0;
-  bool pair = false;
-  for (int ci = 0; ci < nc; ++ci) {
-    for (std::int32_t jj = grid_.head(cells[ci]); jj >= 0; jj = grid_.next(static_cast<std::uint32_t>(jj))) {
-      const auto j = static_cast<std::uint32_t>(jj);
-      if (j == i) continue;
-      const Kinematics& o = kin_[j];
-      const double dtj = now_ - o.t;
-      double rx = o.x + o.vx * dtj - k.x;
-      double ry = o.y + o.vy * dtj - k.y;
-      double rz = o.z + (o.vz - 0.5 * g * dtj) * dtj - k.z;
-      const double vx = o.vx - k.vx, vy = o.vy - k.vy, vz = o.vz - g * dtj - k.vz;
-      if (px) rx = rx > hx ? rx - Lx : (rx < -hx ? rx + Lx : rx);
-      if (py) ry = ry > hy ? ry - Ly : (ry < -hy ? ry + Ly : ry);
-      if (pz) rz = rz > hz ? rz - Lz : (rz < -hz ? rz + Lz : rz);
-      const double dt = pair_contact_time(rx, ry, rz, vx, vy, vz, sigma2_);
-      if (dt < best_dt) {
-        best_dt = dt;
-        best_j = j;
-        pair = true;
-      }
-    }
-  }
-  if (pair) {
+  const PairCache& pc = pair_cache_[i];
+  if (pc.t < best_t) {
+    best_t = pc.t;
     best.kind = EventKind::Pair;
-    best.partner = best_j;
-    best.partner_count = count_[best_j];
+    best.partner = pc.partner;
+    best.partner_count = pc.partner_count;
   }
-  best.t = now_ + best_dt;  // best_dt >= 0: never in the past
+  best.t = best_t;
   events_[i] = best;
   tree_.set(i, best.t);
 }
@@ -225,7 +249,18 @@ void Simulation::transit(std::uint32_t i, int axis, int dir) {
   grid_.remove(i);
   grid_.insert(i, c);
   ++stats_.events[static_cast<int>(EventKind::CellTransit)];
-  predict(i);  // the trajectory is unchanged: events of others that name i stay valid
+  // The trajectory is unchanged: events of others that name i stay valid, and so do i's wall and
+  // pair caches if its cached partner has not moved on. Then only the layer of cells that has just
+  // come into range needs scanning (9 cells instead of 27).
+  const PairCache& pc = pair_cache_[i];
+  if (pc.t != kNever && count_[pc.partner] != pc.partner_count) {
+    predict(i);
+    return;
+  }
+  std::uint32_t cells[9];
+  const int nc = grid_.entering_layer(c, axis, dir, cells);
+  scan_cells(i, cells, nc);
+  schedule(i);
 }
 
 void Simulation::process(std::uint32_t i) {
@@ -267,6 +302,8 @@ void Simulation::rebase() {
     kin_[i].t = 0.0;
     last_contact_[i] -= shift;
     events_[i].t -= shift;
+    pair_cache_[i].t -= shift;
+    wall_cache_[i].dt -= shift;
   }
   std::vector<SystemEvent> pending;
   while (!system_.empty()) {

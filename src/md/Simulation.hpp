@@ -104,6 +104,8 @@ class Simulation {
   void push_system(double t, SystemEventKind kind);
   void rebase();
   void drop_stop_events();
+  void scan_cells(std::uint32_t i, const std::uint32_t* cells, int nc);
+  void schedule(std::uint32_t i);
   void notify(const EventInfo& e) { if (observer_) observer_(e); }
 
   SimulationSetup setup_;
@@ -123,6 +125,16 @@ class Simulation {
   std::uint64_t processed_ = 0;
   EventStats stats_;
   std::function<void(const EventInfo&)> observer_;
+  // Per sphere, since its last full prediction: the earliest pair contact found (any partner,
+  // with the partner's event counter for validity) and the earliest boundary contact (absolute
+  // local time in BoundaryHit::dt). A cell transit keeps both and scans only the entering cells.
+  struct PairCache {
+    double t = kNever;
+    std::uint32_t partner = 0;
+    std::uint32_t partner_count = 0;
+  };
+  std::vector<PairCache> pair_cache_;
+  std::vector<BoundaryHit> wall_cache_;
 };
 
 }  // namespace granclock::md

@@ -29,24 +29,53 @@ CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, d
   coord_.assign(particles, {0, 0, 0});
 }
 
+namespace {
+// Coordinates c-1, c, c+1 along one axis, wrapped (periodic or the unbounded, wrapped z) or cut at
+// the grid's ends. Returns how many.
+inline int axis_neighbours(int c, int n, bool periodic, bool wrap, int out[3]) {
+  int k = 0;
+  for (int x = c - 1; x <= c + 1; ++x) {
+    if (periodic) {
+      out[k++] = x < 0 ? x + n : (x >= n ? x - n : x);
+    } else if (wrap) {
+      if (x >= 0) out[k++] = x % n;
+    } else if (x >= 0 && x < n) {
+      out[k++] = x;
+    }
+  }
+  return k;
+}
+}  // namespace
+
 int CellGrid::neighbourhood(const std::array<int, 3>& c, std::uint32_t out[27]) const {
   int xs[3], ys[3], zs[3];
-  int nx = 0, ny = 0, nz = 0;
-  for (int d = -1; d <= 1; ++d) {
-    int x = c[0] + d;
-    if (periodic_[0]) x = (x + n_[0]) % n_[0];
-    if (x >= 0 && x < n_[0]) xs[nx++] = x;
-    int y = c[1] + d;
-    if (periodic_[1]) y = (y + n_[1]) % n_[1];
-    if (y >= 0 && y < n_[1]) ys[ny++] = y;
-    int z = c[2] + d;
-    if (periodic_[2]) z = (z + n_[2]) % n_[2];
-    if (z >= 0 && (!periodic_[2] || z < n_[2])) zs[nz++] = z;  // unbounded z wraps in linear()
-  }
+  const int nx = axis_neighbours(c[0], n_[0], periodic_[0], false, xs);
+  const int ny = axis_neighbours(c[1], n_[1], periodic_[1], false, ys);
+  const int nz = axis_neighbours(c[2], n_[2], periodic_[2], !periodic_[2], zs);
   int k = 0;
   for (int iz = 0; iz < nz; ++iz)
-    for (int iy = 0; iy < ny; ++iy)
-      for (int ix = 0; ix < nx; ++ix) out[k++] = linear(xs[ix], ys[iy], zs[iz]);
+    for (int iy = 0; iy < ny; ++iy) {
+      const std::uint32_t row = linear_wrapped(0, ys[iy], zs[iz]);
+      for (int ix = 0; ix < nx; ++ix) out[k++] = row + static_cast<std::uint32_t>(xs[ix]);
+    }
+  return k;
+}
+
+int CellGrid::entering_layer(const std::array<int, 3>& c, int axis, int dir, std::uint32_t out[9]) const {
+  int vals[3][3], count[3] = {0, 0, 0};
+  for (int a = 0; a < 3; ++a) {
+    for (int d = -1; d <= 1; ++d) {
+      if (a == axis && d != dir) continue;
+      int x = c[a] + d;
+      if (periodic_[a]) x = (x + n_[a]) % n_[a];
+      const bool ok = x >= 0 && (a == 2 && !periodic_[a] ? true : x < n_[a]);
+      if (ok) vals[a][count[a]++] = x;
+    }
+  }
+  int k = 0;
+  for (int iz = 0; iz < count[2]; ++iz)
+    for (int iy = 0; iy < count[1]; ++iy)
+      for (int ix = 0; ix < count[0]; ++ix) out[k++] = linear(vals[0][ix], vals[1][iy], vals[2][iz]);
   return k;
 }
 

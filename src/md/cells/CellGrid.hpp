@@ -41,6 +41,10 @@ class CellGrid {
   [[nodiscard]] std::uint32_t linear(int cx, int cy, int cz) const {
     int wz = cz % n_[2];
     if (wz < 0) wz += n_[2];
+    return linear_wrapped(cx, cy, wz);
+  }
+  // Linear index of in-range (already wrapped) coordinates.
+  [[nodiscard]] std::uint32_t linear_wrapped(int cx, int cy, int wz) const {
     return static_cast<std::uint32_t>((wz * n_[1] + cy) * n_[0] + cx);
   }
 
@@ -66,6 +70,9 @@ class CellGrid {
 
   // The distinct cells adjacent to (and including) cell coordinate c; returns how many were written.
   int neighbourhood(const std::array<int, 3>& c, std::uint32_t out[27]) const;
+  // After a transit along axis in direction dir into cell c: the (up to 9) cells that have just
+  // come into the neighbourhood, i.e. the layer c[axis] + dir. Returns how many were written.
+  int entering_layer(const std::array<int, 3>& c, int axis, int dir, std::uint32_t out[9]) const;
   // Whether the linked lists agree with the per-sphere cells (checker).
   [[nodiscard]] bool lists_consistent(std::size_t particles) const;
 

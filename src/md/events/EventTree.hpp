@@ -18,14 +18,16 @@ class EventTree {
   void set(std::size_t leaf, double t) {
     std::size_t k = cap_ + leaf;
     node_t_[k] = t;
-    while (k > 1) {
-      const std::size_t l = k & ~std::size_t{1};
-      const std::size_t parent = k >> 1;
+    k >>= 1;
+    while (k >= 1) {
+      const std::size_t l = 2 * k;
       const bool left = node_t_[l] < node_t_[l + 1] || (node_t_[l] == node_t_[l + 1] && node_i_[l] < node_i_[l + 1]);
       const std::size_t w = left ? l : l + 1;
-      node_t_[parent] = node_t_[w];
-      node_i_[parent] = node_i_[w];
-      k = parent;
+      // Unchanged winner: every node above is unchanged too (most updates stop within a few levels).
+      if (node_t_[k] == node_t_[w] && node_i_[k] == node_i_[w]) break;
+      node_t_[k] = node_t_[w];
+      node_i_[k] = node_i_[w];
+      k >>= 1;
     }
   }
   [[nodiscard]] std::uint32_t top() const { return node_i_[1]; }
