@@ -1,1 +1,105 @@
-int main(){}
+// Micro-benchmarks of the MD engine's hot paths: the pair contact-time equation, the floor/cell
+// gap equation, and the event queue (tournament tree) in the pop-and-reschedule pattern of EDMD.
+// Whole-engine throughput: `granclock bench` (docs/PERFORMANCE.md).
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <vector>
+
+#include "md/Kinematics.hpp"
+#include "md/events/EventTree.hpp"
+
+namespace {
+
+using namespace granclock::md;
+
+struct RelativeStates {
+  std::vector<double> r[3], v[3];
+  explicit RelativeStates(std::size_t n) {
+    std::mt19937_64 rng(42);
+    std::uniform_real_distribution<double> pos(-4.2, 4.2);  // neighbours in the 27 cells of side 2.1
+    std::normal_distribution<double> vel(0.0, 1.4);
+    for (int a = 0; a < 3; ++a) {
+      r[a].resize(n);
+      v[a].resize(n);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      double d2 = 0;
+      do {
+        for (int a = 0; a < 3; ++a) r[a][i] = pos(rng);
+        d2 = r[0][i] * r[0][i] + r[1][i] * r[1][i] + r[2][i] * r[2][i];
+      } while (d2 < 4.0);  // no overlaps
+      for (int a = 0; a < 3; ++a) v[a][i] = vel(rng);
+    }
+  }
+};
+
+void BM_PairContactTime(benchmark::State& state) {
+  const std::size_t n = 4096;
+  RelativeStates s(n);
+  std::size_t hits = 0;
+  for (auto _ : state) {
+    double best = kNever;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double t = pair_contact_time(s.r[0][i], s.r[1][i], s.r[2][i], s.v[0][i], s.v[1][i], s.v[2][i], 4.0);
+      hits += t < kNever;
+      best = t < best ? t : best;
+    }
+    benchmark::DoNotOptimize(best);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
+  state.counters["hit_fraction"] = static_cast<double>(hits) / static_cast<double>(state.iterations() * n);
+}
+BENCHMARK(BM_PairContactTime);
+
+void BM_GapClosingTimeUnderGravity(benchmark::State& state) {
+  const std::size_t n = 4096;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> gap(0.0, 2.0);
+  std::normal_distribution<double> vel(0.0, 3.0);
+  std::vector<double> d(n), u(n);
+  for (std::size_t i = 0; i < n; ++i) d[i] = gap(rng), u[i] = vel(rng);
+  for (auto _ : state) {
+    double sum = 0;
+    for (std::size_t i = 0; i < n; ++i) sum += gap_closing_time(d[i], u[i], -1.0);
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
+}
+BENCHMARK(BM_GapClosingTimeUnderGravity);
+
+// EDMD's queue pattern: take the earliest event, schedule that leaf's next event a little later
+// (exponential waiting times, one leaf per sphere).
+void BM_EventTreePopReschedule(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  EventTree tree(n);
+  std::mt19937_64 rng(3);
+  std::exponential_distribution<double> wait(1.0);
+  for (std::size_t i = 0; i < n; ++i) tree.set(i, wait(rng));
+  for (auto _ : state) {
+    const std::uint32_t leaf = tree.top();
+    tree.set(leaf, tree.top_time() + wait(rng));
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK(BM_EventTreePopReschedule)->Arg(1600)->Arg(32000)->Arg(1 << 20);
+
+// A random leaf (a collision partner) rescheduled: the update does not start at the winner.
+void BM_EventTreeRandomUpdate(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  EventTree tree(n);
+  std::mt19937_64 rng(5);
+  std::exponential_distribution<double> wait(1.0);
+  std::uniform_int_distribution<std::size_t> pick(0, n - 1);
+  double now = 0;
+  for (std::size_t i = 0; i < n; ++i) tree.set(i, wait(rng));
+  for (auto _ : state) {
+    now = tree.top_time();
+    tree.set(pick(rng), now + wait(rng));
+  }
+  benchmark::DoNotOptimize(now);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK(BM_EventTreeRandomUpdate)->Arg(1600)->Arg(32000);
+
+}  // namespace

@@ -64,9 +64,9 @@ struct Measurement {
   double collisions_per_s, events_per_s;
 };
 
-Measurement measure(const BenchCase& bc) {
+Measurement measure(const BenchCase& bc, bool quick) {
   md::Simulation sim(md::make_setup(bc.cfg), md::initial_state(bc.cfg));
-  sim.run_until(bc.warmup_time);
+  sim.run_until(quick ? 0.1 * bc.warmup_time : bc.warmup_time);
   sim.reset_stats();
   const auto start = std::chrono::steady_clock::now();
   // Advance in short slices until the collision budget is spent (slices do not perturb dynamics).
@@ -94,7 +94,7 @@ void register_bench_command(CLI::App& app) {
     for (const auto& bc : bench_cases(*quick)) {
       if (!only->empty() && std::find(only->begin(), only->end(), bc.name) == only->end()) continue;
       std::vector<Measurement> runs;
-      for (int r = 0; r < *repeat; ++r) runs.push_back(measure(bc));
+      for (int r = 0; r < *repeat; ++r) runs.push_back(measure(bc, *quick));
       auto median = [&](auto field) {
         std::vector<double> v;
         for (const auto& m : runs) v.push_back(m.*field);

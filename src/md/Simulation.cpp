@@ -108,6 +108,7 @@ void Simulation::scan_cells(std::uint32_t i, const std::uint32_t* cells, int nc)
                hz = grid_.periodic(2) ? 0.5 * Lz : kNever;
   PairCache& pc = pair_cache_[i];
   double best_dt = pc.t - now_;
+  double inv_best = 1.0 / best_dt;  // 0 when there is no contact yet
   std::int64_t best_j = -1;
   for (int ci = 0; ci < nc; ++ci) {
     for (std::int32_t jj = grid_.head(cells[ci]); jj >= 0; jj = grid_.next(static_cast<std::uint32_t>(jj))) {
@@ -124,10 +125,22 @@ void Simulation::scan_cells(std::uint32_t i, const std::uint32_t* cells, int nc)
       ry -= ry > hy ? Ly : 0.0;
       rz += rz < -hz ? Lz : 0.0;
       rz -= rz > hz ? Lz : 0.0;
-      const double dt = pair_contact_time(rx, ry, rz, o.vx - k.vx, o.vy - k.vy, o.vz - g * dtj - k.vz, sigma2_);
-      if (dt < best_dt) {
-        best_dt = dt;
-        best_j = jj;
+      const double vx = o.vx - k.vx, vy = o.vy - k.vy, vz = o.vz - g * dtj - k.vz;
+      // pair_contact_time(), reorganised so that the common case (no contact before the current
+      // best) is decided without sqrt or division and with one well-predicted branch:
+      // t = c / (sqrt(disc) - b) < best  <=>  sqrt(disc) > c / best + b = q.
+      const double b = rx * vx + ry * vy + rz * vz;
+      const double cc = rx * rx + ry * ry + rz * rz - sigma2_;
+      const double disc = b * b - (vx * vx + vy * vy + vz * vz) * cc;
+      const double q = cc * inv_best + b;
+      const bool candidate = (b < 0.0) & (disc >= 0.0) & ((q < 0.0) | (q * q < disc));
+      if (candidate) {
+        const double dt = cc <= 0.0 ? 0.0 : cc / (std::sqrt(disc) - b);
+        if (dt < best_dt) {
+          best_dt = dt;
+          inv_best = 1.0 / dt;
+          best_j = jj;
+        }
       }
     }
   }

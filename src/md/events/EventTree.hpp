@@ -21,12 +21,15 @@ class EventTree {
     k >>= 1;
     while (k >= 1) {
       const std::size_t l = 2 * k;
-      const bool left = node_t_[l] < node_t_[l + 1] || (node_t_[l] == node_t_[l + 1] && node_i_[l] < node_i_[l + 1]);
-      const std::size_t w = left ? l : l + 1;
+      const double tl = node_t_[l], tr = node_t_[l + 1];
+      const std::uint32_t il = node_i_[l], ir = node_i_[l + 1];
+      const bool left = (tl < tr) | ((tl == tr) & (il < ir));  // no short-circuit: selects, not jumps
+      const double tw = left ? tl : tr;
+      const std::uint32_t iw = left ? il : ir;
       // Unchanged winner: every node above is unchanged too (most updates stop within a few levels).
-      if (node_t_[k] == node_t_[w] && node_i_[k] == node_i_[w]) break;
-      node_t_[k] = node_t_[w];
-      node_i_[k] = node_i_[w];
+      if (node_t_[k] == tw && node_i_[k] == iw) break;
+      node_t_[k] = tw;
+      node_i_[k] = iw;
       k >>= 1;
     }
   }
