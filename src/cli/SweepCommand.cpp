@@ -46,12 +46,17 @@ std::string axes_text(const SweepPlan& plan, const SweepRun& run) {
 }
 
 // A typo in sweep.model should fail once, before hundreds of runs fail one by one.
-void check_model(const SweepPlan& plan, const fs::path& exe) {
+void check_model(const SweepPlan& plan, const CLI::App& app) {
   if (plan.command != kDefaultCommand) return;  // a custom command: the user knows what it runs
-  const auto out = run_capture({exe.string(), plan.model, "--help"});
-  if (!WIFEXITED(out.status) || WEXITSTATUS(out.status) != 0)
-    throw ConfigError(fmt::format("sweep.model = \"{}\": not a granclock sub-command ('granclock {} --help' failed)",
-                                  plan.model, plan.model));
+  bool known = plan.model != "sweep";
+  try {
+    (void)app.get_subcommand(plan.model);
+  } catch (const CLI::OptionNotFound&) {
+    known = false;
+  }
+  if (!known)
+    throw ConfigError(fmt::format("sweep.model = \"{}\": not a granclock sub-command that runs a model (e.g. flux, md)",
+                                  plan.model));
 }
 
 void report_failures(const SweepPlan& plan, const std::vector<SweepRun>& runs, const RunStore& store,
@@ -124,12 +129,12 @@ int jobs_for_task(int requested) {
 }
 
 void run_slurm(const SweepOptions& o, const SweepPlan& plan, const std::vector<SweepRun>& runs, const RunStore& store,
-               const fs::path& exe) {
+               const fs::path& exe, const CLI::App& app) {
   SlurmOptions so = o.slurm_opt;
   so.chunk = o.chunk > 0 ? o.chunk : plan.chunk;
   so.retry_failed = o.retry_failed;
   check_slurm_options(so);
-  check_model(plan, exe);
+  check_model(plan, app);
   store.write_manifest(plan, runs);
   const auto tasks = tasks_with_work(runs, store, so.chunk, so.retry_failed);
   const int n_tasks = task_count(runs.size(), so.chunk);
@@ -172,14 +177,14 @@ void run_slurm(const SweepOptions& o, const SweepPlan& plan, const std::vector<S
     if (store.status(r) != RunStatus::Complete) throw std::runtime_error("the job array left runs not complete");
 }
 
-void run_sweep(const SweepOptions& o) {
+void run_sweep(const SweepOptions& o, const CLI::App& app) {
   const SweepPlan plan = load_plan(o.plan_file);
   const auto runs = expand_plan(plan);
   const RunStore store(o.out_dir);
   const fs::path exe = self_executable();
   if (o.collect) return run_collect(o, plan, runs, store);
   if (o.status) return run_status(plan, runs, store);
-  if (o.slurm) return run_slurm(o, plan, runs, store, exe);
+  if (o.slurm) return run_slurm(o, plan, runs, store, exe, app);
 
   LocalOptions lo;
   lo.exe = exe;
@@ -199,7 +204,7 @@ void run_sweep(const SweepOptions& o) {
     if (finish_local(plan, mine, store, r) != 0) throw std::runtime_error("task incomplete");
     return;
   }
-  check_model(plan, exe);
+  check_model(plan, app);
   store.write_manifest(plan, runs);
   lo.jobs = o.jobs > 0 ? o.jobs : available_cpus();
   lo.redraw = ::isatty(STDERR_FILENO) != 0;
@@ -242,7 +247,7 @@ void register_sweep_command(CLI::App& app) {
   collect->excludes(status)->excludes(slurm)->excludes(task);
   status->excludes(slurm)->excludes(task);
   slurm->excludes(task);
-  cmd->callback([o] { run_sweep(*o); });
+  cmd->callback([o, &app] { run_sweep(*o, app); });
 }
 
 }  // namespace granclock::cli

@@ -251,6 +251,20 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
       res.failed_runs.push_back(i);
       return true;
     }
+    // The sweep stopped after the child had exited with 0 but before the marker: the outputs are
+    // whole (the child is gone), so the run is finished, not redone.
+    const std::string last = last_history_line(dir);
+    if (last.find(" exit ") != std::string::npos && last.find(" code=0 ") != std::string::npos &&
+        valid_summary(store.summary_file(run))) {
+      const auto w = last.find("wall_seconds=");
+      const double wall = w == std::string::npos ? 0.0 : std::atof(last.c_str() + w + 13);
+      mark_complete(dir, run,
+                    {{"status", "complete"}, {"recovered", true}, {"wall_seconds", wall}, {"host", host_name()},
+                     {"finished", utc_now()}, {"scheduler", scheduler_json()}});
+      append_history(dir, "complete", "recovered=true (the attempt had exited with status 0)");
+      ++res.completed;
+      return true;
+    }
     pid_t pid = -1;
     try {
       prepare_attempt(dir, run);
@@ -276,11 +290,14 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
     const double wall = std::chrono::duration<double>(Clock::now() - a.start).count();
     const bool exited_ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
     ++finished_now;
+    append_history(dir, "exit",
+                   fmt::format("pid={} {}={} wall_seconds={:.3f}", pid, WIFEXITED(status) ? "code" : "signal",
+                               WIFEXITED(status) ? WEXITSTATUS(status) : WTERMSIG(status), wall));
     if (exited_ok && valid_summary(store.summary_file(run))) {
       mark_complete(dir, run,
                     {{"status", "complete"}, {"wall_seconds", wall}, {"host", host_name()}, {"finished", utc_now()},
                      {"scheduler", scheduler_json()}});
-      append_history(dir, "complete", fmt::format("pid={} wall_seconds={:.3f}", pid, wall));
+      append_history(dir, "complete", fmt::format("pid={}", pid));
       ++res.completed;
       if (!opt.redraw)
         print(fmt::format("sweep: run {} [{}] {} complete in {:.1f} s\n", run.index, axes_text(plan, run), run.id, wall));

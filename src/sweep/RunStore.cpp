@@ -167,7 +167,16 @@ void append_history(const fs::path& run_dir, const std::string& event, const std
   if (n != static_cast<ssize_t>(line.size())) throw std::runtime_error(fmt::format("cannot write '{}'", file));
 }
 
+std::string last_history_line(const fs::path& run_dir) {
+  std::ifstream in(run_dir / files::kHistory);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last;
+}
+
 void prepare_attempt(const fs::path& run_dir, const SweepRun& run) {
+  fs::create_directories(run_dir);
   const auto config = run_dir / files::kConfig;
   if (fs::exists(config)) {
     if (read_file(config) != run.config_text)

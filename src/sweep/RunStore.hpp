@@ -3,7 +3,8 @@
 //   DIR/runs/<id>/config.toml    the run's resolved configuration (input of the model)
 //   DIR/runs/<id>/out/           the model's outputs (summary.json, counts.csv, ...)
 //   DIR/runs/<id>/log.txt        stdout and stderr of the latest attempt
-//   DIR/runs/<id>/history.log    one line per attempt event: start, complete, failed, interrupted
+//   DIR/runs/<id>/history.log    one line per event: start, exit (code or signal), complete, failed,
+//                                interrupted
 //   DIR/runs/<id>/complete.json  the completion marker, written last (temporary name + rename)
 //   DIR/runs/<id>/failed.json    the latest failure (exit status, log tail); never a result
 //   DIR/runs/<id>/lock           flock(2)-ed by the process working on the run
@@ -75,6 +76,7 @@ class RunClaim {
 
 // One line "UTC-time event key=value ..." appended to history.log (O_APPEND: lines never interleave).
 void append_history(const std::filesystem::path& run_dir, const std::string& event, const std::string& details);
+[[nodiscard]] std::string last_history_line(const std::filesystem::path& run_dir);  // "" if none
 [[nodiscard]] std::string utc_now();
 [[nodiscard]] std::string host_name();
 
