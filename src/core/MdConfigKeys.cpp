@@ -28,6 +28,10 @@ std::vector<KeySpec> md_config_keys() {
                    {0.0, 0.35, true, false}));
   k.push_back(real("md.grid_height", &C::md, &MdConfig::grid_height, "r",
                    "cell: height covered by the cell grid; higher spheres share wrapped cells", closed(6.0, 1e6)));
+  k.push_back(real("md.cell_size", &C::md, &MdConfig::cell_size, "r",
+                   "smallest side of a neighbour-search cell (>= sigma = 2); larger cells mean fewer cell "
+                   "transits and more neighbours per prediction (a speed knob only)",
+                   closed(2.0, 1e3)));
   k.push_back(integer("md.check_every", &C::md, &MdConfig::check_every, "events",
                       "check every invariant (overlaps, walls, cells, queue) every this many events; 0 = never",
                       closed(0, 9e18)));

@@ -47,6 +47,7 @@ SimulationSetup make_setup(const Config& cfg) {
   s.pair_rule = InelasticSpheres{cfg.gas.e, cfg.md.t_c};
   s.check_every = cfg.md.check_every;
   s.rebase_interval = cfg.md.rebase_interval;
+  s.min_cell = cfg.md.cell_size;
   s.extent = {b.X, b.Y, b.Z};
   if (cfg.md.geometry == MdGeometry::Periodic) {
     for (double L : s.extent)

@@ -52,10 +52,11 @@ Simulation::Simulation(SimulationSetup setup, const std::vector<SphereInit>& sph
   if (n >= (std::size_t{1} << 31)) throw std::invalid_argument("MD: too many spheres");
   const double sigma = 2.0 * setup_.radius;
   sigma2_ = sigma * sigma;
-  grid_ = CellGrid(setup_.extent, setup_.periodic, sigma, n);
+  grid_ = CellGrid(setup_.extent, setup_.periodic, std::max(sigma, setup_.min_cell), n);
   kin_.resize(n);
   mass_.resize(n);
   species_.resize(n);
+  id_.resize(n);
   count_.assign(n, 0);
   last_contact_.assign(n, -kNever);
   events_.assign(n, ParticleEvent{});
@@ -66,12 +67,14 @@ Simulation::Simulation(SimulationSetup setup, const std::vector<SphereInit>& sph
     kin_[i] = Kinematics{s.x, s.y, s.z, 0.0, s.vx, s.vy, s.vz, 0.0};
     mass_[i] = s.mass;
     species_[i] = static_cast<std::uint8_t>(s.species);
+    id_[i] = static_cast<std::uint32_t>(i);
     std::array<int, 3> c{};
     for (int a = 0; a < 3; ++a) c[a] = grid_.coordinate(a, coord_of(kin_[i], a));
     grid_.insert(static_cast<std::uint32_t>(i), c);
   }
   system_leaf_ = static_cast<std::uint32_t>(n);
   tree_.reset(n + 1);
+  reorder_by_cell();
   for (std::uint32_t i = 0; i < n; ++i) predict(i);
   push_system(setup_.rebase_interval, SystemEventKind::Rebase);
 }
@@ -330,6 +333,47 @@ void Simulation::rebase() {
   epoch_ += shift;
   now_ = 0.0;
   ++stats_.rebases;
+  reorder_by_cell();
+}
+
+void Simulation::reorder_by_cell() {
+  // Renumber the spheres in cell order (counting sort, stable), so that neighbours are close in
+  // memory: spheres diffuse away from their initial numbering and large systems lose locality.
+  const std::size_t n = kin_.size();
+  std::vector<std::uint32_t> start(grid_.cell_count() + 1, 0);
+  for (std::uint32_t i = 0; i < n; ++i) ++start[grid_.cell_of(i) + 1];
+  for (std::size_t c = 0; c + 1 < start.size(); ++c) start[c + 1] += start[c];
+  std::vector<std::uint32_t> old_of(n), new_of(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t k = start[grid_.cell_of(i)]++;
+    old_of[k] = i;
+    new_of[i] = k;
+  }
+  auto permute = [&](auto& v) {
+    auto w = v;
+    for (std::size_t k = 0; k < n; ++k) w[k] = v[old_of[k]];
+    v.swap(w);
+  };
+  permute(kin_);
+  permute(mass_);
+  permute(species_);
+  permute(id_);
+  permute(count_);
+  permute(last_contact_);
+  permute(events_);
+  permute(pair_cache_);
+  permute(wall_cache_);
+  std::vector<std::array<int, 3>> coords(n);
+  for (std::size_t k = 0; k < n; ++k) coords[k] = grid_.coord(old_of[k]);
+  for (std::size_t k = 0; k < n; ++k) {
+    events_[k].partner = new_of[events_[k].partner];
+    pair_cache_[k].partner = new_of[pair_cache_[k].partner];
+  }
+  grid_.clear();
+  for (std::uint32_t k = static_cast<std::uint32_t>(n); k-- > 0;) grid_.insert(k, coords[k]);
+  tree_.reset(n + 1);
+  for (std::uint32_t k = 0; k < n; ++k) tree_.set(k, events_[k].t);
+  tree_.set(system_leaf_, system_.empty() ? kNever : system_.top().t);
 }
 
 bool Simulation::run_until(double t_abs, std::uint64_t max_events) {

@@ -27,6 +27,7 @@ struct SimulationSetup {
   Container container;
   std::int64_t check_every = 0;  // invariant checks every this many events (0: never)
   double rebase_interval = 64.0;
+  double min_cell = 0.0;  // smallest cell side; 0 (or anything below sigma) means sigma
 };
 
 struct SphereInit {
@@ -70,6 +71,9 @@ class Simulation {
   [[nodiscard]] Kinematics state(std::uint32_t i) const;
   [[nodiscard]] double mass(std::uint32_t i) const { return mass_[i]; }
   [[nodiscard]] int species(std::uint32_t i) const { return species_[i]; }
+  // Spheres are renumbered by cell at every time re-basing (memory locality); this is the index
+  // sphere i had in the initial state.
+  [[nodiscard]] std::uint32_t original_index(std::uint32_t i) const { return id_[i]; }
   [[nodiscard]] const SimulationSetup& setup() const { return setup_; }
   [[nodiscard]] const CellGrid& grid() const { return grid_; }
 
@@ -104,6 +108,7 @@ class Simulation {
   void push_system(double t, SystemEventKind kind);
   void rebase();
   void drop_stop_events();
+  void reorder_by_cell();
   void scan_cells(std::uint32_t i, const std::uint32_t* cells, int nc);
   void schedule(std::uint32_t i);
   void notify(const EventInfo& e) { if (observer_) observer_(e); }
@@ -113,6 +118,7 @@ class Simulation {
   std::vector<Kinematics> kin_;
   std::vector<double> mass_;
   std::vector<std::uint8_t> species_;
+  std::vector<std::uint32_t> id_;      // index in the initial state
   std::vector<std::uint32_t> count_;   // event counter: bumps when the trajectory changes
   std::vector<double> last_contact_;   // local time of the latest collision (TC model)
   std::vector<ParticleEvent> events_;

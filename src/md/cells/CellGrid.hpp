@@ -7,6 +7,7 @@
 // layer iz is stored at iz mod nz), so a sphere may fly arbitrarily high and two spheres above the
 // grid still find each other in adjacent (wrapped) cells; they merely share cells with low ones.
 // Each sphere keeps its unwrapped integer cell coordinates, which define its transit planes.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -58,6 +59,7 @@ class CellGrid {
     if (h >= 0) prev_[h] = static_cast<std::int32_t>(i);
     head_[cell] = static_cast<std::int32_t>(i);
   }
+  void clear() { std::fill(head_.begin(), head_.end(), -1); }
   void remove(std::uint32_t i) {
     const std::int32_t p = prev_[i], n = next_[i];
     if (p >= 0) next_[p] = n; else head_[cell_[i]] = n;
