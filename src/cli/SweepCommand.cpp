@@ -171,7 +171,8 @@ void run_slurm(const SweepOptions& o, const SweepPlan& plan, const std::vector<S
     return;
   }
   // sbatch --wait returns when every task has ended; its status is the array's worst.
-  fmt::print("job array finished ({}): {}", describe_wait_status(out.status), out.output);
+  fmt::print("job array {} finished ({})\n", job, describe_wait_status(out.status));
+  if (!ok) fmt::print(stderr, "{}", out.output);
   run_status(plan, runs, store);
   for (const auto& r : runs)
     if (store.status(r) != RunStatus::Complete) throw std::runtime_error("the job array left runs not complete");

@@ -5,3 +5,7 @@ granclock_add_test(test_sweep_collect SOURCES test_sweep_collect.cpp LIBS grancl
 # End-to-end through the granclock executable (a flux-model sweep killed and resumed, Slurm scripts).
 granclock_add_test(test_sweep_cli SOURCES test_sweep_cli.cpp LIBS granclock::sweep LABELS sweep e2e)
 add_dependencies(test_sweep_cli granclock)
+# A real single-node Slurm, started and stopped by the script (label slurm; needs
+# `scripts/install-deps --slurm`; fails, does not skip, without Slurm). About 15-20 s.
+add_test(NAME sweep.slurm_integration COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_integration.sh $<TARGET_FILE:granclock>)
+set_tests_properties(sweep.slurm_integration PROPERTIES LABELS "slurm;integration;sweep" TIMEOUT 600 RUN_SERIAL TRUE)
