@@ -177,8 +177,9 @@ void Simulation::schedule(std::uint32_t i) {
     const double size = grid_.cell_size(a);
     const double lo = c[a] * size, hi = lo + size;
     const bool bounded = a < 2 || grid_.periodic(a);
-    const bool up_ok = !bounded || grid_.periodic(a) || c[a] < grid_.cells(a) - 1;
-    const bool down_ok = grid_.periodic(a) || c[a] > 0;
+    // Without acceleration only the face ahead can be reached.
+    const bool up_ok = (!bounded || grid_.periodic(a) || c[a] < grid_.cells(a) - 1) && (acc != 0.0 || u > 0.0);
+    const bool down_ok = (grid_.periodic(a) || c[a] > 0) && (acc != 0.0 || u < 0.0);
     if (up_ok) {
       const double dt = gap_closing_time(hi - q, -u, -acc);
       if (dt < best_dt) {
@@ -285,7 +286,12 @@ void Simulation::process(std::uint32_t i) {
     case EventKind::Pair:
       if (count_[ev.partner] != ev.partner_count) {  // the partner moved on: re-predict only
         ++stats_.events[static_cast<int>(EventKind::Stale)];
-        predict(i);
+        // i's own trajectory is unchanged, so its boundary cache holds; only pairs are rescanned.
+        advance(i);
+        pair_cache_[i] = PairCache{};
+        std::uint32_t cells[27];
+        scan_cells(i, cells, grid_.neighbourhood(grid_.coord(i), cells));
+        schedule(i);
         return;
       }
       collide_pair(i, ev.partner);
