@@ -7,10 +7,14 @@ namespace granclock::analysis {
 
 std::string to_string(State s) {
   switch (s) {
-    case State::ASY: return "ASY";
-    case State::HOM: return "HOM";
-    case State::OSC: return "OSC";
-    case State::Undecided: return "undecided";
+    case State::ASY:
+      return "ASY";
+    case State::HOM:
+      return "HOM";
+    case State::OSC:
+      return "OSC";
+    case State::Undecided:
+      return "undecided";
   }
   return "undecided";
 }
@@ -55,7 +59,7 @@ ClusteringSummary analyse_clustering(const CountSeries& c, const ClusteringParam
   for (const auto& sw : s.switch_list) {
     int d = sw.to - sw.from;
     if (p.cyclic) {
-      d = ((d % K) + K) % K;     // 1..K-1
+      d = ((d % K) + K) % K;  // 1..K-1
       if (2 * d > K) d -= K;  // the shorter way round: +1 forward, -1 backward (K = 2: always +1)
     }
     s.steps.push_back(d);
@@ -73,10 +77,14 @@ ClusteringSummary analyse_clustering(const CountSeries& c, const ClusteringParam
     s.mean_dwell = sum / double(s.dwell_times.size());
   }
 
-  if (s.switches >= 2) s.state = State::OSC;
-  else if (s.switches == 0 && clustered == std::size_t(s.samples)) s.state = State::ASY;
-  else if (clustered == 0 && s.mean_max_fraction - 1.0 / K < p.hom_tol) s.state = State::HOM;
-  else s.state = State::Undecided;
+  if (s.switches >= 2)
+    s.state = State::OSC;
+  else if (s.switches == 0 && clustered == std::size_t(s.samples))
+    s.state = State::ASY;
+  else if (clustered == 0 && s.mean_max_fraction - 1.0 / K < p.hom_tol)
+    s.state = State::HOM;
+  else
+    s.state = State::Undecided;
   return s;
 }
 

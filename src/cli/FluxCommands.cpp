@@ -10,10 +10,9 @@
 namespace granclock::cli {
 
 nlohmann::json flux_stats_json(const flux::FluxRunStats& s) {
-  return {{"integrator", s.integrator},   {"dt_effective", s.dt_effective},
-          {"steps", s.steps},             {"rhs_calls", s.rhs_calls},
-          {"clipped_steps", s.clipped_steps}, {"max_total_drift", s.max_total_drift},
-          {"min_count", s.min_count},     {"wall_seconds", s.wall_seconds}};
+  return {{"integrator", s.integrator}, {"dt_effective", s.dt_effective},   {"steps", s.steps},
+          {"rhs_calls", s.rhs_calls},   {"clipped_steps", s.clipped_steps}, {"max_total_drift", s.max_total_drift},
+          {"min_count", s.min_count},   {"wall_seconds", s.wall_seconds}};
 }
 
 nlohmann::json run_flux_to_dir(const Config& cfg, const std::filesystem::path& dir, bool plot) {
@@ -59,7 +58,9 @@ void register_stability_command(CLI::App& app) {
                      {"onset_period", r.onset_period},
                      {"prediction", r.prediction}};
     for (const auto& m : r.modes)
-      j["modes"].push_back({{"j", m.j}, {"laplacian", m.laplacian_eigenvalue}, {"re", m.eigenvalue.real()},
+      j["modes"].push_back({{"j", m.j},
+                            {"laplacian", m.laplacian_eigenvalue},
+                            {"re", m.eigenvalue.real()},
                             {"im", m.eigenvalue.imag()}});
     if (*json) {
       fmt::print("{}\n", j.dump(2));

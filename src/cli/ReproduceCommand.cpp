@@ -66,12 +66,14 @@ Window osc_window(const std::vector<ScanPoint>& pts, double phi) {
   return w;
 }
 
-std::string verdict(bool ok) { return ok ? "**reproduced**" : "**not reproduced**"; }
+std::string verdict(bool ok) {
+  return ok ? "**reproduced**" : "**not reproduced**";
+}
 
 void plot_scan(const fs::path& dir, const std::vector<ScanPoint>& pts) {
   std::string data = "# phi_h v_prime state_code state switches\n";
-  const std::map<analysis::State, int> code{{analysis::State::ASY, 0}, {analysis::State::HOM, 1},
-                                            {analysis::State::OSC, 2}, {analysis::State::Undecided, 3}};
+  const std::map<analysis::State, int> code{
+      {analysis::State::ASY, 0}, {analysis::State::HOM, 1}, {analysis::State::OSC, 2}, {analysis::State::Undecided, 3}};
   for (const auto& p : pts)
     data += fmt::format("{} {} {} {} {}\n", p.phi_h, p.v_prime, code.at(p.summary.state),
                         analysis::to_string(p.summary.state), p.summary.switches);
@@ -83,8 +85,9 @@ void plot_scan(const fs::path& dir, const std::vector<ScanPoint>& pts) {
       "     '' using ($3==1?$2:1/0):1 with points pt 7 ps 1.3 lc rgb 'forest-green' title 'HOM', \\\n"
       "     '' using ($3==2?$2:1/0):1 with points pt 9 ps 1.6 lc rgb 'red' title 'OSC', \\\n"
       "     '' using ($3==3?$2:1/0):1 with points pt 6 ps 1.3 lc rgb 'gray50' title 'undecided'\n";
-  const std::string script = "set terminal pngcairo size 1000,520 font 'Sans,11'\nset output 'phase_diagram.png'\n" +
-                             body + "set terminal svg size 1000,520 background rgb 'white'\nset output 'phase_diagram.svg'\n" + body;
+  const std::string script =
+      "set terminal pngcairo size 1000,520 font 'Sans,11'\nset output 'phase_diagram.png'\n" + body +
+      "set terminal svg size 1000,520 background rgb 'white'\nset output 'phase_diagram.svg'\n" + body;
   write_file_atomic(dir / "phase_diagram.gp", script);
   run_gnuplot(dir / "phase_diagram.gp");
 }
@@ -100,7 +103,9 @@ void register_reproduce_command(CLI::App& app) {
   cmd->add_option("--scale", *scale, "quick: v' scan step 0.05 (minutes); full: step 0.025")
       ->check(CLI::IsMember({"quick", "full"}))
       ->capture_default_str();
-  cmd->add_option("-j,--jobs", *jobs, "worker threads for the scans")->capture_default_str()->check(CLI::Range(1u, 1024u));
+  cmd->add_option("-j,--jobs", *jobs, "worker threads for the scans")
+      ->capture_default_str()
+      ->check(CLI::Range(1u, 1024u));
   cmd->callback([out, jobs, scale] {
     const auto t0 = std::chrono::steady_clock::now();
     const fs::path dir = *out;
@@ -132,13 +137,16 @@ void register_reproduce_command(CLI::App& app) {
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
       Config c = noisy;
       c.run.seed = seed;
-      noisy_runs.push_back(run_flux_to_dir(c, dir / (seed == 1 ? std::string("fig3b_noisy") : fmt::format("noisy_seed{}", seed)), seed == 1));
+      noisy_runs.push_back(run_flux_to_dir(
+          c, dir / (seed == 1 ? std::string("fig3b_noisy") : fmt::format("noisy_seed{}", seed)), seed == 1));
     }
     const auto& sn = noisy_runs.front();
     const auto stab = flux::homogeneous_stability(det);
 
     // ---- report.md
-    auto rf = [](const nlohmann::json& j) { return j["reversal_fraction"].is_null() ? -1.0 : j["reversal_fraction"].get<double>(); };
+    auto rf = [](const nlohmann::json& j) {
+      return j["reversal_fraction"].is_null() ? -1.0 : j["reversal_fraction"].get<double>();
+    };
     auto steps_sign = [](const nlohmann::json& j) {
       int plus = 0, minus = 0;
       for (int s : j["steps"]) (s > 0 ? plus : minus)++;
@@ -155,22 +163,26 @@ void register_reproduce_command(CLI::App& app) {
       const auto& j = noisy_runs[i];
       rsum += rf(j);
       all_irregular &= rf(j) > 0.2 && rf(j) < 0.8;  // a random order reverses half the time
-      seed_rows += fmt::format("| {} | {} | {} | {:.3f} | {} |\n", i + 1, j["state"].get<std::string>(),
-                               j["switches"].get<int>(), rf(j),
-                               j["mean_dwell"].is_null() ? "n/a" : fmt::format("{:.0f}", j["mean_dwell"].get<double>()));
+      seed_rows += fmt::format(
+          "| {} | {} | {} | {:.3f} | {} |\n", i + 1, j["state"].get<std::string>(), j["switches"].get<int>(), rf(j),
+          j["mean_dwell"].is_null() ? "n/a" : fmt::format("{:.0f}", j["mean_dwell"].get<double>()));
     }
     const double nrev = static_cast<double>(noisy_runs.size());
     std::string window_rows;
     std::vector<Window> wins;
     for (double p : phis) {
       wins.push_back(osc_window(pts, p));
-      window_rows += fmt::format("| {} | {} |\n", p, wins.back().found ? fmt::format("{:.3f} – {:.3f}", wins.back().lo, wins.back().hi) : "none");
+      window_rows +=
+          fmt::format("| {} | {} |\n", p,
+                      wins.back().found ? fmt::format("{:.3f} – {:.3f}", wins.back().lo, wins.back().hi) : "none");
     }
-    const bool c4 = wins[0].found && wins[1].found && wins[2].found && wins[1].lo < wins[0].lo && wins[2].lo < wins[1].lo;
+    const bool c4 =
+        wins[0].found && wins[1].found && wins[2].found && wins[1].lo < wins[0].lo && wins[2].lo < wins[1].lo;
     const bool c5 = !wins[4].found && !wins[5].found;
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-    std::string md = fmt::format(R"(# granclock reproduce — flux-model report
+    std::string md = fmt::format(
+        R"(# granclock reproduce — flux-model report
 
 Paper: *Irregular oscillation of bi-disperse granular gas in cyclic three compartments* (text in
 `shared/paper/`). Model and units: `shared/MODEL.md` §5–6 (r = m_l = g = 1, V = 2 v'). Cell: K = 3
@@ -232,8 +244,14 @@ Wall time of this report: {secs:.0f} s (`granclock reproduce --out {out}`).
         fmt::arg("sr_state", sr["state"].get<std::string>()), fmt::arg("rp", rp), fmt::arg("rm", rm),
         fmt::arg("v2", verdict(c2)), fmt::arg("rmean", rsum / nrev), fmt::arg("v3", verdict(all_irregular)),
         fmt::arg("t1", wins[0].lo), fmt::arg("t2", wins[1].lo), fmt::arg("t3", wins[2].lo), fmt::arg("v4", verdict(c4)),
-        fmt::arg("n5", std::count_if(pts.begin(), pts.end(), [](const ScanPoint& p) { return p.phi_h == 0.5 && p.summary.state == analysis::State::OSC; })),
-        fmt::arg("n6", std::count_if(pts.begin(), pts.end(), [](const ScanPoint& p) { return p.phi_h == 0.6 && p.summary.state == analysis::State::OSC; })),
+        fmt::arg("n5", std::count_if(pts.begin(), pts.end(),
+                                     [](const ScanPoint& p) {
+                                       return p.phi_h == 0.5 && p.summary.state == analysis::State::OSC;
+                                     })),
+        fmt::arg("n6", std::count_if(pts.begin(), pts.end(),
+                                     [](const ScanPoint& p) {
+                                       return p.phi_h == 0.6 && p.summary.state == analysis::State::OSC;
+                                     })),
         fmt::arg("v5", verdict(c5)), fmt::arg("window_rows", window_rows), fmt::arg("stab_pred", stab.prediction),
         fmt::arg("stab_g", stab.growth_rate), fmt::arg("sd_seq", sd["sequence"].dump()),
         fmt::arg("sn_seq", sn["sequence"].dump()), fmt::arg("seed_rows", seed_rows), fmt::arg("secs", secs),

@@ -53,19 +53,19 @@ enum class IntegratorKind { RK4, Adaptive };
 
 struct FluxConfig {
   FluxLawKind law = FluxLawKind::Paper;
-  double A = 1.0;                    // Eggers law amplitude (flux per unit time at n = 1)
-  double B = 10.0;                   // Eggers law exponent coefficient
+  double A = 1.0;   // Eggers law amplitude (flux per unit time at n = 1)
+  double B = 10.0;  // Eggers law exponent coefficient
   IntegratorKind integrator = IntegratorKind::RK4;
-  double dt = 0.5;                   // RK4 / Euler-Maruyama step; initial step of the adaptive one
-  double rtol = 1e-9;                // adaptive integrator: relative tolerance
-  double atol = 1e-9;                // adaptive integrator: absolute tolerance (particles)
-  double noise_K = 0.0;              // noise amplitude K_i on every directed flux (0: deterministic)
-  double initial_asymmetry = 1.0;    // light particles moved from compartment 1 to 2 at t = 0
+  double dt = 0.5;                 // RK4 / Euler-Maruyama step; initial step of the adaptive one
+  double rtol = 1e-9;              // adaptive integrator: relative tolerance
+  double atol = 1e-9;              // adaptive integrator: absolute tolerance (particles)
+  double noise_K = 0.0;            // noise amplitude K_i on every directed flux (0: deterministic)
+  double initial_asymmetry = 1.0;  // light particles moved from compartment 1 to 2 at t = 0
 };
 
 struct AnalysisConfig {
-  double f_c = 0.6;         // cluster threshold on the fraction of all particles
-  double hom_tol = 0.1;     // HOM: time-mean of max_sigma f_sigma within hom_tol of 1/K
+  double f_c = 0.6;      // cluster threshold on the fraction of all particles
+  double hom_tol = 0.1;  // HOM: time-mean of max_sigma f_sigma within hom_tol of 1/K
 };
 
 struct Config {

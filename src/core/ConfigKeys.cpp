@@ -10,10 +10,16 @@
 
 namespace granclock {
 
-int GasConfig::n_heavy() const { return static_cast<int>(std::lround(phi_h * N0)); }
+int GasConfig::n_heavy() const {
+  return static_cast<int>(std::lround(phi_h * N0));
+}
 
-std::string to_string(FluxLawKind k) { return k == FluxLawKind::Paper ? "paper" : "eggers"; }
-std::string to_string(IntegratorKind k) { return k == IntegratorKind::RK4 ? "rk4" : "adaptive"; }
+std::string to_string(FluxLawKind k) {
+  return k == FluxLawKind::Paper ? "paper" : "eggers";
+}
+std::string to_string(IntegratorKind k) {
+  return k == IntegratorKind::RK4 ? "rk4" : "adaptive";
+}
 
 namespace {
 
@@ -28,7 +34,8 @@ std::vector<KeySpec> shared_keys() {
                       "compartments form a ring (x periodic) instead of a line with end walls"));
   k.push_back(real("cell.Lx", &C::cell, &CellConfig::Lx, "r", "compartment length along x", positive()));
   k.push_back(real("cell.Ly", &C::cell, &CellConfig::Ly, "r", "compartment width along y (wall width b)", positive()));
-  k.push_back(real("cell.window_h", &C::cell, &CellConfig::window_h, "r", "height of the window's lower rim", non_negative()));
+  k.push_back(
+      real("cell.window_h", &C::cell, &CellConfig::window_h, "r", "height of the window's lower rim", non_negative()));
   k.push_back(real("cell.window_H", &C::cell, &CellConfig::window_H, "r", "height of the window slot", positive()));
   k.push_back(real("cell.window_width", &C::cell, &CellConfig::window_width, "r",
                    "horizontal extent of the window, centred; 0 = the full wall width Ly", non_negative()));
@@ -37,16 +44,19 @@ std::vector<KeySpec> shared_keys() {
   k.push_back(real("gas.phi_h", &C::gas, &GasConfig::phi_h, "", "heavy fraction N_h0/N0", closed(0, 1)));
   k.push_back(real("gas.mass_ratio", &C::gas, &GasConfig::mass_ratio, "m_l", "heavy mass m_h/m_l", positive()));
   k.push_back(real("gas.e", &C::gas, &GasConfig::e, "", "sphere-sphere restitution", closed(0, 1)));
-  k.push_back(real("gas.e_wall", &C::gas, &GasConfig::e_wall, "", "restitution of walls, rims and floor", closed(0, 1)));
+  k.push_back(
+      real("gas.e_wall", &C::gas, &GasConfig::e_wall, "", "restitution of walls, rims and floor", closed(0, 1)));
   // [drive]
   k.push_back(real("drive.v_prime", &C::drive, &DriveConfig::v_prime, "sqrt(4 g r)",
                    "normalised saw-tooth plate speed; V = 2 v'", positive()));
   // [run]
   k.push_back(real("run.t_end", &C::run, &RunConfig::t_end, "sqrt(r/g)", "simulated time", positive()));
-  k.push_back(real("run.dt_sample", &C::run, &RunConfig::dt_sample, "sqrt(r/g)", "interval between samples", positive()));
+  k.push_back(
+      real("run.dt_sample", &C::run, &RunConfig::dt_sample, "sqrt(r/g)", "interval between samples", positive()));
   k.push_back(integer("run.seed", &C::run, &RunConfig::seed, "", "master seed of all random streams",
                       closed(0, 9.007199254740992e15)));
-  k.push_back(real("run.t_skip", &C::run, &RunConfig::t_skip, "sqrt(r/g)", "transient excluded from the analysis", non_negative()));
+  k.push_back(real("run.t_skip", &C::run, &RunConfig::t_skip, "sqrt(r/g)", "transient excluded from the analysis",
+                   non_negative()));
   // [flux]
   k.push_back(choice("flux.law", &C::flux, &FluxConfig::law,
                      "flux law: bidisperse energy-balance law of the paper, or Eggers' F(n) = A n^2 exp(-B n^2)",
@@ -54,11 +64,14 @@ std::vector<KeySpec> shared_keys() {
   k.push_back(real("flux.A", &C::flux, &FluxConfig::A, "1/sqrt(r/g)", "Eggers law amplitude", positive()));
   k.push_back(real("flux.B", &C::flux, &FluxConfig::B, "", "Eggers law exponent coefficient", positive()));
   k.push_back(choice("flux.integrator", &C::flux, &FluxConfig::integrator,
-                     "deterministic integrator: fixed-step RK4 or adaptive Dormand-Prince 5(4)",
-                     {"rk4", "adaptive"}, {IntegratorKind::RK4, IntegratorKind::Adaptive}));
-  k.push_back(real("flux.dt", &C::flux, &FluxConfig::dt, "sqrt(r/g)", "integration step (initial step if adaptive)", positive()));
-  k.push_back(real("flux.rtol", &C::flux, &FluxConfig::rtol, "", "adaptive integrator relative tolerance", closed(1e-15, 1e-2)));
-  k.push_back(real("flux.atol", &C::flux, &FluxConfig::atol, "particles", "adaptive integrator absolute tolerance", closed(1e-15, 1)));
+                     "deterministic integrator: fixed-step RK4 or adaptive Dormand-Prince 5(4)", {"rk4", "adaptive"},
+                     {IntegratorKind::RK4, IntegratorKind::Adaptive}));
+  k.push_back(real("flux.dt", &C::flux, &FluxConfig::dt, "sqrt(r/g)", "integration step (initial step if adaptive)",
+                   positive()));
+  k.push_back(real("flux.rtol", &C::flux, &FluxConfig::rtol, "", "adaptive integrator relative tolerance",
+                   closed(1e-15, 1e-2)));
+  k.push_back(real("flux.atol", &C::flux, &FluxConfig::atol, "particles", "adaptive integrator absolute tolerance",
+                   closed(1e-15, 1)));
   k.push_back(real("flux.noise_K", &C::flux, &FluxConfig::noise_K, "sqrt(particles)",
                    "noise amplitude K_i on every directed window flux; 0 = deterministic", non_negative(100)));
   k.push_back(real("flux.initial_asymmetry", &C::flux, &FluxConfig::initial_asymmetry, "particles",
@@ -80,10 +93,14 @@ std::string number_text(double x) {
 
 std::string KeySpec::type_name() const {
   switch (type) {
-    case ValueType::Bool: return "boolean";
-    case ValueType::Int: return "integer";
-    case ValueType::Real: return "real";
-    case ValueType::String: return "string";
+    case ValueType::Bool:
+      return "boolean";
+    case ValueType::Int:
+      return "integer";
+    case ValueType::Real:
+      return "real";
+    case ValueType::String:
+      return "string";
   }
   return "?";
 }
@@ -119,14 +136,17 @@ std::string format_value(const ConfigValue& v) {
   return std::visit(
       [](const auto& x) -> std::string {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, bool>) return x ? "true" : "false";
-        else if constexpr (std::is_same_v<T, std::string>) return "\"" + x + "\"";
+        if constexpr (std::is_same_v<T, bool>)
+          return x ? "true" : "false";
+        else if constexpr (std::is_same_v<T, std::string>)
+          return "\"" + x + "\"";
         else if constexpr (std::is_same_v<T, double>) {
           // Shortest text that round-trips, always with a '.' or exponent so TOML reads a float.
           std::string s = fmt::format("{}", x);
           if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
           return s;
-        } else return fmt::format("{}", x);
+        } else
+          return fmt::format("{}", x);
       },
       v);
 }
@@ -134,8 +154,8 @@ std::string format_value(const ConfigValue& v) {
 void assign(Config& cfg, const KeySpec& spec, const ConfigValue& value) {
   ConfigValue v = value;
   auto fail = [&](const std::string& why) {
-    throw ConfigError(fmt::format("config key '{}': {} (got {}; allowed: {} {})", spec.name, why,
-                                  format_value(value), spec.type_name(), spec.range_text()));
+    throw ConfigError(fmt::format("config key '{}': {} (got {}; allowed: {} {})", spec.name, why, format_value(value),
+                                  spec.type_name(), spec.range_text()));
   };
   switch (spec.type) {
     case ValueType::Bool:
@@ -143,8 +163,7 @@ void assign(Config& cfg, const KeySpec& spec, const ConfigValue& value) {
       break;
     case ValueType::String:
       if (!std::holds_alternative<std::string>(v)) fail("expected a string");
-      if (std::find(spec.choices.begin(), spec.choices.end(), std::get<std::string>(v)) ==
-          spec.choices.end())
+      if (std::find(spec.choices.begin(), spec.choices.end(), std::get<std::string>(v)) == spec.choices.end())
         fail("value not allowed");
       break;
     case ValueType::Int: {
@@ -213,14 +232,16 @@ void validate(const Config& c) {
   if (c.run.t_skip >= c.run.t_end)
     fail(fmt::format("config key 'run.t_skip': must be below run.t_end = {} (got {})", c.run.t_end, c.run.t_skip));
   if (c.run.dt_sample > c.run.t_end)
-    fail(fmt::format("config key 'run.dt_sample': must not exceed run.t_end = {} (got {})", c.run.t_end, c.run.dt_sample));
+    fail(fmt::format("config key 'run.dt_sample': must not exceed run.t_end = {} (got {})", c.run.t_end,
+                     c.run.dt_sample));
   if (c.flux.dt > c.run.dt_sample)
     fail(fmt::format("config key 'flux.dt': must not exceed run.dt_sample = {} (got {})", c.run.dt_sample, c.flux.dt));
   if (c.run.t_end / c.run.dt_sample > 1e8)
     fail(fmt::format("config key 'run.dt_sample': t_end/dt_sample = {:.3g} samples exceeds the allowed 1e8",
                      c.run.t_end / c.run.dt_sample));
   if (c.cell.window_width > c.cell.Ly)
-    fail(fmt::format("config key 'cell.window_width': must be in [0, cell.Ly = {}] (got {})", c.cell.Ly, c.cell.window_width));
+    fail(fmt::format("config key 'cell.window_width': must be in [0, cell.Ly = {}] (got {})", c.cell.Ly,
+                     c.cell.window_width));
   if (std::abs(c.flux.initial_asymmetry) > c.gas.n_light())
     fail(fmt::format("config key 'flux.initial_asymmetry': must be in [-N_light, N_light] = [-{0}, {0}] (got {1})",
                      c.gas.n_light(), c.flux.initial_asymmetry));

@@ -14,9 +14,15 @@ struct Range {
   bool max_open = false;
 };
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
-inline Range closed(double lo, double hi) { return {lo, hi, false, false}; }
-inline Range positive(double hi = kInf) { return {0.0, hi, true, false}; }
-inline Range non_negative(double hi = kInf) { return {0.0, hi, false, false}; }
+inline Range closed(double lo, double hi) {
+  return {lo, hi, false, false};
+}
+inline Range positive(double hi = kInf) {
+  return {0.0, hi, true, false};
+}
+inline Range non_negative(double hi = kInf) {
+  return {0.0, hi, false, false};
+}
 
 inline KeySpec base(std::string name, ValueType type, std::string unit, std::string doc, Range r) {
   KeySpec k;
@@ -32,8 +38,8 @@ inline KeySpec base(std::string name, ValueType type, std::string unit, std::str
 }
 
 template <class Section, class Field>
-KeySpec real(std::string name, Section Config::*sec, Field Section::*field, std::string unit,
-             std::string doc, Range r) {
+KeySpec real(std::string name, Section Config::*sec, Field Section::*field, std::string unit, std::string doc,
+             Range r) {
   KeySpec k = base(std::move(name), ValueType::Real, std::move(unit), std::move(doc), r);
   k.set = [sec, field](Config& c, const ConfigValue& v) { (c.*sec).*field = std::get<double>(v); };
   k.get = [sec, field](const Config& c) { return ConfigValue{(c.*sec).*field}; };
@@ -41,15 +47,13 @@ KeySpec real(std::string name, Section Config::*sec, Field Section::*field, std:
 }
 
 template <class Section, class Field>
-KeySpec integer(std::string name, Section Config::*sec, Field Section::*field, std::string unit,
-                std::string doc, Range r) {
+KeySpec integer(std::string name, Section Config::*sec, Field Section::*field, std::string unit, std::string doc,
+                Range r) {
   KeySpec k = base(std::move(name), ValueType::Int, std::move(unit), std::move(doc), r);
   k.set = [sec, field](Config& c, const ConfigValue& v) {
     (c.*sec).*field = static_cast<Field>(std::get<std::int64_t>(v));
   };
-  k.get = [sec, field](const Config& c) {
-    return ConfigValue{static_cast<std::int64_t>((c.*sec).*field)};
-  };
+  k.get = [sec, field](const Config& c) { return ConfigValue{static_cast<std::int64_t>((c.*sec).*field)}; };
   return k;
 }
 

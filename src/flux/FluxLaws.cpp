@@ -14,8 +14,7 @@ PaperFluxLaw::PaperFluxLaw(const Config& cfg)
 
 double PaperFluxLaw::per_sphere(double m, double T) const {
   const double g = balance_.g;
-  return b_over_omega_ * std::sqrt(T / (2 * pi * m)) * std::exp(-m * g * h_ / T) *
-         (-std::expm1(-m * g * H_ / T));
+  return b_over_omega_ * std::sqrt(T / (2 * pi * m)) * std::exp(-m * g * h_ / T) * (-std::expm1(-m * g * H_ / T));
 }
 
 double PaperFluxLaw::dlog_per_sphere_dT(double m, double T) const {
@@ -67,8 +66,7 @@ FluxJacobian EggersFluxLaw::jacobian(double Nl, double Nh) const {
   // F_i = N0 F(n) s_i with s_i = N_i/N: dF_i/dN_j = F'(n) s_i + N0 F(n) (delta_ij - s_i)/N.
   const double n = N / N0_, Fn = N0_ * F(n), dFn = dF(n);
   const double sl = Nl / N, sh = Nh / N;
-  return {dFn * sl + Fn * (1 - sl) / N, dFn * sl - Fn * sl / N, dFn * sh - Fn * sh / N,
-          dFn * sh + Fn * (1 - sh) / N};
+  return {dFn * sl + Fn * (1 - sl) / N, dFn * sl - Fn * sl / N, dFn * sh - Fn * sh / N, dFn * sh + Fn * (1 - sh) / N};
 }
 
 FluxLaw make_flux_law(const Config& cfg) {

@@ -81,7 +81,8 @@ void run_adaptive(const FluxModel<Law>& model, State y, const Config& cfg, FluxR
   namespace odeint = boost::numeric::odeint;
   Recorder<Law> rec(model, y, res);
   std::vector<double> times;
-  for (std::int64_t s = 0, n = sample_count(cfg); s <= n; ++s) times.push_back(static_cast<double>(s) * cfg.run.dt_sample);
+  for (std::int64_t s = 0, n = sample_count(cfg); s <= n; ++s)
+    times.push_back(static_cast<double>(s) * cfg.run.dt_sample);
   std::int64_t calls = 0;
   auto system = [&](const State& x, State& dxdt, double) {
     ++calls;
@@ -195,9 +196,12 @@ FluxRunResult run_flux_model(const Config& cfg) {
       [&](const auto& law) {
         FluxModel model(law, CompartmentGraph(cfg.cell.K, cfg.cell.cyclic));
         const State y0 = initial_state(cfg);
-        if (cfg.flux.noise_K > 0) run_noisy(model, y0, cfg, res);
-        else if (cfg.flux.integrator == IntegratorKind::Adaptive) run_adaptive(model, y0, cfg, res);
-        else run_rk4(model, y0, cfg, res);
+        if (cfg.flux.noise_K > 0)
+          run_noisy(model, y0, cfg, res);
+        else if (cfg.flux.integrator == IntegratorKind::Adaptive)
+          run_adaptive(model, y0, cfg, res);
+        else
+          run_rk4(model, y0, cfg, res);
       },
       make_flux_law(cfg));
   res.stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -11,9 +11,9 @@
 namespace granclock::flux {
 
 struct FluxRunStats {
-  std::string integrator;      // "rk4", "adaptive" or "euler-maruyama"
-  double dt_effective = 0;     // fixed step actually used (dt_sample / steps per sample)
-  std::int64_t steps = 0;      // accepted steps
+  std::string integrator;   // "rk4", "adaptive" or "euler-maruyama"
+  double dt_effective = 0;  // fixed step actually used (dt_sample / steps per sample)
+  std::int64_t steps = 0;   // accepted steps
   std::int64_t rhs_calls = 0;
   std::int64_t clipped_steps = 0;  // noisy: steps in which a compartment's outflow was capped
   double max_total_drift = 0;      // max |sum_s N_i,s - N_i0| over samples and species

@@ -159,8 +159,10 @@ SaddleNode eggers_one_cluster_saddle_node(int K) {
   const double phi = (std::sqrt(5.0) - 1) / 2;
   double c = b - phi * (b - a), d = a + phi * (b - a);
   for (int it = 0; it < 200 && b - a > 1e-14; ++it) {
-    if (B_of(c) < B_of(d)) b = d;
-    else a = c;
+    if (B_of(c) < B_of(d))
+      b = d;
+    else
+      a = c;
     c = b - phi * (b - a);
     d = a + phi * (b - a);
   }

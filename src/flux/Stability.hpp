@@ -17,9 +17,9 @@ struct StabilityMode {
 };
 
 struct StabilityReport {
-  double Nl, Nh;      // homogeneous content of one compartment
-  double T;           // its temperature (NaN for laws without one)
-  FluxJacobian G;     // dF_i/dN_j at the homogeneous state (includes dT/dN)
+  double Nl, Nh;                     // homogeneous content of one compartment
+  double T;                          // its temperature (NaN for laws without one)
+  FluxJacobian G;                    // dF_i/dN_j at the homogeneous state (includes dT/dN)
   std::vector<StabilityMode> modes;  // two per Laplacian mode j >= 1
   double growth_rate;                // max Re over the modes
   bool oscillatory;                  // the fastest-growing mode has Im != 0
@@ -38,7 +38,9 @@ struct StabilityReport {
 [[nodiscard]] std::vector<double> linear_noise_covariance(const Config& cfg);
 
 // Eggers' law on K compartments: the homogeneous state loses stability at F'(1/K) = 0, B = K^2.
-[[nodiscard]] inline double eggers_homogeneous_critical_B(int K) { return double(K) * K; }
+[[nodiscard]] inline double eggers_homogeneous_critical_B(int K) {
+  return double(K) * K;
+}
 // Saddle-node where the one-cluster state (n1, n2 = (1-n1)/(K-1) elsewhere) appears on a ring:
 // F(n1) = F(n2) and F'(n1) + F'(n2)/(K-1) = 0, i.e. the minimum over n1 of
 // B(n1) = 2 ln(n1/n2) / (n1^2 - n2^2). Independent of A.

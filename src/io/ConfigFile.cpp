@@ -2,10 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <toml++/toml.h>
 #include <algorithm>
 #include <fstream>
 #include <sstream>
-#include <toml++/toml.h>
 
 namespace granclock {
 
@@ -17,7 +17,9 @@ ConfigValue to_value(const toml::node& node, const std::string& name) {
   if (auto d = node.value_exact<double>()) return *d;
   if (auto s = node.value_exact<std::string>()) return *s;
   throw ConfigError(fmt::format("config key '{}': expected a boolean, number or string (got a {})", name,
-                                node.is_array() ? "array" : node.is_table() ? "table" : "date/time"));
+                                node.is_array()   ? "array"
+                                : node.is_table() ? "table"
+                                                  : "date/time"));
 }
 
 }  // namespace
@@ -36,8 +38,8 @@ void apply_toml_text(Config& cfg, const std::string& text, const std::string& or
     if (std::find(ignored_sections.begin(), ignored_sections.end(), section) != ignored_sections.end()) continue;
     const auto* table = sec_node.as_table();
     if (!table)
-      throw ConfigError(fmt::format("{}: '{}' must be a [section] (keys live in sections, see docs/CONFIG.md)",
-                                    origin, section));
+      throw ConfigError(
+          fmt::format("{}: '{}' must be a [section] (keys live in sections, see docs/CONFIG.md)", origin, section));
     for (const auto& [key, node] : *table) {
       std::string name = section + "." + std::string(key.str());
       const KeySpec* spec = find_key(name);
@@ -64,8 +66,9 @@ Config load_config(const ConfigSource& src) {
 }
 
 std::string resolved_toml(const Config& cfg) {
-  std::string out = "# granclock resolved configuration: every key, defaults included.\n"
-                    "# Re-run exactly with: granclock <command> config.toml --out DIR\n";
+  std::string out =
+      "# granclock resolved configuration: every key, defaults included.\n"
+      "# Re-run exactly with: granclock <command> config.toml --out DIR\n";
   std::string section;
   for (const auto& k : config_keys()) {
     if (k.section() != section) {

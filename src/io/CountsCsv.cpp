@@ -56,7 +56,8 @@ CountSeries read_counts_csv(const std::filesystem::path& file) {
       if (end == std::string::npos) end = line.size();
       std::string_view cell(line.data() + pos, end - pos);
       double x = 0;
-      if (cell == "nan") x = std::numeric_limits<double>::quiet_NaN();
+      if (cell == "nan")
+        x = std::numeric_limits<double>::quiet_NaN();
       else {
         auto [p, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), x);
         if (ec != std::errc() || p != cell.data() + cell.size())

@@ -34,15 +34,16 @@ std::string panel(const std::string& prefix, int K, const std::string& ylabel, b
 void run_gnuplot(const std::filesystem::path& script) {
   const auto dir = script.parent_path().empty() ? std::filesystem::path(".") : script.parent_path();
   const auto err = dir / (script.filename().string() + ".log");
-  const std::string cmd = fmt::format("cd '{}' && gnuplot '{}' 2> '{}'", dir.string(), script.filename().string(),
-                                      err.filename().string());
+  const std::string cmd =
+      fmt::format("cd '{}' && gnuplot '{}' 2> '{}'", dir.string(), script.filename().string(), err.filename().string());
   if (std::system(cmd.c_str()) != 0) {
     std::string log;
     try {
       log = read_file(err);
     } catch (...) {
     }
-    throw std::runtime_error(fmt::format("gnuplot failed on '{}' (is gnuplot-nox installed?): {}", script.string(), log));
+    throw std::runtime_error(
+        fmt::format("gnuplot failed on '{}' (is gnuplot-nox installed?): {}", script.string(), log));
   }
   std::filesystem::remove(err);
 }

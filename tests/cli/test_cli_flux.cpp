@@ -1,10 +1,10 @@
 // End-to-end: the granclock executable on small configs; outputs parse and agree with the library.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sys/wait.h>
 
 #include "flux/FluxRun.hpp"
 #include "io/ConfigFile.hpp"

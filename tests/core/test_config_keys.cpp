@@ -54,13 +54,20 @@ TEST(ConfigKeys, RejectionsNameTheKeyValueAndRange) {
     const char* set;
     const char* must_contain;
   } cases[] = {
-      {"gas.e=1.5", "'gas.e'"},           {"cell.K=1", "'cell.K'"},
-      {"gas.phi_h=1.2", "'gas.phi_h'"},   {"gas.phi_h=-0.1", "'gas.phi_h'"},
-      {"run.t_end=-5", "'run.t_end'"},    {"run.dt_sample=0", "'run.dt_sample'"},
-      {"run.t_skip=-1", "'run.t_skip'"},  {"flux.noise_K=-1", "'flux.noise_K'"},
-      {"cell.K=2.5", "'cell.K'"},         {"cell.cyclic=3", "'cell.cyclic'"},
-      {"flux.law=euler", "'flux.law'"},   {"gas.e=abc", "'gas.e'"},
-      {"no.such=1", "'no.such'"},         {"gas.e", "expected section.key=value"},
+      {"gas.e=1.5", "'gas.e'"},
+      {"cell.K=1", "'cell.K'"},
+      {"gas.phi_h=1.2", "'gas.phi_h'"},
+      {"gas.phi_h=-0.1", "'gas.phi_h'"},
+      {"run.t_end=-5", "'run.t_end'"},
+      {"run.dt_sample=0", "'run.dt_sample'"},
+      {"run.t_skip=-1", "'run.t_skip'"},
+      {"flux.noise_K=-1", "'flux.noise_K'"},
+      {"cell.K=2.5", "'cell.K'"},
+      {"cell.cyclic=3", "'cell.cyclic'"},
+      {"flux.law=euler", "'flux.law'"},
+      {"gas.e=abc", "'gas.e'"},
+      {"no.such=1", "'no.such'"},
+      {"gas.e", "expected section.key=value"},
       {"run.t_skip=300000", "'run.t_skip'"},
   };
   for (const auto& cs : cases) {

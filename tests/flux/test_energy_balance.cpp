@@ -31,7 +31,9 @@ EnergyBalance paper_balance(double v_prime = 0.85, double e_wall = 0.9) {
 }
 
 // 1-D Maxwellian of the velocity component normal to a wall, for mass m at temperature T.
-double maxwell1d(double u, double m, double T) { return std::sqrt(m / (2 * pi * T)) * std::exp(-m * u * u / (2 * T)); }
+double maxwell1d(double u, double m, double T) {
+  return std::sqrt(m / (2 * pi * T)) * std::exp(-m * u * u / (2 * T));
+}
 
 }  // namespace
 
@@ -68,9 +70,9 @@ TEST(EnergyBalanceCoefficients, FloorInputMatchesQuadrature) {
   for (auto [N, m] : {std::pair{Nl, eb.m.m_l}, std::pair{Nh, eb.m.m_h}}) {
     const double n0 = N * m * eb.g / (eb.geom.area * T);  // barometric density at the floor
     // Impacts per area and time n0 u f(u) du, each gaining m e_w (1 + e_w) V u to first order in V.
-    input += eb.geom.area * n0 *
-             simpson([&](double u) { return u * maxwell1d(u, m, T) * m * ew * (1 + ew) * V * u; }, 0,
-                     40 * std::sqrt(T / m));
+    input +=
+        eb.geom.area * n0 *
+        simpson([&](double u) { return u * maxwell1d(u, m, T) * m * ew * (1 + ew) * V * u; }, 0, 40 * std::sqrt(T / m));
   }
   EXPECT_NEAR(input, eb.coefficients(Nl, Nh).gamma, 1e-8 * input);
 }
@@ -101,7 +103,9 @@ TEST(EnergyBalanceCoefficients, CollisionLossMatchesQuadrature) {
   for (int i = 0; i < 2; ++i)
     for (int j = i; j < 2; ++j) {
       const double mu = m[i] * m[j] / (m[i] + m[j]);
-      auto n = [&](int s, double z) { return N[s] * m[s] * eb.g / (eb.geom.area * T) * std::exp(-m[s] * eb.g * z / T); };
+      auto n = [&](int s, double z) {
+        return N[s] * m[s] * eb.g / (eb.geom.area * T) * std::exp(-m[s] * eb.g * z / T);
+      };
       const double overlap = eb.geom.area * simpson([&](double z) { return n(i, z) * n(j, z); }, 0, 60 * T / eb.g);
       // Loss rate per pair density: sigma^2 Int d^3g f(g) Int_{g.n>0} d^2n (g.n) (1-e^2) mu/2 (g.n)^2,
       // the hemisphere integral of (g.n)^3 being pi g^3 / 2; f is the Maxwellian of the relative velocity.
