@@ -103,3 +103,17 @@ void BM_EventTreeRandomUpdate(benchmark::State& state) {
 BENCHMARK(BM_EventTreeRandomUpdate)->Arg(1600)->Arg(32000);
 
 }  // namespace
+
+namespace {
+// The random-number cost included in the two tree benchmarks above (subtract it).
+void BM_TreeBenchmarkRngBaseline(benchmark::State& state) {
+  std::mt19937_64 rng(3);
+  std::exponential_distribution<double> wait(1.0);
+  std::uniform_int_distribution<std::size_t> pick(0, 1599);
+  double s = 0;
+  for (auto _ : state) s += wait(rng) + static_cast<double>(pick(rng));
+  benchmark::DoNotOptimize(s);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK(BM_TreeBenchmarkRngBaseline);
+}  // namespace

@@ -1,8 +1,9 @@
 #pragma once
 // A tournament tree (complete binary tree of winners) over a fixed set of leaves, one per sphere
-// plus system slots. Updating a leaf is log2(leaves) comparisons along one path, the minimum is the
-// root, memory is two flat arrays. Ties are broken by the lower leaf index, so the event order is
-// a pure function of the event times (determinism).
+// plus system slots. Updating a leaf is at most log2(leaves) comparisons along one path (it stops
+// as soon as a winner is unchanged), the minimum is the root, memory is one flat array of
+// 16-byte nodes {time, leaf} with siblings side by side. Ties are broken by the lower leaf index,
+// so the event order is a pure function of the event times (determinism).
 #include <cstdint>
 #include <vector>
 
@@ -17,25 +18,22 @@ class EventTree {
 
   void set(std::size_t leaf, double t) {
     std::size_t k = cap_ + leaf;
-    node_t_[k] = t;
+    node_[k].t = t;
     k >>= 1;
     while (k >= 1) {
-      const std::size_t l = 2 * k;
-      const double tl = node_t_[l], tr = node_t_[l + 1];
-      const std::uint32_t il = node_i_[l], ir = node_i_[l + 1];
-      const bool left = (tl < tr) | ((tl == tr) & (il < ir));  // no short-circuit: selects, not jumps
-      const double tw = left ? tl : tr;
-      const std::uint32_t iw = left ? il : ir;
+      const Node& l = node_[2 * k];
+      const Node& r = node_[2 * k + 1];
+      const bool left = (l.t < r.t) | ((l.t == r.t) & (l.leaf < r.leaf));  // selects, not jumps
+      const Node w = left ? l : r;
       // Unchanged winner: every node above is unchanged too (most updates stop within a few levels).
-      if (node_t_[k] == tw && node_i_[k] == iw) break;
-      node_t_[k] = tw;
-      node_i_[k] = iw;
+      if (node_[k].t == w.t && node_[k].leaf == w.leaf) break;
+      node_[k] = w;
       k >>= 1;
     }
   }
-  [[nodiscard]] std::uint32_t top() const { return node_i_[1]; }
-  [[nodiscard]] double top_time() const { return node_t_[1]; }
-  [[nodiscard]] double time(std::size_t leaf) const { return node_t_[cap_ + leaf]; }
+  [[nodiscard]] std::uint32_t top() const { return node_[1].leaf; }
+  [[nodiscard]] double top_time() const { return node_[1].t; }
+  [[nodiscard]] double time(std::size_t leaf) const { return node_[cap_ + leaf].t; }
   [[nodiscard]] std::size_t leaves() const { return leaves_; }
   // Subtracts dt from every key and rebuilds the winners (time re-basing).
   void shift(double dt);
@@ -43,10 +41,16 @@ class EventTree {
   [[nodiscard]] bool consistent() const;
 
  private:
+  struct alignas(16) Node {
+    double t = kNever;
+    std::uint32_t leaf = 0;
+  };
+  [[nodiscard]] static const Node& winner(const Node& l, const Node& r) {
+    return (l.t < r.t) | ((l.t == r.t) & (l.leaf < r.leaf)) ? l : r;
+  }
   void rebuild();
   std::size_t leaves_ = 0, cap_ = 1;
-  std::vector<double> node_t_;
-  std::vector<std::uint32_t> node_i_;
+  std::vector<Node> node_;
 };
 
 }  // namespace granclock::md
