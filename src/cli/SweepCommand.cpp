@@ -47,7 +47,7 @@ std::string axes_text(const SweepPlan& plan, const SweepRun& run) {
 
 // A typo in sweep.model should fail once, before hundreds of runs fail one by one.
 void check_model(const SweepPlan& plan, const CLI::App& app) {
-  if (plan.command != kDefaultCommand) return;  // a custom command: the user knows what it runs
+  if (plan.command.size() < 2 || plan.command[0] != "{exe}" || plan.command[1] != "{model}") return;  // custom
   bool known = plan.model != "sweep";
   try {
     (void)app.get_subcommand(plan.model);
@@ -57,6 +57,17 @@ void check_model(const SweepPlan& plan, const CLI::App& app) {
   if (!known)
     throw ConfigError(fmt::format("sweep.model = \"{}\": not a granclock sub-command that runs a model (e.g. flux, md)",
                                   plan.model));
+}
+
+// The default command asks for --no-plot (a figure per run is wasted time in a sweep); a model
+// sub-command without that flag gets the command without it.
+SweepPlan adapt_command(SweepPlan plan, const CLI::App& app) {
+  if (plan.command != kDefaultCommand) return plan;
+  try {
+    if (app.get_subcommand(plan.model)->get_option_no_throw("--no-plot") == nullptr) plan.command.pop_back();
+  } catch (const CLI::OptionNotFound&) {  // an unknown model: check_model says so
+  }
+  return plan;
 }
 
 void report_failures(const SweepPlan& plan, const std::vector<SweepRun>& runs, const RunStore& store,
@@ -179,7 +190,7 @@ void run_slurm(const SweepOptions& o, const SweepPlan& plan, const std::vector<S
 }
 
 void run_sweep(const SweepOptions& o, const CLI::App& app) {
-  const SweepPlan plan = load_plan(o.plan_file);
+  const SweepPlan plan = adapt_command(load_plan(o.plan_file), app);
   const auto runs = expand_plan(plan);
   const RunStore store(o.out_dir);
   const fs::path exe = self_executable();
@@ -213,8 +224,9 @@ void run_sweep(const SweepOptions& o, const CLI::App& app) {
              point_count(plan), plan.replicas, plan.model, store.dir().string(), lo.jobs);
   const auto r = run_local(plan, runs, store, lo);
   finish_local(plan, runs, store, r);
-  fmt::print("all {} runs complete ({} now, {} before); collect with: granclock sweep {} --out {} --collect\n", r.total,
-             r.completed, r.complete_before, o.plan_file, o.out_dir);
+  fmt::print("all {} runs complete ({} now, {} before)\n", r.total, r.completed, r.complete_before);
+  // A finished local sweep is collected at once, so one command gives the table and the figure.
+  run_collect(o, plan, runs, store);
 }
 
 }  // namespace
@@ -230,7 +242,7 @@ void register_sweep_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--retry-failed", o->retry_failed, "also redo runs whose last attempt failed");
   auto* collect = cmd->add_flag("--collect", o->collect, "gather complete runs into phase_diagram.csv and draw it");
-  cmd->add_flag("--no-plot", o->no_plot, "with --collect: the tables only");
+  cmd->add_flag("--no-plot", o->no_plot, "collect the tables only, no figure");
   auto* status = cmd->add_flag("--status", o->status, "count complete / failed / pending runs and show failures");
   auto* slurm = cmd->add_flag("--slurm", o->slurm, "write DIR/sweep.sbatch (a job array) and submit it with sbatch");
   auto* task = cmd->add_option("--task", o->task, "run array task ID's chunk of runs (what the job array calls)")

@@ -96,6 +96,13 @@ std::string range_command(const char* which, const SweepPlan& plan, const PlotAx
   return s + fmt::format("set {}range [{}:{}]\n", which, lo - pad, hi + pad);
 }
 
+// Axis titles: the paper's symbols for the keys of its Fig. 1(d), the key itself for any other.
+std::string axis_title(const std::string& key) {
+  if (key == "drive.v_prime") return "driving velocity v' = v / sqrt(4 g r)   [drive.v_prime]";
+  if (key == "gas.phi_h") return "heavy fraction Phi_h = N_h / N_0   [gas.phi_h]";
+  return key;
+}
+
 struct StateStyle {
   const char* state;
   int point_type;
@@ -191,10 +198,10 @@ CollectResult collect(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
   const std::string title = plan.description.empty() ? fmt::format("granclock sweep: {} model", plan.model)
                                                      : plan.description;
   body += fmt::format("set title {} noenhanced\n",
-                      gnuplot_string(fmt::format("{} (majority of {} replica{})", title, plan.replicas,
-                                                 plan.replicas > 1 ? "s" : "")));
-  body += fmt::format("set xlabel {} noenhanced\n", gnuplot_string(xi >= 0 ? plan.axes[std::size_t(xi)].key : ""));
-  body += fmt::format("set ylabel {} noenhanced\n", gnuplot_string(yi >= 0 ? plan.axes[std::size_t(yi)].key : ""));
+                      gnuplot_string(plan.replicas > 1 ? fmt::format("{} (majority of {} replicas)", title, plan.replicas)
+                                                       : title));
+  body += fmt::format("set xlabel {} noenhanced\n", gnuplot_string(xi >= 0 ? axis_title(plan.axes[std::size_t(xi)].key) : ""));
+  body += fmt::format("set ylabel {} noenhanced\n", gnuplot_string(yi >= 0 ? axis_title(plan.axes[std::size_t(yi)].key) : ""));
   body += range_command("x", plan, px) + range_command("y", plan, py);
   std::string plots;
   for (const auto& style : kStyles) {

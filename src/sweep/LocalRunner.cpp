@@ -214,7 +214,7 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
   auto progress_line = [&] {
     const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
     const int done = res.complete_before + res.completed;
-    const int left = static_cast<int>(queue.size() + deferred.size() + running.size());
+    const int left = res.total - done - res.failed - res.failed_before - res.busy;  // running included
     std::string eta = "--";
     if (finished_now > 0 && left > 0) eta = duration_text(elapsed / finished_now * left);
     if (left == 0) eta = "0:00:00";

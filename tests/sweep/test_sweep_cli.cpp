@@ -353,3 +353,30 @@ TEST(SweepCli, SlurmSubmitsWithSbatchOrSaysWhyNot) {
   EXPECT_NE(sub.output.find("submitted job array 4242"), std::string::npos) << sub.output;
   EXPECT_EQ(slurp(bin / "args"), "--parsable " + (fs::path(out) / "sweep.sbatch").string() + "\n");
 }
+
+TEST(SweepCli, TheMdModelRunsThroughTheSameMachinery) {
+  // Model-agnostic: `granclock md` writes the same files as `granclock flux`.
+  TempDir tmp;
+  const auto plan = write_text(tmp / "md.toml", R"([sweep]
+model = "md"
+replicas = 2
+axes.drive.v_prime = [0.8, 1.2]
+[run]
+t_end = 5.0
+t_skip = 0.0
+dt_sample = 1.0
+)")
+                        .string();
+  const auto out = tmp / "out";
+  const auto r = run({"sweep", plan, "--out", out.string(), "-j", "2", "--no-plot"}, tmp);
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  const auto table = slurp(out / "phase_diagram.csv");
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 5) << table;
+  const auto runs = expand_plan(load_plan(plan));
+  const RunStore store(out);
+  for (const auto& run : runs) {
+    EXPECT_EQ(store.status(run), RunStatus::Complete);
+    EXPECT_TRUE(fs::exists(store.run_dir(run) / "out" / "counts.csv"));
+  }
+  EXPECT_NE(runs[0].seed, runs[1].seed);
+}
