@@ -55,8 +55,8 @@ void check_model(const SweepPlan& plan, const CLI::App& app) {
     known = false;
   }
   if (!known)
-    throw ConfigError(fmt::format("sweep.model = \"{}\": not a granclock sub-command that runs a model (e.g. flux, md)",
-                                  plan.model));
+    throw ConfigError(
+        fmt::format("sweep.model = \"{}\": not a granclock sub-command that runs a model (e.g. flux, md)", plan.model));
 }
 
 // The default command asks for --no-plot (a figure per run is wasted time in a sweep); a model
@@ -158,15 +158,17 @@ void run_slurm(const SweepOptions& o, const SweepPlan& plan, const std::vector<S
   fmt::print("wrote {}: {} of {} array tasks ({} run{} each), --array={}\n", script.string(), tasks.size(), n_tasks,
              so.chunk, so.chunk > 1 ? "s" : "", array_spec(tasks, so.array_limit));
   if (o.dry_run) {
-    fmt::print("dry run: submit with\n  sbatch {}\nthen, when it has finished,\n  granclock sweep {} --out {} --collect\n",
-               shell_quote(script.string()), shell_quote(o.plan_file), shell_quote(o.out_dir));
+    fmt::print(
+        "dry run: submit with\n  sbatch {}\nthen, when it has finished,\n  granclock sweep {} --out {} --collect\n",
+        shell_quote(script.string()), shell_quote(o.plan_file), shell_quote(o.out_dir));
     return;
   }
   const auto sbatch = find_in_path("sbatch");
   if (!sbatch)
-    throw std::runtime_error(fmt::format("sbatch not found in PATH: submit {} on a machine with Slurm (sbatch {}), or "
-                                         "use --dry-run to only write the script",
-                                         script.string(), shell_quote(script.string())));
+    throw std::runtime_error(
+        fmt::format("sbatch not found in PATH: submit {} on a machine with Slurm (sbatch {}), or "
+                    "use --dry-run to only write the script",
+                    script.string(), shell_quote(script.string())));
   std::vector<std::string> argv{sbatch->string(), "--parsable"};
   if (o.wait) argv.emplace_back("--wait");
   argv.push_back(script.string());
@@ -175,7 +177,8 @@ void run_slurm(const SweepOptions& o, const SweepPlan& plan, const std::vector<S
   const auto out = run_capture(argv);
   const bool ok = WIFEXITED(out.status) && WEXITSTATUS(out.status) == 0;
   std::string job = out.output.substr(0, out.output.find_first_of(";\n"));
-  if (!ok && !o.wait) throw std::runtime_error(fmt::format("sbatch failed ({}): {}", describe_wait_status(out.status), out.output));
+  if (!ok && !o.wait)
+    throw std::runtime_error(fmt::format("sbatch failed ({}): {}", describe_wait_status(out.status), out.output));
   if (!o.wait) {
     fmt::print("submitted job array {}; follow it with `squeue -j {}`; task logs in {}\n", job, job,
                (store.dir() / kSlurmDir).string());
@@ -232,13 +235,15 @@ void run_sweep(const SweepOptions& o, const CLI::App& app) {
 }  // namespace
 
 void register_sweep_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("sweep", "parameter sweep: local workers or a Slurm job array, resumable (docs/SWEEP.md)");
+  auto* cmd =
+      app.add_subcommand("sweep", "parameter sweep: local workers or a Slurm job array, resumable (docs/SWEEP.md)");
   auto o = std::make_shared<SweepOptions>();
   cmd->add_option("plan", o->plan_file, "sweep plan (TOML: base configuration + [sweep] table)")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--out,-o", o->out_dir, "sweep directory (created; holds one directory per run)")->required();
-  cmd->add_option("-j,--jobs", o->jobs, "concurrent runs (default: every usable core; --task: $SLURM_CPUS_PER_TASK or 1)")
+  cmd->add_option("-j,--jobs", o->jobs,
+                  "concurrent runs (default: every usable core; --task: $SLURM_CPUS_PER_TASK or 1)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--retry-failed", o->retry_failed, "also redo runs whose last attempt failed");
   auto* collect = cmd->add_flag("--collect", o->collect, "gather complete runs into phase_diagram.csv and draw it");

@@ -33,7 +33,9 @@ std::string cell(const nlohmann::json& j) {
   return csv_field(j.dump());
 }
 
-nlohmann::json field(const nlohmann::json& j, const char* key) { return j.contains(key) ? j[key] : nlohmann::json(); }
+nlohmann::json field(const nlohmann::json& j, const char* key) {
+  return j.contains(key) ? j[key] : nlohmann::json();
+}
 
 std::string gnuplot_string(const std::string& s) {
   std::string q = "\"";
@@ -142,8 +144,8 @@ CollectResult collect(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
     try {
       summary = nlohmann::json::parse(read_file(store.summary_file(run)));
     } catch (const std::exception& e) {
-      throw std::runtime_error(fmt::format("run {} is marked complete but its summary cannot be read ({}): {}",
-                                           run.id, store.summary_file(run).string(), e.what()));
+      throw std::runtime_error(fmt::format("run {} is marked complete but its summary cannot be read ({}): {}", run.id,
+                                           store.summary_file(run).string(), e.what()));
     }
     const auto completion = store.completion(run).value_or(nlohmann::json::object());
     const std::string state = summary.value("state", "undecided");
@@ -195,29 +197,35 @@ CollectResult collect(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
   }
   const int state_col = static_cast<int>(plan.axes.size()) + 4;  // point, axes..., x, y, state
   std::string body = "set datafile separator ','\nset grid\nset key outside right top box\n";
-  const std::string title = plan.description.empty() ? fmt::format("granclock sweep: {} model", plan.model)
-                                                     : plan.description;
-  body += fmt::format("set title {} noenhanced\n",
-                      gnuplot_string(plan.replicas > 1 ? fmt::format("{} (majority of {} replicas)", title, plan.replicas)
-                                                       : title));
-  body += fmt::format("set xlabel {} noenhanced\n", gnuplot_string(xi >= 0 ? axis_title(plan.axes[std::size_t(xi)].key) : ""));
-  body += fmt::format("set ylabel {} noenhanced\n", gnuplot_string(yi >= 0 ? axis_title(plan.axes[std::size_t(yi)].key) : ""));
+  const std::string title =
+      plan.description.empty() ? fmt::format("granclock sweep: {} model", plan.model) : plan.description;
+  body += fmt::format(
+      "set title {} noenhanced\n",
+      gnuplot_string(plan.replicas > 1 ? fmt::format("{} (majority of {} replicas)", title, plan.replicas) : title));
+  body += fmt::format("set xlabel {} noenhanced\n",
+                      gnuplot_string(xi >= 0 ? axis_title(plan.axes[std::size_t(xi)].key) : ""));
+  body += fmt::format("set ylabel {} noenhanced\n",
+                      gnuplot_string(yi >= 0 ? axis_title(plan.axes[std::size_t(yi)].key) : ""));
   body += range_command("x", plan, px) + range_command("y", plan, py);
   std::string plots;
   for (const auto& style : kStyles) {
     const bool present = std::any_of(point_states.begin(), point_states.end(),
                                      [&](const auto& p) { return majority_state(p.second) == style.state; });
     if (!present) continue;  // gnuplot refuses a plot whose every point is undefined
-    plots += fmt::format("{}'{}' skip 1 using {}:(strcol({}) eq '{}' ? ${} : NaN) with points pt {} ps 2 lc rgb '{}' "
-                         "title '{}'",
-                         plots.empty() ? "plot " : ", \\\n     ", kStatesFile, state_col - 2, state_col, style.state,
-                         state_col - 1, style.point_type, style.colour, style.state);
+    plots += fmt::format(
+        "{}'{}' skip 1 using {}:(strcol({}) eq '{}' ? ${} : NaN) with points pt {} ps 2 lc rgb '{}' "
+        "title '{}'",
+        plots.empty() ? "plot " : ", \\\n     ", kStatesFile, state_col - 2, state_col, style.state, state_col - 1,
+        style.point_type, style.colour, style.state);
   }
   body += plots + "\n";
-  std::string script = "# Phase diagram of a granclock sweep (paper Fig. 1(d) style): majority state per point.\n"
-                       "# Data: " + std::string(kStatesFile) + " (written by granclock sweep --collect).\n";
+  std::string script =
+      "# Phase diagram of a granclock sweep (paper Fig. 1(d) style): majority state per point.\n"
+      "# Data: " +
+      std::string(kStatesFile) + " (written by granclock sweep --collect).\n";
   script += "set terminal pngcairo size 1000,700 font 'Sans,12'\nset output 'phase_diagram.png'\n" + body;
-  script += "set terminal svg size 1000,700 font 'Sans,12' background rgb 'white'\nset output 'phase_diagram.svg'\n" + body;
+  script +=
+      "set terminal svg size 1000,700 font 'Sans,12' background rgb 'white'\nset output 'phase_diagram.svg'\n" + body;
   const auto gp = dir / kPlotScript;
   write_file_atomic(gp, script);
   run_gnuplot(gp);

@@ -20,6 +20,8 @@ std::uint64_t splitmix64(std::uint64_t x) {
   return z ^ (z >> 31);
 }
 
-std::string hex16(std::uint64_t x) { return fmt::format("{:016x}", x); }
+std::string hex16(std::uint64_t x) {
+  return fmt::format("{:016x}", x);
+}
 
 }  // namespace granclock::sweep

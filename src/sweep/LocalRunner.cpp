@@ -10,8 +10,8 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <csignal>
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <deque>
@@ -30,7 +30,9 @@ namespace {
 
 volatile std::sig_atomic_t g_stop_signal = 0;
 
-extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+extern "C" void on_stop_signal(int sig) {
+  g_stop_signal = sig;
+}
 
 // Installs the SIGINT/SIGTERM handlers for the lifetime of a run_local call.
 class StopSignals {
@@ -56,7 +58,8 @@ class StopSignals {
 };
 
 std::string replace_all(std::string s, const std::string& from, const std::string& to) {
-  for (std::size_t pos = 0; (pos = s.find(from, pos)) != std::string::npos; pos += to.size()) s.replace(pos, from.size(), to);
+  for (std::size_t pos = 0; (pos = s.find(from, pos)) != std::string::npos; pos += to.size())
+    s.replace(pos, from.size(), to);
   return s;
 }
 
@@ -145,7 +148,8 @@ struct Deferred {
 
 std::string describe_wait_status(int status) {
   if (WIFEXITED(status)) return fmt::format("exit status {}", WEXITSTATUS(status));
-  if (WIFSIGNALED(status)) return fmt::format("killed by signal {} ({})", WTERMSIG(status), strsignal(WTERMSIG(status)));
+  if (WIFSIGNALED(status))
+    return fmt::format("killed by signal {} ({})", WTERMSIG(status), strsignal(WTERMSIG(status)));
   return fmt::format("wait status {}", status);
 }
 
@@ -259,8 +263,12 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
       const auto w = last.find("wall_seconds=");
       const double wall = w == std::string::npos ? 0.0 : std::atof(last.c_str() + w + 13);
       mark_complete(dir, run,
-                    {{"status", "complete"}, {"recovered", true}, {"wall_seconds", wall}, {"host", host_name()},
-                     {"finished", utc_now()}, {"scheduler", scheduler_json()}});
+                    {{"status", "complete"},
+                     {"recovered", true},
+                     {"wall_seconds", wall},
+                     {"host", host_name()},
+                     {"finished", utc_now()},
+                     {"scheduler", scheduler_json()}});
       append_history(dir, "complete", "recovered=true (the attempt had exited with status 0)");
       ++res.completed;
       return true;
@@ -270,11 +278,13 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
       prepare_attempt(dir, run);
       pid = spawn(run_command(plan, run, store, opt.exe), dir / files::kLog, claim.fd());
     } catch (const std::exception& e) {  // this run cannot start; the others still can
-      mark_failed(dir, run, {{"status", "failed"}, {"reason", e.what()}, {"host", host_name()}, {"finished", utc_now()}});
+      mark_failed(dir, run,
+                  {{"status", "failed"}, {"reason", e.what()}, {"host", host_name()}, {"finished", utc_now()}});
       append_history(dir, "failed", fmt::format("not started: {}", e.what()));
       ++res.failed;
       res.failed_runs.push_back(i);
-      print(fmt::format("sweep: run {} [{}] {} FAILED to start: {}\n", run.index, axes_text(plan, run), run.id, e.what()));
+      print(fmt::format("sweep: run {} [{}] {} FAILED to start: {}\n", run.index, axes_text(plan, run), run.id,
+                        e.what()));
       return true;
     }
     append_history(dir, "start", fmt::format("pid={} sweep_pid={}", pid, ::getpid()));
@@ -295,12 +305,16 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
                                WIFEXITED(status) ? WEXITSTATUS(status) : WTERMSIG(status), wall));
     if (exited_ok && valid_summary(store.summary_file(run))) {
       mark_complete(dir, run,
-                    {{"status", "complete"}, {"wall_seconds", wall}, {"host", host_name()}, {"finished", utc_now()},
+                    {{"status", "complete"},
+                     {"wall_seconds", wall},
+                     {"host", host_name()},
+                     {"finished", utc_now()},
                      {"scheduler", scheduler_json()}});
       append_history(dir, "complete", fmt::format("pid={}", pid));
       ++res.completed;
       if (!opt.redraw)
-        print(fmt::format("sweep: run {} [{}] {} complete in {:.1f} s\n", run.index, axes_text(plan, run), run.id, wall));
+        print(
+            fmt::format("sweep: run {} [{}] {} complete in {:.1f} s\n", run.index, axes_text(plan, run), run.id, wall));
       return;
     }
     if (g_stop_signal != 0 && !exited_ok) {
@@ -331,57 +345,57 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
 
   bool forwarded = false;
   try {
-  while (true) {
-    if (g_stop_signal != 0 && !forwarded) {
-      // A terminal's Ctrl-C reaches the children itself; SIGTERM (kill, scancel) is passed on.
-      for (const auto& [pid, a] : running) ::kill(pid, SIGTERM);
-      forwarded = true;
-    }
-    const auto now = Clock::now();
-    while (g_stop_signal == 0 && static_cast<int>(running.size()) < jobs) {
-      int i = -1;
-      if (!queue.empty()) {
-        i = queue.front();
-        queue.pop_front();
-        if (!launch(i)) deferred.push_back({i, now, now + std::chrono::milliseconds(500)});
-        continue;
+    while (true) {
+      if (g_stop_signal != 0 && !forwarded) {
+        // A terminal's Ctrl-C reaches the children itself; SIGTERM (kill, scancel) is passed on.
+        for (const auto& [pid, a] : running) ::kill(pid, SIGTERM);
+        forwarded = true;
       }
-      // Runs another process held: try again from time to time.
-      auto it = std::find_if(deferred.begin(), deferred.end(), [&](const Deferred& d) { return d.next_try <= now; });
-      if (it == deferred.end()) break;
-      Deferred d = *it;
-      deferred.erase(it);
-      if (!launch(d.position)) {
-        const bool give_up = running.empty() && queue.empty() &&
-                             std::chrono::duration<double>(now - d.first_busy).count() > opt.busy_grace_s;
-        if (give_up) {
-          ++res.busy;
-          print(fmt::format("sweep: run {} {} is being run by another process; left to it\n", runs[d.position].index,
-                            runs[d.position].id));
-        } else {
-          d.next_try = now + std::chrono::milliseconds(500);
-          deferred.push_back(d);
+      const auto now = Clock::now();
+      while (g_stop_signal == 0 && static_cast<int>(running.size()) < jobs) {
+        int i = -1;
+        if (!queue.empty()) {
+          i = queue.front();
+          queue.pop_front();
+          if (!launch(i)) deferred.push_back({i, now, now + std::chrono::milliseconds(500)});
+          continue;
+        }
+        // Runs another process held: try again from time to time.
+        auto it = std::find_if(deferred.begin(), deferred.end(), [&](const Deferred& d) { return d.next_try <= now; });
+        if (it == deferred.end()) break;
+        Deferred d = *it;
+        deferred.erase(it);
+        if (!launch(d.position)) {
+          const bool give_up = running.empty() && queue.empty() &&
+                               std::chrono::duration<double>(now - d.first_busy).count() > opt.busy_grace_s;
+          if (give_up) {
+            ++res.busy;
+            print(fmt::format("sweep: run {} {} is being run by another process; left to it\n", runs[d.position].index,
+                              runs[d.position].id));
+          } else {
+            d.next_try = now + std::chrono::milliseconds(500);
+            deferred.push_back(d);
+          }
         }
       }
-    }
-    if (running.empty() && (g_stop_signal != 0 || (queue.empty() && deferred.empty()))) break;
+      if (running.empty() && (g_stop_signal != 0 || (queue.empty() && deferred.empty()))) break;
 
-    bool reaped = false;
-    for (auto it = running.begin(); it != running.end();) {
-      int status = 0;
-      const pid_t pid = it->first;
-      const pid_t r = ::waitpid(pid, &status, WNOHANG);
-      ++it;
-      if (r == pid) {
-        finish(pid, status);
-        reaped = true;
-      } else if (r < 0 && errno != EINTR) {
-        throw std::runtime_error(fmt::format("waitpid({}) failed: {}", pid, std::strerror(errno)));
+      bool reaped = false;
+      for (auto it = running.begin(); it != running.end();) {
+        int status = 0;
+        const pid_t pid = it->first;
+        const pid_t r = ::waitpid(pid, &status, WNOHANG);
+        ++it;
+        if (r == pid) {
+          finish(pid, status);
+          reaped = true;
+        } else if (r < 0 && errno != EINTR) {
+          throw std::runtime_error(fmt::format("waitpid({}) failed: {}", pid, std::strerror(errno)));
+        }
       }
+      show_progress(reaped && opt.redraw);
+      if (!reaped) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    show_progress(reaped && opt.redraw);
-    if (!reaped) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
   } catch (...) {
     // Leave no child behind: it would keep writing into a run directory nobody watches.
     for (const auto& [pid, a] : running) {

@@ -23,14 +23,14 @@ struct LocalOptions {
 };
 
 struct LocalResult {
-  int total = 0;            // runs handed in
-  int complete_before = 0;  // already complete: skipped
-  int completed = 0;        // completed by this call
-  int failed = 0;           // failed in this call
-  int failed_before = 0;    // failed earlier and not retried
-  int busy = 0;             // held by another process until the end
-  int interrupted = 0;      // stopped by SIGINT / SIGTERM (neither complete nor failed)
-  int signal = 0;           // the signal that stopped the sweep, 0 if none
+  int total = 0;                 // runs handed in
+  int complete_before = 0;       // already complete: skipped
+  int completed = 0;             // completed by this call
+  int failed = 0;                // failed in this call
+  int failed_before = 0;         // failed earlier and not retried
+  int busy = 0;                  // held by another process until the end
+  int interrupted = 0;           // stopped by SIGINT / SIGTERM (neither complete nor failed)
+  int signal = 0;                // the signal that stopped the sweep, 0 if none
   std::vector<int> failed_runs;  // positions in the runs vector: failed now or before
   [[nodiscard]] bool all_complete() const { return complete_before + completed == total; }
 };

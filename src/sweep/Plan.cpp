@@ -2,10 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <toml++/toml.h>
 #include <algorithm>
 #include <cmath>
 #include <set>
-#include <toml++/toml.h>
 
 #include "io/ConfigFile.hpp"
 #include "sweep/Hash.hpp"
@@ -14,11 +14,13 @@ namespace granclock::sweep {
 
 namespace {
 
-const std::vector<std::string> kSweepKeys{"model", "description", "replicas", "chunk", "command",
-                                          "axes",  "plot_x",      "plot_y"};
+const std::vector<std::string> kSweepKeys{"model",   "description", "replicas", "chunk",
+                                          "command", "axes",        "plot_x",   "plot_y"};
 constexpr std::size_t kMaxRuns = 1000000;  // a typo in a linspace should not create a billion directories
 
-[[noreturn]] void fail(const std::string& msg) { throw ConfigError(msg); }
+[[noreturn]] void fail(const std::string& msg) {
+  throw ConfigError(msg);
+}
 
 const char* node_kind(const toml::node& n) {
   if (n.is_array()) return "array";
@@ -50,7 +52,9 @@ ConfigValue canonical(const KeySpec& spec, const ConfigValue& value, const std::
 
 // Twelve significant digits: linspace(0.3, 1.5, 13) gives 0.4, not 0.39999999999999997, so the
 // values (and the run ids) are those the user would have typed.
-double tidy(double x) { return std::stod(fmt::format("{:.12g}", x)); }
+double tidy(double x) {
+  return std::stod(fmt::format("{:.12g}", x));
+}
 
 std::vector<ConfigValue> linspace_values(const KeySpec& spec, const toml::table& t, const std::string& where) {
   if (t.size() != 1)
@@ -74,10 +78,9 @@ std::vector<ConfigValue> linspace_values(const KeySpec& spec, const toml::table&
   if (*num > 1 && start == stop) fail(fmt::format("{}: linspace with num > 1 needs start != stop", where));
   std::vector<ConfigValue> values;
   for (std::int64_t i = 0; i < *num; ++i) {
-    const double x = *num == 1 ? start
-                     : i == *num - 1
-                         ? stop
-                         : start + (stop - start) * static_cast<double>(i) / static_cast<double>(*num - 1);
+    const double x = *num == 1       ? start
+                     : i == *num - 1 ? stop
+                                     : start + (stop - start) * static_cast<double>(i) / static_cast<double>(*num - 1);
     values.emplace_back(tidy(x));
   }
   return values;
@@ -108,9 +111,10 @@ void collect_axes(const toml::table& table, const std::string& prefix, std::vect
         axis.values.push_back(canonical(*spec, scalar_value(*arr->get(i), item), item));
       }
     } else {
-      fail(fmt::format("{}: an axis is a list of values or {{ linspace = [start, stop, num] }} (got a single {}; "
-                       "write [value] for one value)",
-                       where, node_kind(node)));
+      fail(
+          fmt::format("{}: an axis is a list of values or {{ linspace = [start, stop, num] }} (got a single {}; "
+                      "write [value] for one value)",
+                      where, node_kind(node)));
     }
     if (axis.values.empty()) fail(fmt::format("{}: empty axis (give at least one value)", where));
     for (std::size_t i = 0; i < axis.values.size(); ++i)
@@ -217,7 +221,9 @@ SweepPlan parse_plan(const std::string& text, const std::string& origin) {
   return plan;
 }
 
-SweepPlan load_plan(const std::filesystem::path& file) { return parse_plan(read_file(file), file.string()); }
+SweepPlan load_plan(const std::filesystem::path& file) {
+  return parse_plan(read_file(file), file.string());
+}
 
 std::uint64_t point_hash(const std::string& model, const Config& point_config) {
   return fnv1a64("granclock sweep point\nmodel = " + model + "\n" + resolved_toml(point_config));

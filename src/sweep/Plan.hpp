@@ -34,9 +34,9 @@ struct SweepPlan {
 inline const std::vector<std::string> kDefaultCommand{"{exe}", "{model}", "{config}", "--out", "{out}", "--no-plot"};
 
 struct SweepRun {
-  int index = 0;    // position in the expansion: point * replicas + replica
-  int point = 0;    // index in the axes' Cartesian product (first axis slowest)
-  int replica = 0;  // 0 .. replicas-1
+  int index = 0;                         // position in the expansion: point * replicas + replica
+  int point = 0;                         // index in the axes' Cartesian product (first axis slowest)
+  int replica = 0;                       // 0 .. replicas-1
   std::vector<ConfigValue> axis_values;  // one per plan axis
   std::uint64_t seed = 0;                // run.seed of this run
   std::string id;                        // 16 hex digits: hash of model and resolved configuration

@@ -20,18 +20,25 @@ namespace fs = std::filesystem;
 
 const char* to_string(RunStatus s) {
   switch (s) {
-    case RunStatus::Pending: return "pending";
-    case RunStatus::Complete: return "complete";
-    case RunStatus::Failed: return "failed";
+    case RunStatus::Pending:
+      return "pending";
+    case RunStatus::Complete:
+      return "complete";
+    case RunStatus::Failed:
+      return "failed";
   }
   return "?";
 }
 
 RunStore::RunStore(fs::path sweep_dir) : dir_(fs::absolute(std::move(sweep_dir)).lexically_normal()) {}
 
-fs::path RunStore::run_dir(const SweepRun& run) const { return dir_ / files::kRuns / run.id; }
+fs::path RunStore::run_dir(const SweepRun& run) const {
+  return dir_ / files::kRuns / run.id;
+}
 
-fs::path RunStore::summary_file(const SweepRun& run) const { return run_dir(run) / files::kOut / files::kSummary; }
+fs::path RunStore::summary_file(const SweepRun& run) const {
+  return run_dir(run) / files::kOut / files::kSummary;
+}
 
 namespace {
 
@@ -127,7 +134,9 @@ RunClaim RunClaim::try_claim(const fs::path& run_dir) {
   return RunClaim(fd);
 }
 
-RunClaim::RunClaim(RunClaim&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
+RunClaim::RunClaim(RunClaim&& other) noexcept : fd_(other.fd_) {
+  other.fd_ = -1;
+}
 
 RunClaim& RunClaim::operator=(RunClaim&& other) noexcept {
   if (this != &other) {
@@ -180,12 +189,13 @@ void prepare_attempt(const fs::path& run_dir, const SweepRun& run) {
   const auto config = run_dir / files::kConfig;
   if (fs::exists(config)) {
     if (read_file(config) != run.config_text)
-      throw std::runtime_error(fmt::format(
-          "'{}' holds a different configuration than run {} (id collision or edited by hand); move it away", config.string(),
-          run.id));
+      throw std::runtime_error(
+          fmt::format("'{}' holds a different configuration than run {} (id collision or edited by hand); move it away",
+                      config.string(), run.id));
   }
   fs::remove_all(run_dir / files::kOut);
-  for (const char* f : {files::kComplete, files::kFailed, "complete.json.tmp", "failed.json.tmp"}) fs::remove(run_dir / f);
+  for (const char* f : {files::kComplete, files::kFailed, "complete.json.tmp", "failed.json.tmp"})
+    fs::remove(run_dir / f);
   if (!fs::exists(config)) write_file_atomic(config, run.config_text);
   fs::create_directories(run_dir / files::kOut);
 }

@@ -43,7 +43,7 @@ class RunStore {
   [[nodiscard]] std::filesystem::path run_dir(const SweepRun& run) const;
   [[nodiscard]] std::filesystem::path summary_file(const SweepRun& run) const;
   [[nodiscard]] RunStatus status(const SweepRun& run) const;
-  [[nodiscard]] std::optional<nlohmann::json> failure(const SweepRun& run) const;   // failed.json
+  [[nodiscard]] std::optional<nlohmann::json> failure(const SweepRun& run) const;     // failed.json
   [[nodiscard]] std::optional<nlohmann::json> completion(const SweepRun& run) const;  // complete.json
 
   // Writes plan.toml (the plan's text) and runs.csv (index, point, replica, id, axes, seed).

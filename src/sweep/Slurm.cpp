@@ -5,8 +5,8 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <stdexcept>
 #include <regex>
+#include <stdexcept>
 
 #include "io/ConfigFile.hpp"
 #include "sweep/Hash.hpp"
@@ -72,8 +72,10 @@ void check_slurm_options(const SlurmOptions& opt) {
 std::string shell_quote(const std::string& s) {
   std::string q = "'";
   for (char c : s) {
-    if (c == '\'') q += "'\\''";  // close the quote, an escaped quote, reopen
-    else q += c;
+    if (c == '\'')
+      q += "'\\''";  // close the quote, an escaped quote, reopen
+    else
+      q += c;
   }
   return q + "'";
 }

@@ -13,12 +13,12 @@
 namespace granclock::sweep {
 
 struct SlurmOptions {
-  int chunk = 1;            // runs per array task
-  int array_limit = 0;      // at most this many tasks at once ("%M"); 0: no limit
-  int cpus_per_task = 1;    // each task runs its chunk on this many workers
-  std::string partition;    // "" = the cluster's default
-  std::string time_limit;   // "" = the partition's default; Slurm's formats (HH:MM:SS, D-HH:MM, ...)
-  std::string job_name;     // "" = granclock-sweep
+  int chunk = 1;           // runs per array task
+  int array_limit = 0;     // at most this many tasks at once ("%M"); 0: no limit
+  int cpus_per_task = 1;   // each task runs its chunk on this many workers
+  std::string partition;   // "" = the cluster's default
+  std::string time_limit;  // "" = the partition's default; Slurm's formats (HH:MM:SS, D-HH:MM, ...)
+  std::string job_name;    // "" = granclock-sweep
   bool retry_failed = false;
 };
 

@@ -39,7 +39,9 @@ inline std::filesystem::path write_text(const std::filesystem::path& file, const
   return file;
 }
 
-inline std::string slurp(const std::filesystem::path& file) { return read_file(file); }
+inline std::string slurp(const std::filesystem::path& file) {
+  return read_file(file);
+}
 
 // Number of lines of history.log that start an event (" start ", " complete ", ...).
 inline int history_count(const std::filesystem::path& run_dir, const std::string& event) {

@@ -296,9 +296,9 @@ TEST(SweepCli, SlurmScriptTasksAndResubmission) {
   TempDir tmp;
   const auto plan = write_text(tmp / "plan.toml", kFakePlan).string();
   const auto out = tmp / "out";
-  const std::vector<std::string> slurm{"sweep",       plan,      "--out",     out.string(), "--slurm",
-                                       "--dry-run",   "--chunk", "3",         "--array-limit", "2",
-                                       "--partition", "debug",   "--time",    "00:10:00"};
+  const std::vector<std::string> slurm{"sweep",       plan,      "--out",  out.string(),    "--slurm",
+                                       "--dry-run",   "--chunk", "3",      "--array-limit", "2",
+                                       "--partition", "debug",   "--time", "00:10:00"};
   const auto r = run(slurm, tmp);
   ASSERT_EQ(r.exit_status, 0) << r.output;
   const auto script = slurp(out / "sweep.sbatch");

@@ -21,8 +21,8 @@ namespace {
 void complete(const RunStore& store, const SweepRun& run, const std::string& state, double runtime) {
   const auto d = store.run_dir(run);
   prepare_attempt(d, run);
-  nlohmann::json s{{"state", state}, {"switches", state == "OSC" ? 5 : 0}, {"reversal_fraction", nullptr},
-                   {"mean_dwell", nullptr},  {"clustered_fraction", 0.5},  {"mean_max_fraction", 0.75}};
+  nlohmann::json s{{"state", state},        {"switches", state == "OSC" ? 5 : 0}, {"reversal_fraction", nullptr},
+                   {"mean_dwell", nullptr}, {"clustered_fraction", 0.5},          {"mean_max_fraction", 0.75}};
   if (state == "OSC") {
     s["reversal_fraction"] = 0.25;
     s["mean_dwell"] = 1234.5;

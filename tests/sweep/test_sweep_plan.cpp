@@ -23,7 +23,9 @@ std::string error_of(const std::string& text) {
   return "(no ConfigError)";
 }
 
-double real(const ConfigValue& v) { return std::get<double>(v); }
+double real(const ConfigValue& v) {
+  return std::get<double>(v);
+}
 
 }  // namespace
 
@@ -145,8 +147,9 @@ TEST(SweepPlan, ReplicasGetDistinctDeterministicSeeds) {
 
 TEST(SweepPlan, IdsHashTheResolvedConfigurationOnly) {
   const std::string a = "[sweep]\nmodel = \"flux\"\naxes.gas.phi_h = [0.1, 0.2]\naxes.drive.v_prime = [0.5, 0.9]\n";
-  const std::string b = "[sweep]\nmodel = \"flux\"\nchunk = 7\ndescription = \"x\"\n"
-                        "axes.drive.v_prime = [0.9, 0.5]\naxes.gas.phi_h = [0.2, 0.1]\n";
+  const std::string b =
+      "[sweep]\nmodel = \"flux\"\nchunk = 7\ndescription = \"x\"\n"
+      "axes.drive.v_prime = [0.9, 0.5]\naxes.gas.phi_h = [0.2, 0.1]\n";
   const auto ra = expand_plan(parse_plan(a, "a"));
   const auto rb = expand_plan(parse_plan(b, "b"));
   std::set<std::string> ia, ib;
@@ -237,7 +240,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadPlan{"unknown_sweep_key", "model = \"flux\"\nreplica = 3\n", "sweep.replica"},
         BadPlan{"plot_x_not_axis", "model = \"flux\"\nplot_x = \"gas.N0\"\naxes.gas.phi_h = [0.1]\n", "sweep.plot_x"},
         BadPlan{"command_not_strings", "model = \"flux\"\ncommand = [1]\n", "sweep.command"},
-        BadPlan{"invalid_point", "model = \"flux\"\naxes.run.t_skip = [10.0, 5000.0]\n[run]\nt_end = 1000.0\nt_skip = 0.0\n",
+        BadPlan{"invalid_point",
+                "model = \"flux\"\naxes.run.t_skip = [10.0, 5000.0]\n[run]\nt_end = 1000.0\nt_skip = 0.0\n",
                 "run.t_skip"},
         BadPlan{"bad_base_key", "model = \"flux\"\n[run]\nt_ed = 3.0\n", "run.t_ed"}),
     [](const ::testing::TestParamInfo<BadPlan>& p) { return std::string(p.param.name); });

@@ -26,12 +26,18 @@ namespace {
 SweepPlan fake_plan(const std::string& fail_phi = "none", const std::string& extra = "") {
   const std::string script =
       "echo \"attempt for $2\"; "
-      "if grep -q '^phi_h = " + fail_phi + "$' \"$2\"; then echo 'boom: refusing this point' >&2; exit 3; fi; "
+      "if grep -q '^phi_h = " +
+      fail_phi +
+      "$' \"$2\"; then echo 'boom: refusing this point' >&2; exit 3; fi; "
       "printf '{\"state\": \"OSC\", \"switches\": 4, \"reversal_fraction\": 0.0, \"mean_dwell\": 10.5}' "
       "> \"$1/summary.json\"";
-  const std::string text = "[sweep]\nmodel = \"fake\"\nreplicas = 2\n"
-                           "command = [\"sh\", \"-c\", '''" + script + "''', \"sh\", \"{out}\", \"{config}\"]\n"
-                           "axes.gas.phi_h = [0.1, 0.2, 0.3]\n" + extra;
+  const std::string text =
+      "[sweep]\nmodel = \"fake\"\nreplicas = 2\n"
+      "command = [\"sh\", \"-c\", '''" +
+      script +
+      "''', \"sh\", \"{out}\", \"{config}\"]\n"
+      "axes.gas.phi_h = [0.1, 0.2, 0.3]\n" +
+      extra;
   return parse_plan(text, "fake.toml");
 }
 
@@ -224,8 +230,7 @@ TEST(SweepResume, ARunDirectoryWithAnotherConfigurationIsNotOverwritten) {
   const auto r = run_local(plan, runs, store, quiet());
   EXPECT_EQ(r.completed, 5);
   EXPECT_EQ(r.failed, 1);
-  EXPECT_NE(store.failure(runs[0])->at("reason").get<std::string>().find("different configuration"),
-            std::string::npos);
+  EXPECT_NE(store.failure(runs[0])->at("reason").get<std::string>().find("different configuration"), std::string::npos);
   EXPECT_EQ(slurp(store.run_dir(runs[0]) / "config.toml"), "# edited by hand\n");
 }
 
