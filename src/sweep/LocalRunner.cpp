@@ -16,6 +16,7 @@
 #include <cstring>
 #include <deque>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
@@ -343,13 +344,14 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
                       log.string()));
   };
 
-  bool forwarded = false;
+  std::set<pid_t> told_to_stop;
   try {
     while (true) {
-      if (g_stop_signal != 0 && !forwarded) {
-        // A terminal's Ctrl-C reaches the children itself; SIGTERM (kill, scancel) is passed on.
-        for (const auto& [pid, a] : running) ::kill(pid, SIGTERM);
-        forwarded = true;
+      if (g_stop_signal != 0) {
+        // A terminal's Ctrl-C reaches the children itself; SIGTERM (kill, scancel) is passed on,
+        // also to a child forked while the signal arrived.
+        for (const auto& [pid, a] : running)
+          if (told_to_stop.insert(pid).second) ::kill(pid, SIGTERM);
       }
       const auto now = Clock::now();
       while (g_stop_signal == 0 && static_cast<int>(running.size()) < jobs) {
