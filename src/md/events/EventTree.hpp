@@ -23,8 +23,10 @@ class EventTree {
     while (k >= 1) {
       const Node& l = node_[2 * k];
       const Node& r = node_[2 * k + 1];
-      const bool left = (l.t < r.t) | ((l.t == r.t) & (l.leaf < r.leaf));  // selects, not jumps
-      const Node w = left ? l : r;
+      // The winner's index is computed arithmetically: a data-dependent branch here would be
+      // mispredicted half of the time on every level.
+      const bool right = (r.t < l.t) | ((r.t == l.t) & (r.leaf < l.leaf));
+      const Node w = node_[2 * k + static_cast<std::size_t>(right)];
       // Unchanged winner: every node above is unchanged too (most updates stop within a few levels).
       if (node_[k].t == w.t && node_[k].leaf == w.leaf) break;
       node_[k] = w;
