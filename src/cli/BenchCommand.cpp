@@ -19,7 +19,7 @@ struct BenchCase {
   std::string name;
   std::string description;
   Config cfg;
-  double warmup_time;       // simulated time before timing
+  double warmup_time;        // simulated time before timing
   std::uint64_t collisions;  // pair collisions timed
 };
 
@@ -50,10 +50,11 @@ std::vector<BenchCase> bench_cases(bool quick) {
   return {
       {"hs_periodic_n1600", "elastic hard spheres, periodic cube, phi = 0.262, N = 1600", periodic_hard_spheres(1600),
        5.0, 4'000'000 / f},
-      {"hs_periodic_n32000", "elastic hard spheres, periodic cube, phi = 0.262, N = 32000", periodic_hard_spheres(32000),
-       2.0, 4'000'000 / f},
-      {"bilayer_n1600_v0.85", "driven bidisperse layer: N = 1600, e = 0.9, m_h/m_l = 8, phi_h = 0.2, 60 x 60 "
-                              "compartment, walls, saw-tooth floor, v' = 0.85 (the paper's regime)",
+      {"hs_periodic_n32000", "elastic hard spheres, periodic cube, phi = 0.262, N = 32000",
+       periodic_hard_spheres(32000), 2.0, 4'000'000 / f},
+      {"bilayer_n1600_v0.85",
+       "driven bidisperse layer: N = 1600, e = 0.9, m_h/m_l = 8, phi_h = 0.2, 60 x 60 "
+       "compartment, walls, saw-tooth floor, v' = 0.85 (the paper's regime)",
        driven_bilayer(0.85), 200.0, 2'000'000 / f},
       {"bilayer_n1600_v0.25", "as above with v' = 0.25: a denser, cooler layer", driven_bilayer(0.25), 200.0,
        2'000'000 / f},

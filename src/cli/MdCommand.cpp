@@ -4,8 +4,8 @@
 // has K = cell.K columns per species all the same.
 #include <fmt/format.h>
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "cli/Commands.hpp"
@@ -83,9 +83,12 @@ void register_md_command(CLI::App& app) {
         sim.run_until(std::min(t, sim.time() + step));
         const auto now = clock::now();
         const double slice_wall = std::chrono::duration<double>(now - slice_start).count();
-        if (cfg.md.progress_interval > 0 && slice_wall > 0.25 * cfg.md.progress_interval) step *= 0.5;
-        else if (slice_wall < 0.05 * cfg.md.progress_interval && step < dt) step *= 2.0;
-        if (cfg.md.progress_interval > 0 && std::chrono::duration<double>(now - last_print).count() >= cfg.md.progress_interval) {
+        if (cfg.md.progress_interval > 0 && slice_wall > 0.25 * cfg.md.progress_interval)
+          step *= 0.5;
+        else if (slice_wall < 0.05 * cfg.md.progress_interval && step < dt)
+          step *= 2.0;
+        if (cfg.md.progress_interval > 0 &&
+            std::chrono::duration<double>(now - last_print).count() >= cfg.md.progress_interval) {
           last_print = now;
           const double wall = std::chrono::duration<double>(now - start).count();
           const double rate = static_cast<double>(sim.stats().total()) / wall;

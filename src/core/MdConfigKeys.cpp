@@ -9,8 +9,7 @@ std::vector<KeySpec> md_config_keys() {
   using C = Config;
   std::vector<KeySpec> k;
   k.push_back(real("md.t_c", &C::md, &MdConfig::t_c, "sqrt(r/g)",
-                   "TC model: a collision within t_c of either sphere's previous one is elastic",
-                   non_negative()));
+                   "TC model: a collision within t_c of either sphere's previous one is elastic", non_negative()));
   k.push_back(real("md.T0", &C::md, &MdConfig::T0, "m_l g r", "initial granular temperature", positive()));
   k.push_back(choice("md.geometry", &C::md, &MdConfig::geometry,
                      "MD box: the compartment cell (floor, walls, gravity) or a fully periodic box (validation)",

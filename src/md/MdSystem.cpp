@@ -57,8 +57,8 @@ SimulationSetup make_setup(const Config& cfg) {
   }
   s.periodic = {cfg.cell.cyclic, false, false};
   const double ew = cfg.gas.e_wall;
-  PlaneWall floor{2, 0.0, +1, BoundaryCategory::Floor, cfg.md.floor == FloorKind::Sawtooth, ew,
-                  cfg.drive.plate_speed()};
+  PlaneWall floor{
+      2, 0.0, +1, BoundaryCategory::Floor, cfg.md.floor == FloorKind::Sawtooth, ew, cfg.drive.plate_speed()};
   s.container.add(floor);
   s.container.add(PlaneWall{1, 0.0, +1, BoundaryCategory::LateralWall, false, ew, 0.0});
   s.container.add(PlaneWall{1, b.Y, -1, BoundaryCategory::LateralWall, false, ew, 0.0});
@@ -119,8 +119,10 @@ std::vector<SphereInit> initial_state(const Config& cfg) {
             int q[3] = {c[0] + dx, c[1] + dy, c[2] + dz};
             bool skip = false;
             for (int d = 0; d < 3; ++d) {
-              if (periodic) q[d] = (q[d] + nc[d]) % nc[d];
-              else if (q[d] < 0 || q[d] >= nc[d]) skip = true;
+              if (periodic)
+                q[d] = (q[d] + nc[d]) % nc[d];
+              else if (q[d] < 0 || q[d] >= nc[d])
+                skip = true;
             }
             if (skip) continue;
             for (int j : cells[(static_cast<std::size_t>(q[2]) * nc[1] + q[1]) * nc[0] + q[0]]) {

@@ -10,25 +10,38 @@ namespace granclock::md {
 
 const char* to_string(EventKind k) {
   switch (k) {
-    case EventKind::None: return "none";
-    case EventKind::Pair: return "pair";
-    case EventKind::Boundary: return "boundary";
-    case EventKind::CellTransit: return "cell_transit";
-    case EventKind::Stale: return "stale";
-    case EventKind::System: return "system";
-    case EventKind::Count: break;
+    case EventKind::None:
+      return "none";
+    case EventKind::Pair:
+      return "pair";
+    case EventKind::Boundary:
+      return "boundary";
+    case EventKind::CellTransit:
+      return "cell_transit";
+    case EventKind::Stale:
+      return "stale";
+    case EventKind::System:
+      return "system";
+    case EventKind::Count:
+      break;
   }
   return "?";
 }
 
 const char* to_string(BoundaryCategory c) {
   switch (c) {
-    case BoundaryCategory::Floor: return "floor";
-    case BoundaryCategory::LateralWall: return "lateral_wall";
-    case BoundaryCategory::EndWall: return "end_wall";
-    case BoundaryCategory::Partition: return "partition";
-    case BoundaryCategory::Rim: return "rim";
-    case BoundaryCategory::Count: break;
+    case BoundaryCategory::Floor:
+      return "floor";
+    case BoundaryCategory::LateralWall:
+      return "lateral_wall";
+    case BoundaryCategory::EndWall:
+      return "end_wall";
+    case BoundaryCategory::Partition:
+      return "partition";
+    case BoundaryCategory::Rim:
+      return "rim";
+    case BoundaryCategory::Count:
+      break;
   }
   return "?";
 }
@@ -41,9 +54,15 @@ std::uint64_t EventStats::total() const {
 }
 
 namespace {
-inline double& coord_ref(Kinematics& k, int a) { return a == 0 ? k.x : a == 1 ? k.y : k.z; }
-inline double coord_of(const Kinematics& k, int a) { return a == 0 ? k.x : a == 1 ? k.y : k.z; }
-inline double vel_of(const Kinematics& k, int a) { return a == 0 ? k.vx : a == 1 ? k.vy : k.vz; }
+inline double& coord_ref(Kinematics& k, int a) {
+  return a == 0 ? k.x : a == 1 ? k.y : k.z;
+}
+inline double coord_of(const Kinematics& k, int a) {
+  return a == 0 ? k.x : a == 1 ? k.y : k.z;
+}
+inline double vel_of(const Kinematics& k, int a) {
+  return a == 0 ? k.vx : a == 1 ? k.vy : k.vz;
+}
 }  // namespace
 
 Simulation::Simulation(SimulationSetup setup, const std::vector<SphereInit>& spheres) : setup_(std::move(setup)) {
@@ -226,8 +245,10 @@ void Simulation::collide_pair(std::uint32_t i, std::uint32_t j) {
   for (int d = 0; d < 3; ++d)
     if (grid_.periodic(d)) {
       const double L = grid_.extent(d);
-      if (r[d] > 0.5 * L) r[d] -= L;
-      else if (r[d] < -0.5 * L) r[d] += L;
+      if (r[d] > 0.5 * L)
+        r[d] -= L;
+      else if (r[d] < -0.5 * L)
+        r[d] += L;
     }
   const double dist = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
   const double n[3] = {r[0] / dist, r[1] / dist, r[2] / dist};
@@ -411,7 +432,8 @@ bool Simulation::run_until(double t_abs, std::uint64_t max_events) {
     if (setup_.check_every > 0 && processed_ % static_cast<std::uint64_t>(setup_.check_every) == 0) {
       ++stats_.checks;
       const std::string err = check_invariants();
-      if (!err.empty()) throw std::logic_error(fmt::format("MD invariant violated after {} events: {}", processed_, err));
+      if (!err.empty())
+        throw std::logic_error(fmt::format("MD invariant violated after {} events: {}", processed_, err));
     }
   }
 }
@@ -480,7 +502,8 @@ std::string Simulation::check_invariants() const {
       const bool at_lo_edge = !grid_.periodic(a) && c[a] == 0;
       const bool at_hi_edge = bounded && !grid_.periodic(a) && c[a] == grid_.cells(a) - 1;
       if ((q < lo - tol && !at_lo_edge) || (q > hi + tol && !at_hi_edge))
-        return fmt::format("sphere {} at {} = {} is outside its cell [{}, {}] at t = {}", i, "xyz"[a], q, lo, hi, time());
+        return fmt::format("sphere {} at {} = {} is outside its cell [{}, {}] at t = {}", i, "xyz"[a], q, lo, hi,
+                           time());
     }
     if (grid_.cell_of(i) != grid_.linear(c[0], c[1], c[2])) return fmt::format("sphere {}: stale cell index", i);
     if (events_[i].t < now_) return fmt::format("sphere {} has an event in the past", i);

@@ -39,11 +39,11 @@ struct SphereInit {
 struct EventStats {
   std::array<std::uint64_t, static_cast<int>(EventKind::Count)> events{};  // processed, by kind
   std::array<std::uint64_t, static_cast<int>(BoundaryCategory::Count)> boundary{};
-  std::uint64_t tc_fired = 0;      // pair collisions made elastic by the TC model
-  std::uint64_t checks = 0;        // invariant checks run
+  std::uint64_t tc_fired = 0;  // pair collisions made elastic by the TC model
+  std::uint64_t checks = 0;    // invariant checks run
   std::uint64_t rebases = 0;
-  double virial = 0.0;             // sum over pair collisions of r_ij . Delta p_j (pressure)
-  double pair_energy_loss = 0.0;   // kinetic energy removed by pair collisions
+  double virial = 0.0;            // sum over pair collisions of r_ij . Delta p_j (pressure)
+  double pair_energy_loss = 0.0;  // kinetic energy removed by pair collisions
   [[nodiscard]] std::uint64_t pairs() const { return events[static_cast<int>(EventKind::Pair)]; }
   [[nodiscard]] std::uint64_t total() const;  // every processed event except system ones
 };
@@ -111,16 +111,18 @@ class Simulation {
   void reorder_by_cell();
   void scan_cells(std::uint32_t i, const std::uint32_t* cells, int nc);
   void schedule(std::uint32_t i);
-  void notify(const EventInfo& e) { if (observer_) observer_(e); }
+  void notify(const EventInfo& e) {
+    if (observer_) observer_(e);
+  }
 
   SimulationSetup setup_;
   double sigma2_ = 4.0;
   std::vector<Kinematics> kin_;
   std::vector<double> mass_;
   std::vector<std::uint8_t> species_;
-  std::vector<std::uint32_t> id_;      // index in the initial state
-  std::vector<std::uint32_t> count_;   // event counter: bumps when the trajectory changes
-  std::vector<double> last_contact_;   // local time of the latest collision (TC model)
+  std::vector<std::uint32_t> id_;     // index in the initial state
+  std::vector<std::uint32_t> count_;  // event counter: bumps when the trajectory changes
+  std::vector<double> last_contact_;  // local time of the latest collision (TC model)
   std::vector<ParticleEvent> events_;
   CellGrid grid_;
   EventTree tree_;

@@ -23,7 +23,9 @@ Config cell_config(int K, int n, std::uint64_t seed = 3) {
 }
 
 // A cell with one sphere placed by hand.
-Simulation single_sphere(Config c, SphereInit s) { return Simulation(make_setup(c), {s}); }
+Simulation single_sphere(Config c, SphereInit s) {
+  return Simulation(make_setup(c), {s});
+}
 
 TEST(Engine, InvariantsHoldInADensePeriodicBox) {
   Config c = periodic_config(300, 0.3);

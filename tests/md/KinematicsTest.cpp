@@ -30,7 +30,7 @@ TEST(PairContactTime, NoCancellationForTinyGaps) {
   const double gap = 1e-12;
   const double t = pair_contact_time(2.0 + gap, 0, 0, -1e3, 0, 0, 4.0);
   const double c = (2.0 + gap) * (2.0 + gap) - 4.0;  // the gap as the engine sees it
-  EXPECT_NEAR(t, c / (2.0 * 2.0 * 1e3) , 1e-6 * t);
+  EXPECT_NEAR(t, c / (2.0 * 2.0 * 1e3), 1e-6 * t);
   EXPECT_GT(t, 0.0);
 }
 

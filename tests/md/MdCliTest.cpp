@@ -12,12 +12,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int run(const std::string& args) { return WEXITSTATUS(std::system((std::string(GRANCLOCK_EXE) + " " + args).c_str())); }
+int run(const std::string& args) {
+  return WEXITSTATUS(std::system((std::string(GRANCLOCK_EXE) + " " + args).c_str()));
+}
 
 TEST(MdCommand, WritesConfigCountsAndSummaryWithEventStatistics) {
   const fs::path dir = fs::temp_directory_path() / "granclock_md_cli_test";
   fs::remove_all(dir);
-  ASSERT_EQ(run("md --set gas.N0=300 --set run.t_end=20 --set run.dt_sample=1 --set run.t_skip=0 --set md.progress_interval=0 --out " +
+  ASSERT_EQ(run("md --set gas.N0=300 --set run.t_end=20 --set run.dt_sample=1 --set run.t_skip=0 --set "
+                "md.progress_interval=0 --out " +
                 dir.string() + " > /dev/null"),
             0);
   for (const char* f : {"config.toml", "counts.csv", "summary.json"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
@@ -39,8 +42,11 @@ TEST(MdCommand, WritesConfigCountsAndSummaryWithEventStatistics) {
 }
 
 TEST(MdCommand, SameSeedSameSummaryCounts) {
-  const fs::path a = fs::temp_directory_path() / "granclock_md_cli_a", b = fs::temp_directory_path() / "granclock_md_cli_b";
-  const std::string args = "md --set gas.N0=200 --set run.t_end=10 --set run.dt_sample=1 --set run.t_skip=0 --set md.progress_interval=0 --out ";
+  const fs::path a = fs::temp_directory_path() / "granclock_md_cli_a",
+                 b = fs::temp_directory_path() / "granclock_md_cli_b";
+  const std::string args =
+      "md --set gas.N0=200 --set run.t_end=10 --set run.dt_sample=1 --set run.t_skip=0 --set md.progress_interval=0 "
+      "--out ";
   ASSERT_EQ(run(args + a.string() + " > /dev/null"), 0);
   ASSERT_EQ(run(args + b.string() + " > /dev/null"), 0);
   std::ifstream ia(a / "summary.json"), ib(b / "summary.json");

@@ -29,9 +29,15 @@ MeanErr block_stats(const std::vector<double>& b) {
   return m;
 }
 
-double cs_compressibility(double phi) { return (1 + phi + phi * phi - phi * phi * phi) / std::pow(1 - phi, 3); }
-double cs_contact_value(double phi) { return (1 - phi / 2) / std::pow(1 - phi, 3); }  // chi
-double number_density(double phi) { return phi / (4.0 / 3.0 * std::numbers::pi); }     // r = 1
+double cs_compressibility(double phi) {
+  return (1 + phi + phi * phi - phi * phi * phi) / std::pow(1 - phi, 3);
+}
+double cs_contact_value(double phi) {
+  return (1 - phi / 2) / std::pow(1 - phi, 3);
+}  // chi
+double number_density(double phi) {
+  return phi / (4.0 / 3.0 * std::numbers::pi);
+}  // r = 1
 // Enskog collision frequency per sphere, 4 sqrt(pi) n sigma^2 chi sqrt(T/m), sigma = 2.
 double enskog_frequency(double phi, double T, double m = 1.0) {
   return 4.0 * std::sqrt(std::numbers::pi) * number_density(phi) * 4.0 * cs_contact_value(phi) * std::sqrt(T / m);
@@ -75,8 +81,8 @@ TEST_P(HardSphereEos, VirialPressureMatchesCarnahanStarlingAndRateMatchesEnskog)
   }
   const MeanErr z = block_stats(Z), w = block_stats(rate);
   const double z_cs = cs_compressibility(phi);
-  std::printf("phi %.2f: Z = %.4f +- %.4f (CS %.4f, %+.2f%%); rate = %.4f +- %.4f (Enskog %.4f, %+.2f%%)\n", phi, z.mean,
-              z.err, z_cs, 100 * (z.mean / z_cs - 1), w.mean, w.err, omega_e, 100 * (w.mean / omega_e - 1));
+  std::printf("phi %.2f: Z = %.4f +- %.4f (CS %.4f, %+.2f%%); rate = %.4f +- %.4f (Enskog %.4f, %+.2f%%)\n", phi,
+              z.mean, z.err, z_cs, 100 * (z.mean / z_cs - 1), w.mean, w.err, omega_e, 100 * (w.mean / omega_e - 1));
   EXPECT_LT(3.0 * z.err, 0.01 * z_cs);  // the run resolves the 1 % criterion
   EXPECT_NEAR(z.mean, z_cs, 0.01 * z_cs);
   EXPECT_NEAR(w.mean, omega_e, 0.01 * omega_e + 3.0 * w.err);
@@ -184,8 +190,10 @@ TEST(GravityElastic, EnergyConservedAndDensityProfilesBarometricPerSpecies) {
       sim.run_until(sim.time() + 2.0);
       for (std::uint32_t i = 0; i < sim.size(); ++i) {
         const double h = sim.state(i).z - 1.0;  // centre height above contact with the floor
-        if (sim.species(i) == 1) sh += h, ++nh;
-        else sl += h, ++nl;
+        if (sim.species(i) == 1)
+          sh += h, ++nh;
+        else
+          sl += h, ++nl;
       }
       st += 2.0 * sim.kinetic_energy() / (3.0 * sim.size());
     }
@@ -196,10 +204,11 @@ TEST(GravityElastic, EnergyConservedAndDensityProfilesBarometricPerSpecies) {
   const double drift = total_energy() / E0 - 1.0;
   const MeanErr l = block_stats(zl), h = block_stats(zh), T = block_stats(temp);
   // Barometric n_i(z) ~ exp(-m_i g z / T): the mean height above contact is the scale height T/(m_i g).
-  std::printf("energy drift %.2e; T = %.3f +- %.3f; light <z> = %.3f +- %.3f (T/m %.3f); heavy <z> = %.3f +- %.3f "
-              "(T/m %.3f); events %llu\n",
-              drift, T.mean, T.err, l.mean, l.err, T.mean, h.mean, h.err, T.mean / 2.0,
-              static_cast<unsigned long long>(sim.events_processed()));
+  std::printf(
+      "energy drift %.2e; T = %.3f +- %.3f; light <z> = %.3f +- %.3f (T/m %.3f); heavy <z> = %.3f +- %.3f "
+      "(T/m %.3f); events %llu\n",
+      drift, T.mean, T.err, l.mean, l.err, T.mean, h.mean, h.err, T.mean / 2.0,
+      static_cast<unsigned long long>(sim.events_processed()));
   EXPECT_LT(std::abs(drift), 1e-9);
   EXPECT_NEAR(l.mean / T.mean, 1.0, std::max(0.03, 3 * l.err / l.mean));
   EXPECT_NEAR(h.mean / (T.mean / 2.0), 1.0, std::max(0.03, 3 * h.err / h.mean));
@@ -224,7 +233,8 @@ TEST(TcModel, KeepsADenseStronglyDissipativeDrivenLayerRunning) {
   const bool reached = sim.run_until(10.0, 10'000'000);
   std::printf("with TC: reached t = %.3f, %llu events, %llu pair collisions, TC fired %llu times (%.1f%%)\n",
               sim.time(), static_cast<unsigned long long>(sim.events_processed()),
-              static_cast<unsigned long long>(sim.stats().pairs()), static_cast<unsigned long long>(sim.stats().tc_fired),
+              static_cast<unsigned long long>(sim.stats().pairs()),
+              static_cast<unsigned long long>(sim.stats().tc_fired),
               100.0 * static_cast<double>(sim.stats().tc_fired) / static_cast<double>(sim.stats().pairs()));
   EXPECT_TRUE(reached);
   EXPECT_GT(sim.stats().tc_fired, 0u);

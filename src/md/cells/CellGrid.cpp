@@ -5,8 +5,7 @@
 
 namespace granclock::md {
 
-CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, double min_cell,
-                   std::size_t particles)
+CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, double min_cell, std::size_t particles)
     : L_(extent), periodic_(periodic) {
   std::size_t total = 1;
   for (int d = 0; d < 3; ++d) {

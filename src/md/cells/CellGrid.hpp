@@ -62,7 +62,10 @@ class CellGrid {
   void clear() { std::fill(head_.begin(), head_.end(), -1); }
   void remove(std::uint32_t i) {
     const std::int32_t p = prev_[i], n = next_[i];
-    if (p >= 0) next_[p] = n; else head_[cell_[i]] = n;
+    if (p >= 0)
+      next_[p] = n;
+    else
+      head_[cell_[i]] = n;
     if (n >= 0) prev_[n] = p;
   }
   [[nodiscard]] const std::array<int, 3>& coord(std::uint32_t i) const { return coord_[i]; }

@@ -13,13 +13,13 @@ enum class EventKind : std::uint8_t { None, Pair, Boundary, CellTransit, Stale, 
 const char* to_string(EventKind k);
 
 struct ParticleEvent {
-  double t = kNever;               // absolute local time of the event
-  std::uint32_t partner = 0;       // Pair: the other sphere
+  double t = kNever;                // absolute local time of the event
+  std::uint32_t partner = 0;        // Pair: the other sphere
   std::uint32_t partner_count = 0;  // Pair: partner's event counter when predicted (invalidation)
   EventKind kind = EventKind::None;
-  std::uint8_t axis = 0;           // CellTransit: axis
-  std::int8_t dir = 0;             // CellTransit: -1 / +1
-  std::uint16_t boundary = 0;      // Boundary: id in the Container
+  std::uint8_t axis = 0;       // CellTransit: axis
+  std::int8_t dir = 0;         // CellTransit: -1 / +1
+  std::uint16_t boundary = 0;  // Boundary: id in the Container
 };
 
 enum class SystemEventKind : std::uint8_t { Stop, Rebase };
