@@ -7,6 +7,7 @@ function(granclock_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main granclock::warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE GRANCLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              GRANCLOCK_EXE="$<TARGET_FILE:granclock>")
   # One CTest test per unit (test executable): labels are then plain test properties.

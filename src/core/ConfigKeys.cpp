@@ -234,8 +234,6 @@ void validate(const Config& c) {
   if (c.run.dt_sample > c.run.t_end)
     fail(fmt::format("config key 'run.dt_sample': must not exceed run.t_end = {} (got {})", c.run.t_end,
                      c.run.dt_sample));
-  if (c.flux.dt > c.run.dt_sample)
-    fail(fmt::format("config key 'flux.dt': must not exceed run.dt_sample = {} (got {})", c.run.dt_sample, c.flux.dt));
   if (c.run.t_end / c.run.dt_sample > 1e8)
     fail(fmt::format("config key 'run.dt_sample': t_end/dt_sample = {:.3g} samples exceeds the allowed 1e8",
                      c.run.t_end / c.run.dt_sample));

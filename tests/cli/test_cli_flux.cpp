@@ -1,6 +1,8 @@
 // End-to-end: the granclock executable on small configs; outputs parse and agree with the library.
 #include <gtest/gtest.h>
 
+#include "ScratchDir.hpp"
+
 #include <sys/wait.h>
 #include <cstdlib>
 #include <filesystem>
@@ -22,15 +24,15 @@ struct Result {
 };
 
 Result run(const std::string& args) {
-  const auto log = fs::temp_directory_path() / "granclock_cli_test.log";
+  const auto log = test::scratch_path("cli_log");
   const std::string cmd = std::string(GRANCLOCK_EXE) + " " + args + " > " + log.string() + " 2>&1";
   const int raw = std::system(cmd.c_str());
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(log)};
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const auto d = fs::temp_directory_path() / ("granclock_cli_" + name);
-  fs::remove_all(d);
+  const auto d = test::fresh_scratch_dir("cli_" + name);
+  fs::remove_all(d);  // the command under test creates it
   return d;
 }
 

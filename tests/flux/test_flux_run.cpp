@@ -132,3 +132,13 @@ TEST(CompartmentGraph, LineAndRing) {
   EXPECT_EQ(line.windows_of(1), 2);
   EXPECT_EQ(ring.windows_of(0), 2);
 }
+
+TEST(RK4, StepDividesTheSampleInterval) {
+  Config c = oscillating(100);
+  c.run.dt_sample = 0.1;  // shorter than flux.dt = 0.5: one step per sample of 0.1
+  const auto r = run_flux_model(c);
+  EXPECT_DOUBLE_EQ(r.stats.dt_effective, 0.1);
+  EXPECT_EQ(r.counts.size(), 1001u);
+  c.run.dt_sample = 1.3;  // 0.5 does not divide 1.3: three steps of 1.3/3
+  EXPECT_DOUBLE_EQ(run_flux_model(c).stats.dt_effective, 1.3 / 3);
+}

@@ -1,6 +1,8 @@
 // TOML configuration files and the resolved config.toml.
 #include <gtest/gtest.h>
 
+#include "ScratchDir.hpp"
+
 #include <filesystem>
 
 #include "io/ConfigFile.hpp"
@@ -56,8 +58,7 @@ TEST(ConfigFile, ResolvedConfigRoundTripsExactly) {
 }
 
 TEST(ConfigFile, OverridesApplyAfterTheFile) {
-  const auto dir = std::filesystem::temp_directory_path() / "granclock_test_config_file";
-  std::filesystem::create_directories(dir);
+  const auto dir = test::fresh_scratch_dir("config_file");
   write_file_atomic(dir / "c.toml", "[gas]\nphi_h = 0.3\n");
   ConfigSource src;
   src.file = dir / "c.toml";

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "ScratchDir.hpp"
+
 #include <cmath>
 #include <filesystem>
 
@@ -13,8 +15,7 @@ TEST(CountsCsv, RoundTripsExactlyIncludingNaN) {
   c.K = 2;
   c.push(0, {1.0 / 3, 2}, {0.1, 0.2}, {NAN, 5});
   c.push(0.5, {3, 4e-300}, {0, 1e10}, {1, 2});
-  const auto dir = std::filesystem::temp_directory_path() / "granclock_test_counts";
-  std::filesystem::create_directories(dir);
+  const auto dir = test::fresh_scratch_dir("counts");
   write_counts_csv(c, dir / "counts.csv");
   const auto d = read_counts_csv(dir / "counts.csv");
   EXPECT_EQ(counts_csv_text(d), counts_csv_text(c));
@@ -25,8 +26,7 @@ TEST(CountsCsv, RoundTripsExactlyIncludingNaN) {
 }
 
 TEST(CountsCsv, MalformedTablesAreReportedWithLine) {
-  const auto dir = std::filesystem::temp_directory_path() / "granclock_test_counts_bad";
-  std::filesystem::create_directories(dir);
+  const auto dir = test::fresh_scratch_dir("counts_bad");
   write_file_atomic(dir / "a.csv", "t,Nl_1,Nh_1,T_1\n0,1,2\n");
   EXPECT_THROW((void)read_counts_csv(dir / "a.csv"), std::runtime_error);
   write_file_atomic(dir / "b.csv", "t,Nl_1,Nh_1,T_1\n0,1,x,3\n");

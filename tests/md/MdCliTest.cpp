@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "ScratchDir.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -17,7 +19,7 @@ int run(const std::string& args) {
 }
 
 TEST(MdCommand, WritesConfigCountsAndSummaryWithEventStatistics) {
-  const fs::path dir = fs::temp_directory_path() / "granclock_md_cli_test";
+  const fs::path dir = granclock::test::scratch_path("md_cli_test");
   fs::remove_all(dir);
   ASSERT_EQ(run("md --set gas.N0=300 --set run.t_end=20 --set run.dt_sample=1 --set run.t_skip=0 --set "
                 "md.progress_interval=0 --out " +
@@ -42,8 +44,8 @@ TEST(MdCommand, WritesConfigCountsAndSummaryWithEventStatistics) {
 }
 
 TEST(MdCommand, SameSeedSameSummaryCounts) {
-  const fs::path a = fs::temp_directory_path() / "granclock_md_cli_a",
-                 b = fs::temp_directory_path() / "granclock_md_cli_b";
+  const fs::path a = granclock::test::scratch_path("md_cli_a"),
+                 b = granclock::test::scratch_path("md_cli_b");
   const std::string args =
       "md --set gas.N0=200 --set run.t_end=10 --set run.dt_sample=1 --set run.t_skip=0 --set md.progress_interval=0 "
       "--out ";
@@ -63,7 +65,7 @@ TEST(MdCommand, BadKeyExitsWithStatus2) {
 }
 
 TEST(BenchCommand, PrintsJsonCases) {
-  const fs::path out = fs::temp_directory_path() / "granclock_bench_test.json";
+  const fs::path out = granclock::test::scratch_path("bench_test.json");
   ASSERT_EQ(run("bench --json --quick > " + out.string()), 0);
   std::ifstream in(out);
   const auto j = nlohmann::json::parse(in);
