@@ -209,6 +209,8 @@ Claims 4–5 are the paper's MD phase diagram (Fig. 1d); here they are tested on
 ## Oscillating window of the deterministic model
 
 v' grid 0.3–1.5, step {vstep} (`scan.dat`, `--scale {scale}`); OSC = at least two switches after t_skip.
+The lower edge depends on t_end: the cycle's period diverges there (docs/SWEEP.md has the
+diagram over t = 2e6 … 1e7, whose lower edges lie up to 0.075 lower).
 
 | φ_h | oscillating v' |
 |---|---|
