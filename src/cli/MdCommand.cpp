@@ -1,7 +1,8 @@
 // `granclock md`: runs the event-driven MD engine (issue #4, part 1) and writes the outputs every
 // run shares (config.toml, counts.csv, summary.json with the engine's event statistics).
 // Part 1 has solid partitions (no window slots yet), so spheres stay in compartment 1; counts.csv
-// has K = cell.K columns per species all the same.
+// has K = cell.K columns per species all the same. Draws the counts figure (counts.gp/.png/.svg)
+// unless --no-plot is given (the sweep passes it).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <cmath>
 
 #include "cli/Commands.hpp"
+#include "io/Plot.hpp"
 #include "io/RunOutput.hpp"
 #include "md/MdSystem.hpp"
 
@@ -51,8 +53,10 @@ nlohmann::json md_stats_json(const md::Simulation& sim, double wall_seconds) {
 void register_md_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("md", "run the event-driven MD of the compartment cell (part 1: solid partitions)");
   auto opt = std::make_shared<RunOptions>();
+  auto no_plot = std::make_shared<bool>(false);
   add_run_options(*cmd, *opt);
-  cmd->callback([opt] {
+  cmd->add_flag("--no-plot", *no_plot, "do not draw counts.png/svg");
+  cmd->callback([opt, no_plot] {
     const Config cfg = load_config(opt->source());
     const md::BoxShape box = md::box_shape(cfg);
     md::Simulation sim = [&] {
@@ -108,6 +112,10 @@ void register_md_command(CLI::App& app) {
     }
     const double wall = std::chrono::duration<double>(clock::now() - start).count();
     const auto summary = write_run_outputs(opt->out_dir, cfg, counts, "md", md_stats_json(sim, wall));
+    if (!*no_plot)
+      plot_counts(opt->out_dir,
+                  fmt::format("event-driven MD, N0={}, v'={}, phi_h={}", cfg.gas.N0, cfg.drive.v_prime, cfg.gas.phi_h),
+                  box.K);
     fmt::print("{}: t = {:.6g}, {} events ({} pair collisions, TC {}), {:.3g} events/s, state {}\n", opt->out_dir,
                sim.time(), sim.stats().total(), sim.stats().pairs(), sim.stats().tc_fired,
                static_cast<double>(sim.stats().total()) / wall, summary.value("state", std::string("?")));

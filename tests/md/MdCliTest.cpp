@@ -59,6 +59,24 @@ TEST(MdCommand, SameSeedSameSummaryCounts) {
   fs::remove_all(b);
 }
 
+TEST(MdCommand, DrawsTheCountsPlotUnlessNoPlot) {
+  const fs::path a = granclock::test::scratch_path("md_cli_plot"),
+                 b = granclock::test::scratch_path("md_cli_noplot");
+  fs::remove_all(a);
+  fs::remove_all(b);
+  const std::string args =
+      "md --set gas.N0=100 --set run.t_end=5 --set run.dt_sample=1 --set run.t_skip=0 --set md.progress_interval=0 ";
+  ASSERT_EQ(run(args + "--out " + a.string() + " > /dev/null"), 0);
+  ASSERT_EQ(run(args + "--no-plot --out " + b.string() + " > /dev/null"), 0);
+  EXPECT_TRUE(fs::exists(a / "counts.png"));
+  EXPECT_TRUE(fs::exists(a / "counts.svg"));
+  EXPECT_TRUE(fs::exists(b / "summary.json"));
+  EXPECT_FALSE(fs::exists(b / "counts.png"));
+  EXPECT_FALSE(fs::exists(b / "counts.svg"));
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
 TEST(MdCommand, BadKeyExitsWithStatus2) {
   EXPECT_EQ(run("md --set md.nonsense=1 --out /tmp/granclock_md_bad 2> /dev/null"), 2);
   EXPECT_EQ(run("md --set md.geometry=sphere --out /tmp/granclock_md_bad 2> /dev/null"), 2);
