@@ -191,31 +191,61 @@ void Simulation::schedule(std::uint32_t i) {
   ParticleEvent best;
   double best_dt = kNever;
   const auto& c = grid_.coord(i);
+  // The face each axis is crossed through next. Without acceleration only the face ahead can be
+  // reached: t = gap / |u| (gap_closing_time with a = 0). Under gravity along z a sphere moving up
+  // reaches the upper face, if at all, before its apex, hence before it could fall back through the
+  // lower one: the lower face is solved for only when the upper one is not reached (same result as
+  // taking the minimum of both, one square root less).
   for (int a = 0; a < 3; ++a) {
-    const double q = coord_of(k, a), u = vel_of(k, a), acc = a == 2 ? -g : 0.0;
+    const double q = coord_of(k, a), u = vel_of(k, a);
     const double size = grid_.cell_size(a);
     const double lo = c[a] * size, hi = lo + size;
-    const bool bounded = a < 2 || grid_.periodic(a);
-    // Without acceleration only the face ahead can be reached.
-    const bool up_ok = (!bounded || grid_.periodic(a) || c[a] < grid_.cells(a) - 1) && (acc != 0.0 || u > 0.0);
-    const bool down_ok = (grid_.periodic(a) || c[a] > 0) && (acc != 0.0 || u < 0.0);
-    if (up_ok) {
-      const double dt = gap_closing_time(hi - q, -u, -acc);
-      if (dt < best_dt) {
-        best_dt = dt;
-        best.kind = EventKind::CellTransit;
-        best.axis = static_cast<std::uint8_t>(a);
-        best.dir = +1;
+    const bool periodic = grid_.periodic(a);
+    const bool bounded = a < 2 || periodic;
+    const bool up_ok = !bounded || periodic || c[a] < grid_.cells(a) - 1;
+    const bool down_ok = periodic || c[a] > 0;
+    if (a < 2 || g == 0.0) {
+      if (u > 0.0) {
+        if (up_ok) {
+          const double d = hi - q;
+          const double dt = d <= 0.0 ? 0.0 : d / u;
+          if (dt < best_dt) {
+            best_dt = dt;
+            best.kind = EventKind::CellTransit;
+            best.axis = static_cast<std::uint8_t>(a);
+            best.dir = +1;
+          }
+        }
+      } else if (u < 0.0 && down_ok) {
+        const double d = q - lo;
+        const double dt = d <= 0.0 ? 0.0 : d / -u;
+        if (dt < best_dt) {
+          best_dt = dt;
+          best.kind = EventKind::CellTransit;
+          best.axis = static_cast<std::uint8_t>(a);
+          best.dir = -1;
+        }
+      }
+      continue;
+    }
+    double dt = kNever;
+    int dir = 0;
+    if (up_ok && (u > 0.0 || g < 0.0)) {
+      dt = gap_closing_time(hi - q, -u, g);
+      dir = +1;
+    }
+    if ((dt == kNever || g < 0.0) && down_ok) {  // g < 0 (upward pull): both faces, the earlier wins
+      const double dt_down = gap_closing_time(q - lo, u, -g);
+      if (dt_down < dt) {
+        dt = dt_down;
+        dir = -1;
       }
     }
-    if (down_ok) {
-      const double dt = gap_closing_time(q - lo, u, acc);
-      if (dt < best_dt) {
-        best_dt = dt;
-        best.kind = EventKind::CellTransit;
-        best.axis = static_cast<std::uint8_t>(a);
-        best.dir = -1;
-      }
+    if (dt < best_dt) {
+      best_dt = dt;
+      best.kind = EventKind::CellTransit;
+      best.axis = static_cast<std::uint8_t>(a);
+      best.dir = static_cast<std::int8_t>(dir);
     }
   }
   double best_t = now_ + best_dt;  // best_dt >= 0: never in the past

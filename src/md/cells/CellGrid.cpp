@@ -61,20 +61,31 @@ int CellGrid::neighbourhood(const std::array<int, 3>& c, std::uint32_t out[27]) 
 }
 
 int CellGrid::entering_layer(const std::array<int, 3>& c, int axis, int dir, std::uint32_t out[9]) const {
-  int vals[3][3], count[3] = {0, 0, 0};
+  // Per axis the wrapped coordinates of the layer: {c + dir} along `axis`, {c - 1, c, c + 1} on the
+  // others (cut at the ends of bounded axes, wrapped on periodic ones and on the unbounded z).
+  int vals[3][3], count[3];
   for (int a = 0; a < 3; ++a) {
-    for (int d = -1; d <= 1; ++d) {
-      if (a == axis && d != dir) continue;
-      int x = c[a] + d;
-      if (periodic_[a]) x = (x + n_[a]) % n_[a];
-      const bool ok = x >= 0 && (a == 2 && !periodic_[a] ? true : x < n_[a]);
-      if (ok) vals[a][count[a]++] = x;
+    const int n = n_[a];
+    const bool wrap = periodic_[a] || a == 2;
+    int k = 0;
+    const int from = a == axis ? c[a] + dir : c[a] - 1, to = a == axis ? c[a] + dir : c[a] + 1;
+    for (int x = from; x <= to; ++x) {
+      if (periodic_[a]) {
+        vals[a][k++] = x < 0 ? x + n : (x >= n ? x - n : x);
+      } else if (wrap) {  // unbounded z: layers below 0 do not exist, above the grid they wrap
+        if (x >= 0) vals[a][k++] = x < n ? x : x % n;
+      } else if (x >= 0 && x < n) {
+        vals[a][k++] = x;
+      }
     }
+    count[a] = k;
   }
   int k = 0;
   for (int iz = 0; iz < count[2]; ++iz)
-    for (int iy = 0; iy < count[1]; ++iy)
-      for (int ix = 0; ix < count[0]; ++ix) out[k++] = linear(vals[0][ix], vals[1][iy], vals[2][iz]);
+    for (int iy = 0; iy < count[1]; ++iy) {
+      const std::uint32_t row = linear_wrapped(0, vals[1][iy], vals[2][iz]);
+      for (int ix = 0; ix < count[0]; ++ix) out[k++] = row + static_cast<std::uint32_t>(vals[0][ix]);
+    }
   return k;
 }
 
