@@ -98,13 +98,12 @@ void run_adaptive(const FluxModel<Law>& model, State y, const Config& cfg, FluxR
 template <class Law>
 void run_noisy(const FluxModel<Law>& model, State y, const Config& cfg, FluxRunResult& res) {
   Recorder<Law> rec(model, y, res);
-  const int K = model.K();
   const auto& windows = model.graph().windows();
   const std::int64_t n = steps_per_sample(cfg), samples = sample_count(cfg);
   const double h = cfg.run.dt_sample / static_cast<double>(n), Kn = cfg.flux.noise_K;
   std::vector<SpeciesPair> F;
   // net[w][species]: spheres moved from windows[w].a to windows[w].b in this step.
-  std::vector<double> net(2 * windows.size()), out(2 * K), in(2 * K);
+  std::vector<double> net(2 * windows.size());
   res.stats.integrator = "euler-maruyama";
   res.stats.dt_effective = h;
   rec(0.0, y);
@@ -112,8 +111,6 @@ void run_noisy(const FluxModel<Law>& model, State y, const Config& cfg, FluxRunR
   for (std::int64_t s = 1; s <= samples; ++s) {
     for (std::int64_t i = 0; i < n; ++i, ++step) {
       model.fluxes(y, F);
-      std::fill(out.begin(), out.end(), 0.0);
-      std::fill(in.begin(), in.end(), 0.0);
       for (std::size_t w = 0; w < windows.size(); ++w) {
         double xi[4];
         philox_normals4(cfg.run.seed, static_cast<std::uint64_t>(step), static_cast<std::uint32_t>(w), xi);
@@ -123,32 +120,8 @@ void run_noisy(const FluxModel<Law>& model, State y, const Config& cfg, FluxRunR
         auto transfer = [&](double f, double z) { return f * h + Kn * std::sqrt(f * h) * z; };
         net[2 * w] = transfer(Fa.l, xi[0]) - transfer(Fb.l, xi[1]);
         net[2 * w + 1] = transfer(Fa.h, xi[2]) - transfer(Fb.h, xi[3]);
-        for (int sp = 0; sp < 2; ++sp) {
-          const double x = net[2 * w + sp];
-          const int src = x > 0 ? windows[w].a : windows[w].b;
-          out[sp * K + src] += std::abs(x);
-        }
       }
-      // A compartment cannot give more than it holds: cap its outflows proportionally, so that it
-      // is left exactly empty. Every sphere removed is added elsewhere: totals stay exact to rounding.
-      bool clipped = false;
-      for (std::size_t w = 0; w < windows.size(); ++w)
-        for (int sp = 0; sp < 2; ++sp) {
-          double& x = net[2 * w + sp];
-          const int src = x > 0 ? windows[w].a : windows[w].b, dst = x > 0 ? windows[w].b : windows[w].a;
-          const double have = y[sp * K + src], total_out = out[sp * K + src];
-          double moved = std::abs(x);
-          if (total_out > have) {
-            moved = have > 0 ? moved * (have / total_out) : 0.0;
-            clipped = true;
-          }
-          y[sp * K + src] -= moved;
-          in[sp * K + dst] += moved;
-        }
-      for (int j = 0; j < 2 * K; ++j) {
-        if (out[j] > 0 && y[j] < 0) y[j] = 0;  // rounding residue of a capped outflow
-        y[j] += in[j];
-      }
+      const bool clipped = apply_window_transfers(y, windows, net);
       res.stats.clipped_steps += clipped;
     }
     res.stats.steps += n;
@@ -158,6 +131,38 @@ void run_noisy(const FluxModel<Law>& model, State y, const Config& cfg, FluxRunR
 }
 
 }  // namespace
+
+bool apply_window_transfers(State& y, const std::vector<Window>& windows, const std::vector<double>& net) {
+  const int K = static_cast<int>(y.size() / 2);
+  thread_local std::vector<double> out, in, scale;  // reused: this runs once per noisy step
+  out.assign(2 * K, 0.0);
+  in.assign(2 * K, 0.0);
+  scale.assign(2 * K, 1.0);
+  for (std::size_t w = 0; w < windows.size(); ++w)
+    for (int sp = 0; sp < 2; ++sp) {
+      const double x = net[2 * w + sp];
+      out[sp * K + (x > 0 ? windows[w].a : windows[w].b)] += std::abs(x);
+    }
+  // One factor per compartment and species, fixed before anything moves.
+  bool clipped = false;
+  for (int j = 0; j < 2 * K; ++j) {
+    if (out[j] > y[j]) scale[j] = std::max(y[j], 0.0) / out[j];
+    clipped |= scale[j] < 1.0;
+  }
+  for (std::size_t w = 0; w < windows.size(); ++w)
+    for (int sp = 0; sp < 2; ++sp) {
+      const double x = net[2 * w + sp];
+      const int src = x > 0 ? windows[w].a : windows[w].b, dst = x > 0 ? windows[w].b : windows[w].a;
+      const double moved = std::abs(x) * scale[sp * K + src];
+      y[sp * K + src] -= moved;
+      in[sp * K + dst] += moved;
+    }
+  for (int j = 0; j < 2 * K; ++j) {
+    if (scale[j] < 1.0) y[j] = 0;  // emptied: drop the rounding residue of the capped outflows
+    y[j] += in[j];
+  }
+  return clipped;
+}
 
 void philox_normals4(std::uint64_t seed, std::uint64_t step, std::uint32_t stream, double out[4]) {
   using G = r123::Philox4x32;

@@ -32,6 +32,12 @@ struct FluxRunResult {
 
 [[nodiscard]] FluxRunResult run_flux_model(const Config& cfg);
 
+// Moves net[2w + s] spheres of species s (0 light, 1 heavy) through window w from windows[w].a to
+// windows[w].b (a negative value: the other way). A compartment cannot give more than it holds:
+// if its outflows of a species exceed its content, all of them are scaled by one factor so that it
+// is left exactly empty. What leaves one compartment arrives in another. Returns true if capped.
+bool apply_window_transfers(State& y, const std::vector<Window>& windows, const std::vector<double>& net);
+
 // Standard normal variates from a counter-based generator (Philox4x32-10): the value for
 // (seed, step, stream) never depends on how many others were drawn before it.
 void philox_normals4(std::uint64_t seed, std::uint64_t step, std::uint32_t stream, double out[4]);

@@ -142,3 +142,24 @@ TEST(RK4, StepDividesTheSampleInterval) {
   c.run.dt_sample = 1.3;  // 0.5 does not divide 1.3: three steps of 1.3/3
   EXPECT_DOUBLE_EQ(run_flux_model(c).stats.dt_effective, 1.3 / 3);
 }
+
+TEST(Noise, CappedOutflowsEmptyTheSourceExactly) {
+  // Ring of 3; compartment 1 holds 1 light sphere and is asked to give 0.8 to 2 and 0.8 to 3.
+  const CompartmentGraph g(3, true);  // windows (1,2), (2,3), (3,1)
+  State y{1.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  std::vector<double> net{0.8, 0.0, 0.0, 0.0, -0.8, 0.0};  // window (3,1) negative: from 1 to 3
+  EXPECT_TRUE(apply_window_transfers(y, g.windows(), net));
+  EXPECT_EQ(y[0], 0.0);
+  EXPECT_DOUBLE_EQ(y[1], 0.5);  // both outflows scaled by the same factor 1/1.6
+  EXPECT_DOUBLE_EQ(y[2], 0.5);
+  // Within the content nothing is capped, and inflows count after the outflows.
+  State z{1.0, 0.2, 0.0, 3.0, 0.0, 0.0};
+  std::vector<double> m{0.5, 0.1, 0.2, 0.0, 0.0, -1.0};
+  EXPECT_FALSE(apply_window_transfers(z, g.windows(), m));
+  EXPECT_DOUBLE_EQ(z[0], 0.5);
+  EXPECT_DOUBLE_EQ(z[1], 0.2 - 0.2 + 0.5);  // gives all it has and receives 0.5
+  EXPECT_DOUBLE_EQ(z[2], 0.2);
+  EXPECT_DOUBLE_EQ(z[3], 3.0 - 0.1 - 1.0);
+  EXPECT_DOUBLE_EQ(z[4], 0.1);
+  EXPECT_DOUBLE_EQ(z[5], 1.0);
+}
