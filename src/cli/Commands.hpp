@@ -2,6 +2,8 @@
 // Each sub-command registers itself on the CLI11 app; its callback runs the command.
 // Errors: throw ConfigError for bad input (exit 2), std::runtime_error for run failures (exit 1).
 #include <CLI/CLI.hpp>
+#include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +20,9 @@ struct RunOptions {
   [[nodiscard]] ConfigSource source() const;
 };
 void add_run_options(CLI::App& cmd, RunOptions& opt, bool out_required = true);
+
+// Runs the flux model for cfg and writes DIR's outputs (and the plot if asked); returns summary.json.
+nlohmann::json run_flux_to_dir(const Config& cfg, const std::filesystem::path& dir, bool plot);
 
 void register_flux_command(CLI::App& app);
 void register_stability_command(CLI::App& app);

@@ -9,11 +9,15 @@
 
 namespace granclock::cli {
 
+namespace {
+
 nlohmann::json flux_stats_json(const flux::FluxRunStats& s) {
   return {{"integrator", s.integrator}, {"dt_effective", s.dt_effective},   {"steps", s.steps},
           {"rhs_calls", s.rhs_calls},   {"clipped_steps", s.clipped_steps}, {"max_total_drift", s.max_total_drift},
           {"min_count", s.min_count},   {"wall_seconds", s.wall_seconds}};
 }
+
+}  // namespace
 
 nlohmann::json run_flux_to_dir(const Config& cfg, const std::filesystem::path& dir, bool plot) {
   const auto res = flux::run_flux_model(cfg);

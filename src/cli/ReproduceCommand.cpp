@@ -18,8 +18,6 @@
 
 namespace granclock::cli {
 
-nlohmann::json run_flux_to_dir(const Config& cfg, const std::filesystem::path& dir, bool plot);  // FluxCommands.cpp
-
 namespace {
 
 namespace fs = std::filesystem;
