@@ -37,14 +37,6 @@ struct SweepOptions {
   SlurmOptions slurm_opt;
 };
 
-std::string axes_text(const SweepPlan& plan, const SweepRun& run) {
-  std::string s;
-  for (std::size_t a = 0; a < plan.axes.size(); ++a)
-    s += fmt::format("{}{}={}", a ? " " : "", plan.axes[a].key, value_text(run.axis_values[a]));
-  if (plan.replicas > 1) s += fmt::format("{}replica={}", s.empty() ? "" : " ", run.replica);
-  return s;
-}
-
 // A typo in sweep.model should fail once, before hundreds of runs fail one by one.
 void check_model(const SweepPlan& plan, const CLI::App& app) {
   if (plan.command.size() < 2 || plan.command[0] != "{exe}" || plan.command[1] != "{model}") return;  // custom

@@ -15,16 +15,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"') q += '"';  // a quote inside a CSV field is doubled
-    q += c;
-  }
-  return q + "\"";
-}
-
 // A JSON scalar as a table cell: numbers as shortest round-trip text, null as an empty cell.
 std::string cell(const nlohmann::json& j) {
   if (j.is_null()) return "";

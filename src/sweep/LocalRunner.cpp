@@ -69,14 +69,6 @@ std::string duration_text(double seconds) {
   return fmt::format("{}:{:02}:{:02}", s / 3600, (s / 60) % 60, s % 60);
 }
 
-std::string axes_text(const SweepPlan& plan, const SweepRun& run) {
-  std::string s;
-  for (std::size_t a = 0; a < plan.axes.size(); ++a)
-    s += fmt::format("{}{}={}", a ? " " : "", plan.axes[a].key, value_text(run.axis_values[a]));
-  if (plan.replicas > 1) s += fmt::format("{}replica={}", s.empty() ? "" : " ", run.replica);
-  return s;
-}
-
 nlohmann::json scheduler_json() {
   nlohmann::json j = nlohmann::json::object();
   for (const char* v : {"SLURM_JOB_ID", "SLURM_ARRAY_JOB_ID", "SLURM_ARRAY_TASK_ID"})

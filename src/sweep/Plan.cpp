@@ -288,4 +288,22 @@ std::vector<SweepRun> expand_plan(const SweepPlan& plan) {
   return runs;
 }
 
+std::string axes_text(const SweepPlan& plan, const SweepRun& run) {
+  std::string s;
+  for (std::size_t a = 0; a < plan.axes.size(); ++a)
+    s += fmt::format("{}{}={}", a ? " " : "", plan.axes[a].key, value_text(run.axis_values[a]));
+  if (plan.replicas > 1) s += fmt::format("{}replica={}", s.empty() ? "" : " ", run.replica);
+  return s;
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"') q += '"';  // a quote inside a CSV field is doubled
+    q += c;
+  }
+  return q + "\"";
+}
+
 }  // namespace granclock::sweep

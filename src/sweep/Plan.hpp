@@ -61,5 +61,9 @@ struct SweepRun {
 
 // Text of an axis value for tables and messages: numbers as shortest round-trip text, strings bare.
 [[nodiscard]] std::string value_text(const ConfigValue& v);
+// "drive.v_prime=0.8 gas.phi_h=0.2 replica=1": a run's axis values for progress and failure lines.
+[[nodiscard]] std::string axes_text(const SweepPlan& plan, const SweepRun& run);
+// A CSV cell: quoted (with doubled quotes) only when it holds a comma, quote or newline.
+[[nodiscard]] std::string csv_field(const std::string& s);
 
 }  // namespace granclock::sweep

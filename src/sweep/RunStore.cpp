@@ -75,16 +75,6 @@ void write_durable(const fs::path& file, const std::string& text) {
   fsync_path(file.parent_path(), O_RDONLY | O_DIRECTORY);
 }
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"') q += '"';  // a quote inside a CSV field is doubled
-    q += c;
-  }
-  return q + "\"";
-}
-
 nlohmann::json run_json(const SweepRun& run) {
   return {{"id", run.id}, {"index", run.index}, {"point", run.point}, {"replica", run.replica}, {"seed", run.seed}};
 }
