@@ -24,8 +24,10 @@ class EventTree {
       const Node& l = node_[2 * k];
       const Node& r = node_[2 * k + 1];
       // The winner's index is computed arithmetically: a data-dependent branch here would be
-      // mispredicted half of the time on every level.
-      const bool right = (r.t < l.t) | ((r.t == l.t) & (r.leaf < l.leaf));
+      // mispredicted half of the time on every level. Leaves are stored in index order, so every
+      // leaf under the left child has a lower index than every leaf under the right one: "right
+      // only if strictly earlier" is the lower-index tie-break without comparing indices.
+      const bool right = r.t < l.t;
       const Node w = node_[2 * k + static_cast<std::size_t>(right)];
       // Unchanged winner: every node above is unchanged too (most updates stop within a few levels).
       if (node_[k].t == w.t && node_[k].leaf == w.leaf) break;
@@ -48,7 +50,7 @@ class EventTree {
     std::uint32_t leaf = 0;
   };
   [[nodiscard]] static const Node& winner(const Node& l, const Node& r) {
-    return (l.t < r.t) | ((l.t == r.t) & (l.leaf < r.leaf)) ? l : r;
+    return r.t < l.t ? r : l;  // ties: the left child, whose leaves have the lower indices
   }
   void rebuild();
   std::size_t leaves_ = 0, cap_ = 1;
