@@ -122,6 +122,26 @@ Kinematics Simulation::state(std::uint32_t i) const {
 // cache. Contacts are computed without any time limit, so the cache is the minimum over every
 // pair examined since i's last full prediction (what transit() relies on).
 void Simulation::scan_cells(std::uint32_t i, const std::uint32_t* cells, int nc) {
+  // The common layouts get their own instantiation; any other takes the general one (all axes
+  // corrected: on a bounded axis the correction adds 0).
+  const int mask = (grid_.periodic(0) ? 1 : 0) | (grid_.periodic(1) ? 2 : 0) | (grid_.periodic(2) ? 4 : 0);
+  switch (mask) {
+    case 0:
+      scan_cells_impl<0>(i, cells, nc);
+      return;
+    case 1:
+      scan_cells_impl<1>(i, cells, nc);
+      return;
+    default:
+      scan_cells_impl<7>(i, cells, nc);
+      return;
+  }
+}
+
+// kImages: bit a set = minimum-image correction along axis a (periodic axes); the corrections
+// of the other axes are left out (on a bounded axis they add 0).
+template <int kImages>
+void Simulation::scan_cells_impl(std::uint32_t i, const std::uint32_t* cells, int nc) {
   const Kinematics& k = kin_[i];
   const double g = setup_.g;
   const double Lx = grid_.extent(0), Ly = grid_.extent(1), Lz = grid_.extent(2);
@@ -141,12 +161,18 @@ void Simulation::scan_cells(std::uint32_t i, const std::uint32_t* cells, int nc)
       double rx = o.x + o.vx * dtj - k.x;
       double ry = o.y + o.vy * dtj - k.y;
       double rz = o.z + (o.vz - 0.5 * g * dtj) * dtj - k.z;
-      rx += rx < -hx ? Lx : 0.0;
-      rx -= rx > hx ? Lx : 0.0;
-      ry += ry < -hy ? Ly : 0.0;
-      ry -= ry > hy ? Ly : 0.0;
-      rz += rz < -hz ? Lz : 0.0;
-      rz -= rz > hz ? Lz : 0.0;
+      if constexpr ((kImages & 1) != 0) {
+        rx += rx < -hx ? Lx : 0.0;
+        rx -= rx > hx ? Lx : 0.0;
+      }
+      if constexpr ((kImages & 2) != 0) {
+        ry += ry < -hy ? Ly : 0.0;
+        ry -= ry > hy ? Ly : 0.0;
+      }
+      if constexpr ((kImages & 4) != 0) {
+        rz += rz < -hz ? Lz : 0.0;
+        rz -= rz > hz ? Lz : 0.0;
+      }
       const double vx = o.vx - k.vx, vy = o.vy - k.vy, vz = o.vz - g * dtj - k.vz;
       // pair_contact_time(), reorganised so that the common case (no contact before the current
       // best) is decided without sqrt or division and with one well-predicted branch:

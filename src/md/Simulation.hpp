@@ -110,6 +110,8 @@ class Simulation {
   void drop_stop_events();
   void reorder_by_cell();
   void scan_cells(std::uint32_t i, const std::uint32_t* cells, int nc);
+  template <int kImages>
+  void scan_cells_impl(std::uint32_t i, const std::uint32_t* cells, int nc);
   void schedule(std::uint32_t i);
   void notify(const EventInfo& e) {
     if (observer_) observer_(e);
