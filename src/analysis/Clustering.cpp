@@ -1,7 +1,6 @@
 #include "analysis/Clustering.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 
 namespace granclock::analysis {
 

@@ -144,7 +144,10 @@ TEST(EggersBifurcation, SaddleNodeValueForThreeCompartments) {
   for (int i = 1; i < 200000; ++i) {
     const double n1 = 1.0 / 3 + (2.0 / 3) * i / 200000.0, n2 = (1 - n1) / 2;
     const double B = 2 * std::log(n1 / n2) / (n1 * n1 - n2 * n2);
-    if (B < best) best = B, at = n1;
+    if (B < best) {
+      best = B;
+      at = n1;
+    }
   }
   const auto sn = eggers_one_cluster_saddle_node(3);
   EXPECT_NEAR(sn.B, best, 1e-8);
