@@ -152,9 +152,13 @@ void Simulation::scan_cells_impl(std::uint32_t i, const std::uint32_t* cells, in
   double best_dt = pc.t - now_;
   double inv_best = 1.0 / best_dt;  // 0 when there is no contact yet
   std::int64_t best_j = -1;
-  for (int ci = 0; ci < nc; ++ci) {
-    for (std::int32_t jj = grid_.head(cells[ci]); jj >= 0; jj = grid_.next(static_cast<std::uint32_t>(jj))) {
-      const auto j = static_cast<std::uint32_t>(jj);
+  const std::size_t bound = grid_.gather_bound(nc);
+  if (scan_buffer_.size() < bound) scan_buffer_.resize(bound);
+  std::uint32_t* const candidates = scan_buffer_.data();
+  const std::size_t m = grid_.gather(cells, nc, candidates);
+  {
+    for (std::size_t jj = 0; jj < m; ++jj) {
+      const std::uint32_t j = candidates[jj];
       if (j == i) continue;
       const Kinematics& o = kin_[j];
       const double dtj = now_ - o.t;
@@ -187,7 +191,7 @@ void Simulation::scan_cells_impl(std::uint32_t i, const std::uint32_t* cells, in
         if (dt < best_dt) {
           best_dt = dt;
           inv_best = 1.0 / dt;
-          best_j = jj;
+          best_j = j;
         }
       }
     }
@@ -453,7 +457,7 @@ void Simulation::reorder_by_cell() {
     pair_cache_[k].partner = new_of[pair_cache_[k].partner];
   }
   grid_.clear();
-  for (std::uint32_t k = static_cast<std::uint32_t>(n); k-- > 0;) grid_.insert(k, coords[k]);
+  for (std::uint32_t k = 0; k < n; ++k) grid_.insert(k, coords[k]);
   tree_.reset(n + 1);
   for (std::uint32_t k = 0; k < n; ++k) tree_.set(k, events_[k].t);
   tree_.set(system_leaf_, system_.empty() ? kNever : system_.top().t);

@@ -145,6 +145,7 @@ class Simulation {
   };
   std::vector<PairCache> pair_cache_;
   std::vector<BoundaryHit> wall_cache_;
+  std::vector<std::uint32_t> scan_buffer_;  // the gathered candidates of one neighbour scan
 };
 
 }  // namespace granclock::md

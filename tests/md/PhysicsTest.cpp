@@ -195,7 +195,7 @@ TEST(GravityElastic, EnergyConservedAndDensityProfilesBarometricPerSpecies) {
         else
           sl += h, ++nl;
       }
-      st += 2.0 * sim.kinetic_energy() / (3.0 * sim.size());
+      st += 2.0 * sim.kinetic_energy() / (3.0 * static_cast<double>(sim.size()));
     }
     zl.push_back(sl / nl);
     zh.push_back(sh / nh);

@@ -21,11 +21,40 @@ CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, d
     inv_a_[d] = 1.0 / a_[d];
     total *= static_cast<std::size_t>(n_[d]);
   }
-  head_.assign(total, -1);
-  next_.assign(particles, -1);
-  prev_.assign(particles, -1);
+  count_.assign(total, 0);
+  slots_.assign(total * cap_, 0);
   cell_.assign(particles, 0);
+  slot_.assign(particles, 0);
   coord_.assign(particles, {0, 0, 0});
+  const std::int32_t sx = 1, sy = n_[0], sz = n_[0] * n_[1];
+  int k = 0;
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) offset27_[k++] = dz * sz + dy * sy + dx * sx;
+  const std::array<std::int32_t, 3> stride{sx, sy, sz};
+  for (int axis = 0; axis < 3; ++axis)
+    for (int up = 0; up < 2; ++up) {
+      // Layer at +-1 along `axis` (relative to the new cell), the 3 x 3 cells of the other two axes
+      // in the order of the general path (z outer, x inner).
+      const int dir = up != 0 ? 1 : -1;
+      int m = 0;
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const std::array<int, 3> d{dx, dy, dz};
+            if (d[axis] != dir) continue;
+            offset9_[2 * axis + up][m++] = d[0] * stride[0] + d[1] * stride[1] + d[2] * stride[2];
+          }
+    }
+}
+
+void CellGrid::grow() {
+  const std::uint32_t cap = 2 * cap_;
+  std::vector<std::uint32_t> slots(count_.size() * cap, 0);
+  for (std::size_t c = 0; c < count_.size(); ++c)
+    std::copy_n(&slots_[c * cap_], count_[c], &slots[c * cap]);
+  slots_.swap(slots);
+  cap_ = cap;
 }
 
 namespace {
@@ -47,6 +76,15 @@ inline int axis_neighbours(int c, int n, bool periodic, bool wrap, int out[3]) {
 }  // namespace
 
 int CellGrid::neighbourhood(const std::array<int, 3>& c, std::uint32_t out[27]) const {
+  if (interior(c)) {
+    const auto base = static_cast<std::int32_t>(linear_wrapped(c[0], c[1], c[2]));
+    for (int k = 0; k < 27; ++k) out[k] = static_cast<std::uint32_t>(base + offset27_[k]);
+    return 27;
+  }
+  return neighbourhood_general(c, out);
+}
+
+int CellGrid::neighbourhood_general(const std::array<int, 3>& c, std::uint32_t out[27]) const {
   int xs[3], ys[3], zs[3];
   const int nx = axis_neighbours(c[0], n_[0], periodic_[0], false, xs);
   const int ny = axis_neighbours(c[1], n_[1], periodic_[1], false, ys);
@@ -61,6 +99,16 @@ int CellGrid::neighbourhood(const std::array<int, 3>& c, std::uint32_t out[27]) 
 }
 
 int CellGrid::entering_layer(const std::array<int, 3>& c, int axis, int dir, std::uint32_t out[9]) const {
+  if (interior(c)) {
+    const auto base = static_cast<std::int32_t>(linear_wrapped(c[0], c[1], c[2]));
+    const auto& off = offset9_[2 * axis + (dir > 0 ? 1 : 0)];
+    for (int k = 0; k < 9; ++k) out[k] = static_cast<std::uint32_t>(base + off[k]);
+    return 9;
+  }
+  return entering_layer_general(c, axis, dir, out);
+}
+
+int CellGrid::entering_layer_general(const std::array<int, 3>& c, int axis, int dir, std::uint32_t out[9]) const {
   // Per axis the wrapped coordinates of the layer: {c + dir} along `axis`, {c - 1, c, c + 1} on the
   // others (cut at the ends of bounded axes, wrapped on periodic ones and on the unbounded z).
   int vals[3][3], count[3];
@@ -91,11 +139,14 @@ int CellGrid::entering_layer(const std::array<int, 3>& c, int axis, int dir, std
 
 bool CellGrid::lists_consistent(std::size_t particles) const {
   std::vector<char> seen(particles, 0);
-  for (std::uint32_t cell = 0; cell < head_.size(); ++cell)
-    for (std::int32_t i = head_[cell]; i >= 0; i = next_[i]) {
-      if (static_cast<std::size_t>(i) >= particles || seen[i] || cell_[i] != cell) return false;
+  for (std::uint32_t cell = 0; cell < count_.size(); ++cell) {
+    if (count_[cell] > cap_) return false;
+    for (std::uint32_t s = 0; s < count_[cell]; ++s) {
+      const std::uint32_t i = slots_[static_cast<std::size_t>(cell) * cap_ + s];
+      if (i >= particles || seen[i] || cell_[i] != cell || slot_[i] != s) return false;
       seen[i] = 1;
     }
+  }
   return std::all_of(seen.begin(), seen.end(), [](char s) { return s != 0; });
 }
 

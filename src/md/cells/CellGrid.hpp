@@ -7,10 +7,17 @@
 // layer iz is stored at iz mod nz), so a sphere may fly arbitrarily high and two spheres above the
 // grid still find each other in adjacent (wrapped) cells; they merely share cells with low ones.
 // Each sphere keeps its unwrapped integer cell coordinates, which define its transit planes.
+//
+// Storage: every cell owns `capacity` consecutive slots of sphere indices plus a count (no linked
+// lists). A neighbour scan first *gathers* the occupants of its cells into one buffer by copying
+// whole slot blocks, with no branch per cell (most cells of a dilute gas are empty, and a loop
+// per cell would mispredict its exit on every one of them), then loops once over the buffer.
+// A cell that overflows doubles the capacity of all (rare: a deterministic function of the state).
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace granclock::md {
@@ -25,7 +32,8 @@ class CellGrid {
   [[nodiscard]] double cell_size(int axis) const { return a_[axis]; }
   [[nodiscard]] bool periodic(int axis) const { return periodic_[axis]; }
   [[nodiscard]] double extent(int axis) const { return L_[axis]; }
-  [[nodiscard]] std::size_t cell_count() const { return head_.size(); }
+  [[nodiscard]] std::size_t cell_count() const { return count_.size(); }
+  [[nodiscard]] std::uint32_t capacity() const { return cap_; }
 
   // The (unwrapped) cell coordinate holding coordinate q along an axis; clamped into the grid on
   // bounded axes and for z < 0.
@@ -40,7 +48,7 @@ class CellGrid {
     return c;
   }
   [[nodiscard]] std::uint32_t linear(int cx, int cy, int cz) const {
-    int wz = cz % n_[2];
+    int wz = cz < n_[2] ? cz : cz % n_[2];
     if (wz < 0) wz += n_[2];
     return linear_wrapped(cx, cy, wz);
   }
@@ -52,43 +60,74 @@ class CellGrid {
   void insert(std::uint32_t i, std::array<int, 3> c) {
     coord_[i] = c;
     const std::uint32_t cell = linear(c[0], c[1], c[2]);
+    if (count_[cell] == cap_) grow();
     cell_[i] = cell;
-    const std::int32_t h = head_[cell];
-    next_[i] = h;
-    prev_[i] = -1;
-    if (h >= 0) prev_[h] = static_cast<std::int32_t>(i);
-    head_[cell] = static_cast<std::int32_t>(i);
+    const std::uint32_t s = count_[cell]++;
+    slot_[i] = s;
+    slots_[static_cast<std::size_t>(cell) * cap_ + s] = i;
   }
-  void clear() { std::fill(head_.begin(), head_.end(), -1); }
   void remove(std::uint32_t i) {
-    const std::int32_t p = prev_[i], n = next_[i];
-    if (p >= 0)
-      next_[p] = n;
-    else
-      head_[cell_[i]] = n;
-    if (n >= 0) prev_[n] = p;
+    const std::uint32_t cell = cell_[i];
+    std::uint32_t* base = &slots_[static_cast<std::size_t>(cell) * cap_];
+    const std::uint32_t last = --count_[cell];
+    const std::uint32_t moved = base[last];
+    base[slot_[i]] = moved;  // the last occupant fills the hole (moved == i when i was last)
+    slot_[moved] = slot_[i];
   }
+  void clear() { std::fill(count_.begin(), count_.end(), 0U); }
+
   [[nodiscard]] const std::array<int, 3>& coord(std::uint32_t i) const { return coord_[i]; }
   [[nodiscard]] std::uint32_t cell_of(std::uint32_t i) const { return cell_[i]; }
-  [[nodiscard]] std::int32_t head(std::uint32_t cell) const { return head_[cell]; }
-  [[nodiscard]] std::int32_t next(std::uint32_t i) const { return next_[i]; }
+  [[nodiscard]] std::uint32_t occupancy(std::uint32_t cell) const { return count_[cell]; }
+  [[nodiscard]] const std::uint32_t* occupants(std::uint32_t cell) const {
+    return &slots_[static_cast<std::size_t>(cell) * cap_];
+  }
+
+  // The occupants of the given cells, concatenated into out; returns how many. out must hold
+  // gather_bound(nc) entries: blocks are copied four slots at a time and may write up to three
+  // entries past the returned count.
+  std::size_t gather(const std::uint32_t* cells, int nc, std::uint32_t* out) const {
+    std::size_t w = 0;
+    for (int k = 0; k < nc; ++k) {
+      const std::uint32_t c = cells[k];
+      const std::uint32_t m = count_[c];
+      const std::uint32_t* src = &slots_[static_cast<std::size_t>(c) * cap_];
+      std::memcpy(out + w, src, 4 * sizeof(std::uint32_t));  // the common case: at most 4 occupants
+      for (std::uint32_t b = 4; b < m; b += 4) std::memcpy(out + w + b, src + b, 4 * sizeof(std::uint32_t));
+      w += m;
+    }
+    return w;
+  }
+  [[nodiscard]] std::size_t gather_bound(int nc) const { return static_cast<std::size_t>(nc) * cap_ + 4; }
 
   // The distinct cells adjacent to (and including) cell coordinate c; returns how many were written.
   int neighbourhood(const std::array<int, 3>& c, std::uint32_t out[27]) const;
   // After a transit along axis in direction dir into cell c: the (up to 9) cells that have just
   // come into the neighbourhood, i.e. the layer c[axis] + dir. Returns how many were written.
   int entering_layer(const std::array<int, 3>& c, int axis, int dir, std::uint32_t out[9]) const;
-  // Whether the linked lists agree with the per-sphere cells (checker).
+  // Whether the slot blocks agree with the per-sphere cells (checker).
   [[nodiscard]] bool lists_consistent(std::size_t particles) const;
 
  private:
+  // Cells whose 27 neighbours need no wrapping or cutting: their neighbourhoods are fixed offsets.
+  [[nodiscard]] bool interior(const std::array<int, 3>& c) const {
+    return c[0] >= 1 && c[0] <= n_[0] - 2 && c[1] >= 1 && c[1] <= n_[1] - 2 && c[2] >= 1 && c[2] <= n_[2] - 2;
+  }
+  int neighbourhood_general(const std::array<int, 3>& c, std::uint32_t out[27]) const;
+  int entering_layer_general(const std::array<int, 3>& c, int axis, int dir, std::uint32_t out[9]) const;
+  void grow();
+
   std::array<int, 3> n_{1, 1, 1};
   std::array<double, 3> a_{1, 1, 1}, inv_a_{1, 1, 1}, L_{1, 1, 1};
   std::array<bool, 3> periodic_{false, false, false};
-  std::vector<std::int32_t> head_;
-  std::vector<std::int32_t> next_, prev_;
-  std::vector<std::uint32_t> cell_;
+  std::uint32_t cap_ = 4;              // slots per cell, a multiple of 4
+  std::vector<std::uint32_t> count_;   // per cell
+  std::vector<std::uint32_t> slots_;   // cell * cap_ + slot -> sphere
+  std::vector<std::uint32_t> cell_;    // per sphere: linear (wrapped) cell
+  std::vector<std::uint32_t> slot_;    // per sphere: slot within its cell
   std::vector<std::array<int, 3>> coord_;
+  std::array<std::int32_t, 27> offset27_{};           // interior neighbourhood, in scan order
+  std::array<std::array<std::int32_t, 9>, 6> offset9_{};  // interior entering layers, [2 axis + (dir > 0)]
 };
 
 }  // namespace granclock::md
