@@ -1,9 +1,10 @@
-# The event-driven MD engine (part 1: spheres, walls, saw-tooth floor, cell grid, tournament tree).
+# The event-driven MD engine (part 1: spheres, walls, saw-tooth floor, cell grid, calendar queue).
 # No file I/O and no CLI here; granclock md / bench live in src/cli.
 add_library(granclock_md STATIC
   Simulation.cpp
   MdSystem.cpp
   events/EventTree.cpp
+  events/EventCalendar.cpp
   cells/CellGrid.cpp)
 add_library(granclock::md ALIAS granclock_md)
 target_link_libraries(granclock_md PUBLIC granclock::core random123 PRIVATE granclock::warnings)

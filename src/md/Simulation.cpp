@@ -92,15 +92,16 @@ Simulation::Simulation(SimulationSetup setup, const std::vector<SphereInit>& sph
     grid_.insert(static_cast<std::uint32_t>(i), c);
   }
   system_leaf_ = static_cast<std::uint32_t>(n);
-  tree_.reset(n + 1);
+  queue_.reset(n + 1);
   reorder_by_cell();
   for (std::uint32_t i = 0; i < n; ++i) predict(i);
   push_system(setup_.rebase_interval, SystemEventKind::Rebase);
+  queue_.tune_from_keys(now_);  // bucket width from the first predictions; re-tuned at each re-basing
 }
 
 void Simulation::push_system(double t, SystemEventKind kind) {
   system_.push(SystemEvent{t, system_seq_++, kind});
-  tree_.set(system_leaf_, system_.top().t);
+  queue_.set(system_leaf_, system_.top().t);
 }
 
 void Simulation::advance(std::uint32_t i) {
@@ -293,7 +294,7 @@ void Simulation::schedule(std::uint32_t i) {
   }
   best.t = best_t;
   events_[i] = best;
-  tree_.set(i, best.t);
+  queue_.set(i, best.t);
 }
 
 void Simulation::collide_pair(std::uint32_t i, std::uint32_t j) {
@@ -416,11 +417,15 @@ void Simulation::rebase() {
     pending.push_back(e);
   }
   for (const auto& e : pending) system_.push(e);
-  tree_.shift(shift);
+  queue_.shift(shift);
   epoch_ += shift;
   now_ = 0.0;
   ++stats_.rebases;
   reorder_by_cell();
+  // The queue's bucket width follows the event rate of the last interval (speed only: the queue
+  // is exact whatever the width, so this does not touch the trajectory).
+  if (shift > 0.0) queue_.tune(static_cast<double>(processed_ - processed_at_rebase_) / shift);
+  processed_at_rebase_ = processed_;
 }
 
 void Simulation::reorder_by_cell() {
@@ -458,9 +463,9 @@ void Simulation::reorder_by_cell() {
   }
   grid_.clear();
   for (std::uint32_t k = 0; k < n; ++k) grid_.insert(k, coords[k]);
-  tree_.reset(n + 1);
-  for (std::uint32_t k = 0; k < n; ++k) tree_.set(k, events_[k].t);
-  tree_.set(system_leaf_, system_.empty() ? kNever : system_.top().t);
+  queue_.reset(n + 1);
+  for (std::uint32_t k = 0; k < n; ++k) queue_.set(k, events_[k].t);
+  queue_.set(system_leaf_, system_.empty() ? kNever : system_.top().t);
 }
 
 bool Simulation::run_until(double t_abs, std::uint64_t max_events) {
@@ -472,12 +477,12 @@ bool Simulation::run_until(double t_abs, std::uint64_t max_events) {
       drop_stop_events();
       return false;
     }
-    const std::uint32_t leaf = tree_.top();
-    now_ = tree_.top_time();
+    const std::uint32_t leaf = queue_.top();
+    now_ = queue_.top_time();
     if (leaf == system_leaf_) {
       const SystemEvent e = system_.top();
       system_.pop();
-      tree_.set(system_leaf_, system_.empty() ? kNever : system_.top().t);
+      queue_.set(system_leaf_, system_.empty() ? kNever : system_.top().t);
       ++stats_.events[static_cast<int>(EventKind::System)];
       if (e.kind == SystemEventKind::Stop) {
         now_ = e.t;
@@ -505,7 +510,7 @@ void Simulation::drop_stop_events() {
     system_.pop();
   }
   for (const auto& e : keep) system_.push(e);
-  tree_.set(system_leaf_, system_.empty() ? kNever : system_.top().t);
+  queue_.set(system_leaf_, system_.empty() ? kNever : system_.top().t);
 }
 
 double Simulation::kinetic_energy() const {
@@ -567,10 +572,10 @@ std::string Simulation::check_invariants() const {
     }
     if (grid_.cell_of(i) != grid_.linear(c[0], c[1], c[2])) return fmt::format("sphere {}: stale cell index", i);
     if (events_[i].t < now_) return fmt::format("sphere {} has an event in the past", i);
-    if (tree_.time(i) != events_[i].t) return fmt::format("sphere {}: queue key differs from its event", i);
+    if (queue_.time(i) != events_[i].t) return fmt::format("sphere {}: queue key differs from its event", i);
   }
   if (!grid_.lists_consistent(n)) return "cell lists inconsistent";
-  if (!tree_.consistent()) return "event tree inconsistent";
+  if (!queue_.consistent()) return "event queue inconsistent";
   return {};
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // The event-driven MD engine: exact dynamics of smooth inelastic hard spheres under uniform gravity,
-// one pending event per sphere in a tournament tree, a cell grid for the neighbour search, lazy
+// one pending event per sphere in a calendar queue, a cell grid for the neighbour search, lazy
 // (time-stamped) particle updates, and periodic re-basing of the time origin.
 #include <array>
 #include <cstdint>
@@ -12,7 +12,7 @@
 #include "md/Kinematics.hpp"
 #include "md/cells/CellGrid.hpp"
 #include "md/events/Event.hpp"
-#include "md/events/EventTree.hpp"
+#include "md/events/EventCalendar.hpp"
 #include "md/geometry/Container.hpp"
 #include "md/rules/PairCollision.hpp"
 
@@ -127,12 +127,13 @@ class Simulation {
   std::vector<double> last_contact_;  // local time of the latest collision (TC model)
   std::vector<ParticleEvent> events_;
   CellGrid grid_;
-  EventTree tree_;
+  EventCalendar queue_;
   std::uint32_t system_leaf_ = 0;
   std::priority_queue<SystemEvent, std::vector<SystemEvent>, std::greater<>> system_;
   std::uint64_t system_seq_ = 0;
   double now_ = 0.0, epoch_ = 0.0;
   std::uint64_t processed_ = 0;
+  std::uint64_t processed_at_rebase_ = 0;
   EventStats stats_;
   std::function<void(const EventInfo&)> observer_;
   // Per sphere, since its last full prediction: the earliest pair contact found (any partner,
