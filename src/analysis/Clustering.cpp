@@ -76,14 +76,15 @@ ClusteringSummary analyse_clustering(const CountSeries& c, const ClusteringParam
     s.mean_dwell = sum / double(s.dwell_times.size());
   }
 
-  if (s.switches >= 2)
+  if (s.switches >= 2) {
     s.state = State::OSC;
-  else if (s.switches == 0 && clustered == std::size_t(s.samples))
+  } else if (s.switches == 0 && clustered == std::size_t(s.samples)) {
     s.state = State::ASY;
-  else if (clustered == 0 && s.mean_max_fraction - 1.0 / K < p.hom_tol)
+  } else if (clustered == 0 && s.mean_max_fraction - 1.0 / K < p.hom_tol) {
     s.state = State::HOM;
-  else
+  } else {
     s.state = State::Undecided;
+  }
   return s;
 }
 

@@ -9,9 +9,10 @@ namespace {
 std::string key_reference_markdown() {
   std::string out = "| key | type | default | unit | allowed | meaning |\n|---|---|---|---|---|---|\n";
   const Config defaults;
-  for (const auto& k : config_keys())
+  for (const auto& k : config_keys()) {
     out += fmt::format("| `{}` | {} | `{}` | {} | {} | {} |\n", k.name, k.type_name(), format_value(k.get(defaults)),
                        k.unit.empty() ? "-" : k.unit, k.range_text(), k.doc);
+  }
   return out;
 }
 }  // namespace

@@ -22,11 +22,12 @@ nlohmann::json flux_stats_json(const flux::FluxRunStats& s) {
 nlohmann::json run_flux_to_dir(const Config& cfg, const std::filesystem::path& dir, bool plot) {
   const auto res = flux::run_flux_model(cfg);
   auto summary = write_run_outputs(dir, cfg, res.counts, "flux:" + to_string(cfg.flux.law), flux_stats_json(res.stats));
-  if (plot)
+  if (plot) {
     plot_counts(dir,
                 fmt::format("flux model ({}), v'={}, phi_h={}, noise K={}", to_string(cfg.flux.law), cfg.drive.v_prime,
                             cfg.gas.phi_h, cfg.flux.noise_K),
                 cfg.cell.K);
+  }
   return summary;
 }
 
@@ -61,11 +62,12 @@ void register_stability_command(CLI::App& app) {
                      {"oscillatory", r.oscillatory},
                      {"onset_period", r.onset_period},
                      {"prediction", r.prediction}};
-    for (const auto& m : r.modes)
+    for (const auto& m : r.modes) {
       j["modes"].push_back({{"j", m.j},
                             {"laplacian", m.laplacian_eigenvalue},
                             {"re", m.eigenvalue.real()},
                             {"im", m.eigenvalue.imag()}});
+    }
     if (*json) {
       fmt::print("{}\n", j.dump(2));
       return;
@@ -74,9 +76,10 @@ void register_stability_command(CLI::App& app) {
     fmt::print("flux Jacobian G = dF_i/dN_j (T's dependence included):\n  [{:+.6e} {:+.6e}]\n  [{:+.6e} {:+.6e}]\n",
                r.G.ll, r.G.lh, r.G.hl, r.G.hh);
     fmt::print("eigenvalues of the system Jacobian J = -(L x G), Laplacian mode j:\n");
-    for (const auto& m : r.modes)
+    for (const auto& m : r.modes) {
       fmt::print("  j={} lambda_L={:.4f}: {:+.6e} {:+.6e}i\n", m.j, m.laplacian_eigenvalue, m.eigenvalue.real(),
                  m.eigenvalue.imag());
+    }
     fmt::print("prediction: {}", r.prediction);
     if (r.prediction == "oscillation") fmt::print(" (onset period {:.4g})", r.onset_period);
     fmt::print(" (max growth rate {:+.4e})\n", r.growth_rate);

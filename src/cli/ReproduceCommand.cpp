@@ -55,12 +55,13 @@ struct Window {
 
 Window osc_window(const std::vector<ScanPoint>& pts, double phi) {
   Window w;
-  for (const auto& p : pts)
+  for (const auto& p : pts) {
     if (p.phi_h == phi && p.summary.state == analysis::State::OSC) {
       if (!w.found) w.lo = p.v_prime;
       w.hi = p.v_prime;
       w.found = true;
     }
+  }
   return w;
 }
 
@@ -72,9 +73,10 @@ void plot_scan(const fs::path& dir, const std::vector<ScanPoint>& pts) {
   std::string data = "# phi_h v_prime state_code state switches\n";
   const std::map<analysis::State, int> code{
       {analysis::State::ASY, 0}, {analysis::State::HOM, 1}, {analysis::State::OSC, 2}, {analysis::State::Undecided, 3}};
-  for (const auto& p : pts)
+  for (const auto& p : pts) {
     data += fmt::format("{} {} {} {} {}\n", p.phi_h, p.v_prime, code.at(p.summary.state),
                         analysis::to_string(p.summary.state), p.summary.switches);
+  }
   write_file_atomic(dir / "scan.dat", data);
   std::string body =
       "set xlabel \"driving velocity v'\"\nset ylabel 'heavy fraction {/Symbol F}_h'\nset key outside right\n"
@@ -165,7 +167,7 @@ void register_reproduce_command(CLI::App& app) {
           "| {} | {} | {} | {:.3f} | {} |\n", i + 1, j["state"].get<std::string>(), j["switches"].get<int>(), rf(j),
           j["mean_dwell"].is_null() ? "n/a" : fmt::format("{:.0f}", j["mean_dwell"].get<double>()));
     }
-    const double nrev = static_cast<double>(noisy_runs.size());
+    const auto nrev = static_cast<double>(noisy_runs.size());
     std::string window_rows;
     std::vector<Window> wins;
     for (double p : phis) {

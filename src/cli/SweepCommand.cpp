@@ -46,9 +46,10 @@ void check_model(const SweepPlan& plan, const CLI::App& app) {
   } catch (const CLI::OptionNotFound&) {
     known = false;
   }
-  if (!known)
+  if (!known) {
     throw ConfigError(
         fmt::format("sweep.model = \"{}\": not a granclock sub-command that runs a model (e.g. flux, md)", plan.model));
+  }
 }
 
 // The default command asks for --no-plot (a figure per run is wasted time in a sweep); a model
@@ -103,9 +104,10 @@ void run_collect(const SweepOptions& o, const SweepPlan& plan, const std::vector
   fmt::print("majority state per point: {}\n", res.states.string());
   if (res.plotted) fmt::print("phase diagram: {} (.png, .svg)\n", (store.dir() / kPlotScript).string());
   if (!res.plot_note.empty()) fmt::print("{}\n", res.plot_note);
-  if (res.failed || res.pending)
+  if (res.failed || res.pending) {
     fmt::print(stderr, "sweep: not collected: {} failed, {} not complete (see granclock sweep ... --status)\n",
                res.failed, res.pending);
+  }
   if (res.rows == 0) throw std::runtime_error("nothing to collect: no run of the plan is complete in " + o.out_dir);
 }
 
@@ -156,11 +158,12 @@ void run_slurm(const SweepOptions& o, const SweepPlan& plan, const std::vector<S
     return;
   }
   const auto sbatch = find_in_path("sbatch");
-  if (!sbatch)
+  if (!sbatch) {
     throw std::runtime_error(
         fmt::format("sbatch not found in PATH: submit {} on a machine with Slurm (sbatch {}), or "
                     "use --dry-run to only write the script",
                     script.string(), shell_quote(script.string())));
+  }
   std::vector<std::string> argv{sbatch->string(), "--parsable"};
   if (o.wait) argv.emplace_back("--wait");
   argv.push_back(script.string());
@@ -199,9 +202,10 @@ void run_sweep(const SweepOptions& o, const CLI::App& app) {
   if (o.task >= 0) {
     const int chunk = o.chunk > 0 ? o.chunk : plan.chunk;
     const int n = task_count(runs.size(), chunk);
-    if (o.task >= n)
+    if (o.task >= n) {
       throw ConfigError(fmt::format("--task {}: the plan has {} runs, i.e. tasks 0..{} with --chunk {}", o.task,
                                     runs.size(), n - 1, chunk));
+    }
     const auto [first, last] = task_range(runs.size(), chunk, o.task);
     const std::vector<SweepRun> mine(runs.begin() + static_cast<std::ptrdiff_t>(first),
                                      runs.begin() + static_cast<std::ptrdiff_t>(last));

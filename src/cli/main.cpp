@@ -5,7 +5,8 @@
 
 #include "cli/Commands.hpp"
 
-int main(int argc, char** argv) {
+// Only option registration (a programming error) and printing to a closed stderr can throw past the handlers.
+int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   using namespace granclock;
   CLI::App app{"granclock: granular clock and Maxwell's demon in compartmentalised granular gases"};
   app.require_subcommand(1);

@@ -136,11 +136,11 @@ std::string format_value(const ConfigValue& v) {
   return std::visit(
       [](const auto& x) -> std::string {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, bool>)
+        if constexpr (std::is_same_v<T, bool>) {
           return x ? "true" : "false";
-        else if constexpr (std::is_same_v<T, std::string>)
+        } else if constexpr (std::is_same_v<T, std::string>) {
           return "\"" + x + "\"";
-        else if constexpr (std::is_same_v<T, double>) {
+        } else if constexpr (std::is_same_v<T, double>) {
           // Shortest text that round-trips, always with a '.' or exponent so TOML reads a float.
           std::string s = fmt::format("{}", x);
           if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
@@ -231,18 +231,22 @@ void validate(const Config& c) {
   auto fail = [](const std::string& m) { throw ConfigError(m); };
   if (c.run.t_skip >= c.run.t_end)
     fail(fmt::format("config key 'run.t_skip': must be below run.t_end = {} (got {})", c.run.t_end, c.run.t_skip));
-  if (c.run.dt_sample > c.run.t_end)
+  if (c.run.dt_sample > c.run.t_end) {
     fail(fmt::format("config key 'run.dt_sample': must not exceed run.t_end = {} (got {})", c.run.t_end,
                      c.run.dt_sample));
-  if (c.run.t_end / c.run.dt_sample > 1e8)
+  }
+  if (c.run.t_end / c.run.dt_sample > 1e8) {
     fail(fmt::format("config key 'run.dt_sample': t_end/dt_sample = {:.3g} samples exceeds the allowed 1e8",
                      c.run.t_end / c.run.dt_sample));
-  if (c.cell.window_width > c.cell.Ly)
+  }
+  if (c.cell.window_width > c.cell.Ly) {
     fail(fmt::format("config key 'cell.window_width': must be in [0, cell.Ly = {}] (got {})", c.cell.Ly,
                      c.cell.window_width));
-  if (std::abs(c.flux.initial_asymmetry) > c.gas.n_light())
+  }
+  if (std::abs(c.flux.initial_asymmetry) > c.gas.n_light()) {
     fail(fmt::format("config key 'flux.initial_asymmetry': must be in [-N_light, N_light] = [-{0}, {0}] (got {1})",
                      c.gas.n_light(), c.flux.initial_asymmetry));
+  }
 }
 
 }  // namespace granclock

@@ -68,7 +68,7 @@ KeySpec boolean(std::string name, Section Config::*sec, bool Section::*field, st
 // A string key that maps onto an enum through parallel lists of names and values.
 template <class Section, class Enum>
 KeySpec choice(std::string name, Section Config::*sec, Enum Section::*field, std::string doc,
-               std::vector<std::string> names, std::vector<Enum> values) {
+               const std::vector<std::string>& names, std::vector<Enum> values) {
   KeySpec k = base(std::move(name), ValueType::String, "", std::move(doc), {});
   k.choices = names;
   k.set = [sec, field, names, values](Config& c, const ConfigValue& v) {

@@ -138,18 +138,19 @@ bool apply_window_transfers(State& y, const std::vector<Window>& windows, const 
   out.assign(2 * K, 0.0);
   in.assign(2 * K, 0.0);
   scale.assign(2 * K, 1.0);
-  for (std::size_t w = 0; w < windows.size(); ++w)
+  for (std::size_t w = 0; w < windows.size(); ++w) {
     for (int sp = 0; sp < 2; ++sp) {
       const double x = net[2 * w + sp];
       out[sp * K + (x > 0 ? windows[w].a : windows[w].b)] += std::abs(x);
     }
+  }
   // One factor per compartment and species, fixed before anything moves.
   bool clipped = false;
   for (int j = 0; j < 2 * K; ++j) {
     if (out[j] > y[j]) scale[j] = std::max(y[j], 0.0) / out[j];
     clipped |= scale[j] < 1.0;
   }
-  for (std::size_t w = 0; w < windows.size(); ++w)
+  for (std::size_t w = 0; w < windows.size(); ++w) {
     for (int sp = 0; sp < 2; ++sp) {
       const double x = net[2 * w + sp];
       const int src = x > 0 ? windows[w].a : windows[w].b, dst = x > 0 ? windows[w].b : windows[w].a;
@@ -157,6 +158,7 @@ bool apply_window_transfers(State& y, const std::vector<Window>& windows, const 
       y[sp * K + src] -= moved;
       in[sp * K + dst] += moved;
     }
+  }
   for (int j = 0; j < 2 * K; ++j) {
     if (scale[j] < 1.0) y[j] = 0;  // emptied: drop the rounding residue of the capped outflows
     y[j] += in[j];
@@ -201,12 +203,13 @@ FluxRunResult run_flux_model(const Config& cfg) {
       [&](const auto& law) {
         FluxModel model(law, CompartmentGraph(cfg.cell.K, cfg.cell.cyclic));
         const State y0 = initial_state(cfg);
-        if (cfg.flux.noise_K > 0)
+        if (cfg.flux.noise_K > 0) {
           run_noisy(model, y0, cfg, res);
-        else if (cfg.flux.integrator == IntegratorKind::Adaptive)
+        } else if (cfg.flux.integrator == IntegratorKind::Adaptive) {
           run_adaptive(model, y0, cfg, res);
-        else
+        } else {
           run_rk4(model, y0, cfg, res);
+        }
       },
       make_flux_law(cfg));
   res.stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

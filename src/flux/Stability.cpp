@@ -44,7 +44,7 @@ StabilityReport homogeneous_stability(const Config& cfg) {
   const auto [mu1, mu2] = eigen2x2(r.G);
   const auto lambdas = CompartmentGraph(K, cfg.cell.cyclic).laplacian_eigenvalues();
   r.growth_rate = -std::numeric_limits<double>::infinity();
-  for (int j = 1; j < K; ++j)
+  for (int j = 1; j < K; ++j) {
     for (auto mu : {mu1, mu2}) {
       StabilityMode m{j, lambdas[j], -lambdas[j] * mu};
       r.modes.push_back(m);
@@ -54,6 +54,7 @@ StabilityReport homogeneous_stability(const Config& cfg) {
         r.onset_period = r.oscillatory ? 2 * std::numbers::pi / std::abs(m.eigenvalue.imag()) : 0.0;
       }
     }
+  }
   r.prediction = r.growth_rate <= 0 ? "stable" : (r.oscillatory ? "oscillation" : "clustering");
   return r;
 }
@@ -124,7 +125,7 @@ std::vector<double> linear_noise_covariance(const Config& cfg) {
         FluxModel model(law, CompartmentGraph(K, cfg.cell.cyclic));
         model.fluxes(y, F);
         const double K2 = cfg.flux.noise_K * cfg.flux.noise_K;
-        for (const auto& w : model.graph().windows())
+        for (const auto& w : model.graph().windows()) {
           for (int sp = 0; sp < 2; ++sp) {
             const double q = K2 * (sp == 0 ? F[w.a].l + F[w.b].l : F[w.a].h + F[w.b].h);
             const std::size_t a = sp * K + w.a, b = sp * K + w.b;
@@ -133,11 +134,12 @@ std::vector<double> linear_noise_covariance(const Config& cfg) {
             D[a * nf + b] -= q;
             D[b * nf + a] -= q;
           }
+        }
       },
       make_flux_law(cfg));
   // (I (x) J + J (x) I) vec(C) = -vec(D), vec row-major: C[i][k] at i*m + k.
   std::vector<double> A(m * m * m * m, 0.0), rhs(m * m);
-  for (std::size_t i = 0; i < m; ++i)
+  for (std::size_t i = 0; i < m; ++i) {
     for (std::size_t k = 0; k < m; ++k) {
       const std::size_t row = i * m + k;
       rhs[row] = -D[full(i) * nf + full(k)];
@@ -146,6 +148,7 @@ std::vector<double> linear_noise_covariance(const Config& cfg) {
         A[row * m * m + i * m + l] += J[k * m + l];  // (C J^T)_{ik}
       }
     }
+  }
   return solve_linear(std::move(A), std::move(rhs));
 }
 
@@ -159,10 +162,11 @@ SaddleNode eggers_one_cluster_saddle_node(int K) {
   const double phi = (std::sqrt(5.0) - 1) / 2;
   double c = b - phi * (b - a), d = a + phi * (b - a);
   for (int it = 0; it < 200 && b - a > 1e-14; ++it) {
-    if (B_of(c) < B_of(d))
+    if (B_of(c) < B_of(d)) {
       b = d;
-    else
+    } else {
       a = c;
+    }
     c = b - phi * (b - a);
     d = a + phi * (b - a);
   }

@@ -37,9 +37,10 @@ void apply_toml_text(Config& cfg, const std::string& text, const std::string& or
     std::string section(sec_key.str());
     if (std::find(ignored_sections.begin(), ignored_sections.end(), section) != ignored_sections.end()) continue;
     const auto* table = sec_node.as_table();
-    if (!table)
+    if (!table) {
       throw ConfigError(
           fmt::format("{}: '{}' must be a [section] (keys live in sections, see docs/CONFIG.md)", origin, section));
+    }
     for (const auto& [key, node] : *table) {
       std::string name = section + "." + std::string(key.str());
       const KeySpec* spec = find_key(name);

@@ -56,9 +56,9 @@ CountSeries read_counts_csv(const std::filesystem::path& file) {
       if (end == std::string::npos) end = line.size();
       std::string_view cell(line.data() + pos, end - pos);
       double x = 0;
-      if (cell == "nan")
+      if (cell == "nan") {
         x = std::numeric_limits<double>::quiet_NaN();
-      else {
+      } else {
         auto [p, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), x);
         if (ec != std::errc() || p != cell.data() + cell.size())
           throw std::runtime_error(fmt::format("{}:{}: bad number '{}'", file.string(), lineno, cell));

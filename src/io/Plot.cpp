@@ -23,9 +23,10 @@ std::string panel(const std::string& prefix, int K, const std::string& ylabel, b
   std::string s = fmt::format("set ylabel '{}'\n", ylabel);
   s += xlabel ? "set xlabel 'time t [sqrt(r/g)]'\nset format x '%g'\n" : "unset xlabel\nset format x ''\n";
   s += "plot ";
-  for (int k = 0; k < K; ++k)
+  for (int k = 0; k < K; ++k) {
     s += fmt::format("{}'counts.csv' using 1:{} with lines lw 1.5 lc rgb '{}' title 'compartment {}'",
                      k ? ", \\\n     " : "", first + k, colour(k), k + 1);
+  }
   return s + "\n";
 }
 

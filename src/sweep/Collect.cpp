@@ -116,7 +116,7 @@ std::string majority_state(const std::vector<std::string>& states) {
 
 CollectResult collect(const SweepPlan& plan, const std::vector<SweepRun>& runs, const RunStore& store, bool plot) {
   CollectResult res;
-  const fs::path dir = store.dir();
+  const fs::path& dir = store.dir();
   fs::create_directories(dir);
 
   std::string table = "index,point,replica,id";

@@ -3,7 +3,7 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <sched.h>
-#include <signal.h>
+#include <signal.h>  // NOLINT(modernize-deprecated-headers): POSIX sigaction, not <csignal>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
@@ -65,7 +66,7 @@ std::string replace_all(std::string s, const std::string& from, const std::strin
 }
 
 std::string duration_text(double seconds) {
-  const auto s = static_cast<long>(seconds + 0.5);
+  const long s = std::lround(seconds);
   return fmt::format("{}:{:02}:{:02}", s / 3600, (s / 60) % 60, s % 60);
 }
 
@@ -89,6 +90,7 @@ bool valid_summary(const fs::path& file) {
 // after a SIGKILL of the sweep no orphan keeps writing into a run directory that a restart redoes.
 pid_t spawn(const std::vector<std::string>& args, const fs::path& log, int claim_fd) {
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   const int log_fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -305,9 +307,10 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
                      {"scheduler", scheduler_json()}});
       append_history(dir, "complete", fmt::format("pid={}", pid));
       ++res.completed;
-      if (!opt.redraw)
+      if (!opt.redraw) {
         print(
             fmt::format("sweep: run {} [{}] {} complete in {:.1f} s\n", run.index, axes_text(plan, run), run.id, wall));
+      }
       return;
     }
     if (g_stop_signal != 0 && !exited_ok) {

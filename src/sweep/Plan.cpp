@@ -62,9 +62,10 @@ std::vector<ConfigValue> linspace_values(const KeySpec& spec, const toml::table&
   const auto* arr = t.get("linspace")->as_array();
   if (!arr || arr->size() != 3)
     fail(fmt::format("{}: linspace must be an array [start, stop, num] of three numbers", where));
-  if (spec.type != ValueType::Real)
+  if (spec.type != ValueType::Real) {
     fail(fmt::format("{}: linspace needs a real-valued key; '{}' is {} (give a list of values)", where, spec.name,
                      spec.type_name()));
+  }
   auto number = [&](std::size_t i, const char* what) {
     const auto& n = *arr->get(i);
     if (auto v = n.value<double>(); v && n.is_number() && std::isfinite(*v)) return *v;
@@ -117,10 +118,12 @@ void collect_axes(const toml::table& table, const std::string& prefix, std::vect
                       where, node_kind(node)));
     }
     if (axis.values.empty()) fail(fmt::format("{}: empty axis (give at least one value)", where));
-    for (std::size_t i = 0; i < axis.values.size(); ++i)
-      for (std::size_t j = 0; j < i; ++j)
+    for (std::size_t i = 0; i < axis.values.size(); ++i) {
+      for (std::size_t j = 0; j < i; ++j) {
         if (axis.values[i] == axis.values[j])
           fail(fmt::format("{}: value {} appears twice", where, format_value(axis.values[i])));
+      }
+    }
     out.push_back({std::move(axis), node.source().begin});
   }
 }
@@ -129,9 +132,10 @@ int positive_int(const toml::table& sweep, const char* key, int fallback) {
   const auto* n = sweep.get(key);
   if (!n) return fallback;
   const auto v = n->value_exact<std::int64_t>();
-  if (!v || *v < 1 || *v > 1000000)
+  if (!v || *v < 1 || *v > 1000000) {
     fail(fmt::format("sweep.{}: must be an integer >= 1 (got {})", key,
                      v ? std::to_string(*v) : std::string("a ") + node_kind(*n)));
+  }
   return static_cast<int>(*v);
 }
 
@@ -166,9 +170,10 @@ SweepPlan parse_plan(const std::string& text, const std::string& origin) {
   }
   const auto* sweep = doc.get_as<toml::table>("sweep");
   if (!sweep) fail(fmt::format("{}: no [sweep] table (a plan needs at least sweep.model)", origin));
-  for (const auto& [k, node] : *sweep)
+  for (const auto& [k, node] : *sweep) {
     if (std::find(kSweepKeys.begin(), kSweepKeys.end(), std::string(k.str())) == kSweepKeys.end())
       fail(fmt::format("{}: unknown key 'sweep.{}' (allowed: {})", origin, k.str(), fmt::join(kSweepKeys, ", ")));
+  }
 
   plan.model = optional_string(*sweep, "model");
   if (plan.model.empty()) fail(fmt::format("{}: sweep.model is required (e.g. model = \"flux\")", origin));
@@ -207,13 +212,15 @@ SweepPlan parse_plan(const std::string& text, const std::string& origin) {
       plan.axes.push_back(std::move(a.axis));
     }
   }
-  for (const auto* which : {&plan.plot_x, &plan.plot_y})
+  for (const auto* which : {&plan.plot_x, &plan.plot_y}) {
     if (!which->empty() &&
-        std::none_of(plan.axes.begin(), plan.axes.end(), [&](const Axis& a) { return a.key == *which; }))
+        std::none_of(plan.axes.begin(), plan.axes.end(), [&](const Axis& a) { return a.key == *which; })) {
       fail(fmt::format("sweep.{}: '{}' is not one of the plan's axes", which == &plan.plot_x ? "plot_x" : "plot_y",
                        *which));
+    }
+  }
 
-  std::size_t runs = static_cast<std::size_t>(plan.replicas);
+  auto runs = static_cast<std::size_t>(plan.replicas);
   for (const auto& a : plan.axes) {
     runs *= a.values.size();
     if (runs > kMaxRuns) fail(fmt::format("{}: the plan expands to more than {} runs", origin, kMaxRuns));

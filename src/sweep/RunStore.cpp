@@ -30,7 +30,7 @@ const char* to_string(RunStatus s) {
   return "?";
 }
 
-RunStore::RunStore(fs::path sweep_dir) : dir_(fs::absolute(std::move(sweep_dir)).lexically_normal()) {}
+RunStore::RunStore(const fs::path& sweep_dir) : dir_(fs::absolute(sweep_dir).lexically_normal()) {}
 
 fs::path RunStore::run_dir(const SweepRun& run) const {
   return dir_ / files::kRuns / run.id;
@@ -178,10 +178,11 @@ void prepare_attempt(const fs::path& run_dir, const SweepRun& run) {
   fs::create_directories(run_dir);
   const auto config = run_dir / files::kConfig;
   if (fs::exists(config)) {
-    if (read_file(config) != run.config_text)
+    if (read_file(config) != run.config_text) {
       throw std::runtime_error(
           fmt::format("'{}' holds a different configuration than run {} (id collision or edited by hand); move it away",
                       config.string(), run.id));
+    }
   }
   fs::remove_all(run_dir / files::kOut);
   for (const char* f : {files::kComplete, files::kFailed, "complete.json.tmp", "failed.json.tmp"})

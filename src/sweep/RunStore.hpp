@@ -37,7 +37,7 @@ inline constexpr const char* kManifest = "runs.csv";
 
 class RunStore {
  public:
-  explicit RunStore(std::filesystem::path sweep_dir);
+  explicit RunStore(const std::filesystem::path& sweep_dir);
 
   [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }
   [[nodiscard]] std::filesystem::path run_dir(const SweepRun& run) const;

@@ -72,10 +72,11 @@ void check_slurm_options(const SlurmOptions& opt) {
 std::string shell_quote(const std::string& s) {
   std::string q = "'";
   for (char c : s) {
-    if (c == '\'')
+    if (c == '\'') {
       q += "'\\''";  // close the quote, an escaped quote, reopen
-    else
+    } else {
       q += c;
+    }
   }
   return q + "'";
 }
@@ -111,7 +112,7 @@ std::optional<fs::path> find_in_path(const std::string& program) {
 
 fs::path write_sbatch_script(const SweepPlan& plan, const RunStore& store, const SlurmOptions& opt,
                              const std::vector<int>& tasks, const fs::path& exe) {
-  const fs::path dir = store.dir();
+  const fs::path& dir = store.dir();
   const fs::path slurm_dir = dir / kSlurmDir;
   fs::create_directories(slurm_dir);
   // The tasks read a frozen copy: editing the plan while the array waits must not change its runs.
@@ -135,7 +136,7 @@ fs::path write_sbatch_script(const SweepPlan& plan, const RunStore& store, const
   s += fmt::format("exec {} sweep {} --out {} --task \"$SLURM_ARRAY_TASK_ID\" --chunk {} -j {}{}\n",
                    shell_quote(exe.string()), shell_quote(frozen.string()), shell_quote(dir.string()), opt.chunk,
                    opt.cpus_per_task, opt.retry_failed ? " --retry-failed" : "");
-  const fs::path script = dir / kSbatchScript;
+  fs::path script = dir / kSbatchScript;
   write_file_atomic(script, s);
   fs::permissions(script, fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
   return script;
