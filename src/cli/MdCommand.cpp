@@ -1,5 +1,6 @@
 // `granclock md`: runs the event-driven MD engine (issue #4, part 1) and writes the outputs every
-// run shares (config.toml, counts.csv, summary.json with the engine's event statistics).
+// run shares (config.toml, counts.csv, summary.json with the engine's event statistics), and a
+// checkpoint (checkpoint.bin) every md.checkpoint_every re-basings from which --resume continues.
 // Part 1 has solid partitions (no window slots yet), so spheres stay in compartment 1; counts.csv
 // has K = cell.K columns per species all the same. Draws the counts figure (counts.gp/.png/.svg)
 // unless --no-plot is given (the sweep passes it).
@@ -8,8 +9,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
 
 #include "cli/Commands.hpp"
+#include "io/ConfigFile.hpp"
+#include "io/MdCheckpoint.hpp"
 #include "io/Plot.hpp"
 #include "io/RunOutput.hpp"
 #include "md/MdSystem.hpp"
@@ -54,13 +60,49 @@ void register_md_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("md", "run the event-driven MD of the compartment cell (part 1: solid partitions)");
   auto opt = std::make_shared<RunOptions>();
   auto no_plot = std::make_shared<bool>(false);
+  auto resume = std::make_shared<bool>(false);
+  auto exit_after = std::make_shared<std::int64_t>(0);
   add_run_options(*cmd, *opt);
   cmd->add_flag("--no-plot", *no_plot, "do not draw counts.png/svg");
-  cmd->callback([opt, no_plot] {
-    const Config cfg = load_config(opt->source());
+  cmd->add_flag("--resume", *resume,
+                "continue the run in --out DIR from DIR/checkpoint.bin with DIR/config.toml (no CONFIG, no --set); "
+                "the outputs are those of the uninterrupted run");
+  cmd->add_option("--exit-after-checkpoint", *exit_after,
+                  "(testing) exit with status 3 right after writing checkpoint N, as if the run were killed")
+      ->check(CLI::PositiveNumber);
+  cmd->callback([opt, no_plot, resume, exit_after] {
+    const std::filesystem::path dir = opt->out_dir;
+    const std::filesystem::path config_file = dir / "config.toml", checkpoint_file = dir / "checkpoint.bin";
+    Config cfg;
+    std::optional<MdCheckpoint> restart;
+    if (*resume) {
+      if (!opt->config_file.empty() || !opt->overrides.empty())
+        throw ConfigError("md --resume: the run's configuration is DIR/config.toml; give neither CONFIG nor --set");
+      if (!std::filesystem::exists(checkpoint_file))
+        throw ConfigError(fmt::format("md --resume: no {} (the run finished, or was never checkpointed: "
+                                      "md.checkpoint_every)",
+                                      checkpoint_file.string()));
+      ConfigSource src;
+      src.file = config_file;
+      cfg = load_config(src);
+      try {
+        restart = read_md_checkpoint(checkpoint_file);
+      } catch (const std::runtime_error& e) {
+        throw ConfigError(fmt::format("md --resume: {}", e.what()));
+      }
+      if (restart->config_toml != resolved_toml(cfg))
+        throw ConfigError(fmt::format("md --resume: {} does not belong to {} (the configuration differs)",
+                                      checkpoint_file.string(), config_file.string()));
+    } else {
+      cfg = load_config(opt->source());
+      std::filesystem::create_directories(dir);
+      std::filesystem::remove(checkpoint_file);  // a fresh run: an old checkpoint is not ours
+      write_resolved_config(cfg, config_file);   // now, so that a killed run can be resumed
+    }
     const md::BoxShape box = md::box_shape(cfg);
     md::Simulation sim = [&] {
       try {
+        if (restart) return md::Simulation(md::make_setup(cfg), restart->engine);
         return md::Simulation(md::make_setup(cfg), md::initial_state(cfg));
       } catch (const std::invalid_argument& e) {
         throw ConfigError(fmt::format("md: {}", e.what()));
@@ -68,20 +110,38 @@ void register_md_command(CLI::App& app) {
     }();
     CountSeries counts;
     counts.K = box.K;
+    if (restart) counts = std::move(restart->counts);
+    const double wall_before = restart ? restart->wall_seconds : 0.0;
+    restart.reset();
     auto sample = [&] {
       auto c = md::sample_compartments(sim, box);
       counts.push(sim.time(), std::move(c.Nl), std::move(c.Nh), std::move(c.T));
     };
     using clock = std::chrono::steady_clock;
     const auto start = clock::now();
+    auto elapsed = [&] { return wall_before + std::chrono::duration<double>(clock::now() - start).count(); };
+    // Checkpoints at re-basings, where the engine's state is complete (see md::EngineState): a run
+    // resumed from one continues bit for bit. The samples taken so far travel with it.
+    std::int64_t written = 0;
+    const std::string config_text = resolved_toml(cfg);
+    if (cfg.md.checkpoint_every > 0)
+      sim.set_rebase_hook([&](const md::Simulation& s) {
+        if (s.stats().rebases % static_cast<std::uint64_t>(cfg.md.checkpoint_every) != 0) return;
+        write_md_checkpoint(checkpoint_file, MdCheckpoint{config_text, elapsed(), s.state(), counts});
+        if (++written == *exit_after) {
+          fmt::print(stderr, "md: exiting after checkpoint {} at t = {} (--exit-after-checkpoint)\n", written,
+                     s.time());
+          std::exit(3);
+        }
+      });
     auto last_print = start;
     const double t_end = cfg.run.t_end, dt = cfg.run.dt_sample;
-    sample();
     const auto n_samples = static_cast<std::int64_t>(std::floor(t_end / dt + 1e-9));
     double step = dt;  // simulated time per slice, adapted so progress lines come on time
-    for (std::int64_t k = 1; k <= n_samples + 1; ++k) {
+    // Sample k is taken at k dt (k = 0: the initial state), the last one at t_end.
+    for (auto k = static_cast<std::int64_t>(counts.size()); k <= n_samples + 1; ++k) {
       const double t = k <= n_samples ? static_cast<double>(k) * dt : t_end;
-      if (k > n_samples && t <= sim.time()) break;
+      if (k > n_samples && t <= counts.t.back()) break;
       while (sim.time() < t) {  // stopping the clock does not perturb the trajectory
         const auto slice_start = clock::now();
         sim.run_until(std::min(t, sim.time() + step));
@@ -95,8 +155,8 @@ void register_md_command(CLI::App& app) {
             std::chrono::duration<double>(now - last_print).count() >= cfg.md.progress_interval) {
           last_print = now;
           const double wall = std::chrono::duration<double>(now - start).count();
-          const double rate = static_cast<double>(sim.stats().total()) / wall;
-          const double eta = wall * (t_end - sim.time()) / std::max(sim.time(), 1e-12);
+          const double rate = static_cast<double>(sim.stats().total()) / (wall + wall_before);
+          const double eta = (wall + wall_before) * (t_end - sim.time()) / std::max(sim.time(), 1e-12);
           std::string n_text;
           if (counts.size() > 0)
             for (int s = 0; s < box.K; ++s)
@@ -110,10 +170,11 @@ void register_md_command(CLI::App& app) {
       }
       sample();
     }
-    const double wall = std::chrono::duration<double>(clock::now() - start).count();
-    const auto summary = write_run_outputs(opt->out_dir, cfg, counts, "md", md_stats_json(sim, wall));
+    const double wall = elapsed();
+    const auto summary = write_run_outputs(dir, cfg, counts, "md", md_stats_json(sim, wall));
+    std::filesystem::remove(checkpoint_file);  // the outputs are complete
     if (!*no_plot)
-      plot_counts(opt->out_dir,
+      plot_counts(dir,
                   fmt::format("event-driven MD, N0={}, v'={}, phi_h={}", cfg.gas.N0, cfg.drive.v_prime, cfg.gas.phi_h),
                   box.K);
     fmt::print("{}: t = {:.6g}, {} events ({} pair collisions, TC {}), {:.3g} events/s, state {}\n", opt->out_dir,

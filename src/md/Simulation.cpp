@@ -66,6 +66,29 @@ inline double vel_of(const Kinematics& k, int a) {
 }  // namespace
 
 Simulation::Simulation(SimulationSetup setup, const std::vector<SphereInit>& spheres) : setup_(std::move(setup)) {
+  allocate(spheres);
+  for (std::uint32_t i = 0; i < spheres.size(); ++i) id_[i] = i;
+  start();
+  queue_.tune_from_keys(now_);  // bucket width from the first predictions; re-tuned at each re-basing
+}
+
+Simulation::Simulation(SimulationSetup setup, const EngineState& state) : setup_(std::move(setup)) {
+  const std::size_t n = state.spheres.size();
+  if (state.id.size() != n || state.count.size() != n || state.last_contact.size() != n)
+    throw std::invalid_argument("MD: inconsistent engine state (array sizes differ)");
+  allocate(state.spheres);
+  id_ = state.id;
+  count_ = state.count;
+  last_contact_ = state.last_contact;
+  epoch_ = state.epoch;
+  processed_ = state.processed;
+  processed_at_rebase_ = state.processed_at_rebase;
+  stats_ = state.stats;
+  start();
+  queue_.tune_from_keys(now_);
+}
+
+void Simulation::allocate(const std::vector<SphereInit>& spheres) {
   const std::size_t n = spheres.size();
   if (n == 0) throw std::invalid_argument("MD: no spheres");
   if (n >= (std::size_t{1} << 31)) throw std::invalid_argument("MD: too many spheres");
@@ -86,17 +109,49 @@ Simulation::Simulation(SimulationSetup setup, const std::vector<SphereInit>& sph
     kin_[i] = Kinematics{s.x, s.y, s.z, 0.0, s.vx, s.vy, s.vz, 0.0};
     mass_[i] = s.mass;
     species_[i] = static_cast<std::uint8_t>(s.species);
-    id_[i] = static_cast<std::uint32_t>(i);
-    std::array<int, 3> c{};
-    for (int a = 0; a < 3; ++a) c[a] = grid_.coordinate(a, coord_of(kin_[i], a));
-    grid_.insert(static_cast<std::uint32_t>(i), c);
   }
   system_leaf_ = static_cast<std::uint32_t>(n);
+}
+
+// Everything that follows from the spheres' state alone, so that a run continued from a
+// checkpoint (EngineState) and the run that went on are the same bit for bit: cells from the
+// positions, renumbering by cell, every event predicted from scratch, the next re-basing.
+void Simulation::start() {
+  const std::size_t n = kin_.size();
+  grid_.clear();
+  for (std::uint32_t i = 0; i < n; ++i) {
+    std::array<int, 3> c{};
+    for (int a = 0; a < 3; ++a) c[a] = grid_.coordinate(a, coord_of(kin_[i], a));
+    grid_.insert(i, c);
+  }
+  system_ = {};
+  system_seq_ = 0;
+  for (auto& e : events_) e = ParticleEvent{};
   queue_.reset(n + 1);
   reorder_by_cell();
   for (std::uint32_t i = 0; i < n; ++i) predict(i);
-  push_system(setup_.rebase_interval, SystemEventKind::Rebase);
-  queue_.tune_from_keys(now_);  // bucket width from the first predictions; re-tuned at each re-basing
+  push_system(now_ + setup_.rebase_interval, SystemEventKind::Rebase);
+  at_rebase_ = true;
+}
+
+EngineState Simulation::state() const {
+  if (!at_rebase_ || now_ != 0.0)
+    throw std::logic_error("MD: the engine state is defined at a re-basing only (see Simulation::state)");
+  EngineState st;
+  st.epoch = epoch_;
+  st.processed = processed_;
+  st.processed_at_rebase = processed_at_rebase_;
+  st.stats = stats_;
+  const std::size_t n = kin_.size();
+  st.spheres.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Kinematics& k = kin_[i];
+    st.spheres[i] = SphereInit{k.x, k.y, k.z, k.vx, k.vy, k.vz, mass_[i], species_[i]};
+  }
+  st.id = id_;
+  st.count = count_;
+  st.last_contact = last_contact_;
+  return st;
 }
 
 void Simulation::push_system(double t, SystemEventKind kind) {
@@ -399,33 +454,32 @@ void Simulation::process(std::uint32_t i) {
 
 void Simulation::rebase() {
   // Shift the time origin to now so local times stay small: a run of 1e6 time units keeps the
-  // resolution of its start. Spheres are synchronised first (the only place besides events).
+  // resolution of its start. Spheres are synchronised, then everything is predicted afresh
+  // (start()), which makes this moment a checkpoint from which a continued run is bit-identical.
   const double shift = now_;
   for (std::uint32_t i = 0; i < kin_.size(); ++i) {
     advance(i);
     kin_[i].t = 0.0;
     last_contact_[i] -= shift;
-    events_[i].t -= shift;
-    pair_cache_[i].t -= shift;
-    wall_cache_[i].dt -= shift;
   }
-  std::vector<SystemEvent> pending;
+  std::vector<SystemEvent> pending;  // stops asked for by run_until; the re-basing timer restarts
   while (!system_.empty()) {
     SystemEvent e = system_.top();
     system_.pop();
+    if (e.kind == SystemEventKind::Rebase) continue;
     e.t -= shift;
     pending.push_back(e);
   }
-  for (const auto& e : pending) system_.push(e);
-  queue_.shift(shift);
   epoch_ += shift;
   now_ = 0.0;
   ++stats_.rebases;
-  reorder_by_cell();
+  start();
+  for (const auto& e : pending) push_system(e.t, e.kind);
   // The queue's bucket width follows the event rate of the last interval (speed only: the queue
   // is exact whatever the width, so this does not touch the trajectory).
   if (shift > 0.0) queue_.tune(static_cast<double>(processed_ - processed_at_rebase_) / shift);
   processed_at_rebase_ = processed_;
+  if (rebase_hook_) rebase_hook_(*this);
 }
 
 void Simulation::reorder_by_cell() {
@@ -483,16 +537,16 @@ bool Simulation::run_until(double t_abs, std::uint64_t max_events) {
       const SystemEvent e = system_.top();
       system_.pop();
       queue_.set(system_leaf_, system_.empty() ? kNever : system_.top().t);
-      ++stats_.events[static_cast<int>(EventKind::System)];
-      if (e.kind == SystemEventKind::Stop) {
+      if (e.kind == SystemEventKind::Stop) {  // not counted: how often the clock is stopped is the caller's
         now_ = e.t;
         return true;
       }
+      ++stats_.events[static_cast<int>(EventKind::System)];
       rebase();
-      push_system(setup_.rebase_interval, SystemEventKind::Rebase);
       continue;
     }
     process(leaf);
+    at_rebase_ = false;
     ++processed_;
     if (setup_.check_every > 0 && processed_ % static_cast<std::uint64_t>(setup_.check_every) == 0) {
       ++stats_.checks;

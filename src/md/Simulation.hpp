@@ -48,6 +48,19 @@ struct EventStats {
   [[nodiscard]] std::uint64_t total() const;  // every processed event except system ones
 };
 
+// Everything a run needs to continue, bit for bit, from a re-basing (see Simulation::state()): the
+// engine re-predicts every event from scratch at each re-basing, so the spheres, their counters and
+// the statistics are the whole state there.
+struct EngineState {
+  double epoch = 0.0;  // absolute time of the re-basing
+  std::uint64_t processed = 0, processed_at_rebase = 0;
+  EventStats stats;
+  std::vector<SphereInit> spheres;  // at time epoch, in the engine's (cell) order
+  std::vector<std::uint32_t> id;    // original index of each
+  std::vector<std::uint32_t> count;
+  std::vector<double> last_contact;  // relative to epoch (TC model)
+};
+
 // What an observer sees after each processed event (tests, event logs).
 struct EventInfo {
   EventKind kind = EventKind::None;
@@ -60,6 +73,16 @@ struct EventInfo {
 class Simulation {
  public:
   Simulation(SimulationSetup setup, const std::vector<SphereInit>& spheres);
+  // Continues a run from the state it had at a re-basing (same setup): the result is bit for bit
+  // the run that was never interrupted.
+  Simulation(SimulationSetup setup, const EngineState& state);
+
+  // At a re-basing (inside the hook below, or right after a run_until that stopped there), the
+  // state from which Simulation(setup, state) continues; throws std::logic_error elsewhere.
+  [[nodiscard]] EngineState state() const;
+  // Called at the end of every re-basing (every setup.rebase_interval of simulated time), when
+  // state() is available: checkpoints hook in here. The engine does no I/O itself.
+  void set_rebase_hook(std::function<void(const Simulation&)> f) { rebase_hook_ = std::move(f); }
 
   // Processes every event up to absolute time t, then stops the clock at t (spheres stay lazy).
   // With an event budget, returns false (clock at the last event) when it runs out first.
@@ -97,7 +120,13 @@ class Simulation {
     double t;
     std::uint64_t seq;
     SystemEventKind kind;
-    bool operator>(const SystemEvent& o) const { return t > o.t || (t == o.t && seq > o.seq); }
+    // At equal times a re-basing comes before a stop, so that whoever stops the clock there
+    // (sampling, checkpoints) sees the re-based state, whatever the order the events were pushed in.
+    bool operator>(const SystemEvent& o) const {
+      if (t != o.t) return t > o.t;
+      if (kind != o.kind) return kind == SystemEventKind::Stop;
+      return seq > o.seq;
+    }
   };
 
   void advance(std::uint32_t i);
@@ -106,7 +135,9 @@ class Simulation {
   void collide_pair(std::uint32_t i, std::uint32_t j);
   void transit(std::uint32_t i, int axis, int dir);
   void push_system(double t, SystemEventKind kind);
+  void allocate(const std::vector<SphereInit>& spheres);  // arrays and per-sphere constants
   void rebase();
+  void start();  // from the spheres' state: grid, renumbering, every prediction, the re-basing timer
   void drop_stop_events();
   void reorder_by_cell();
   void scan_cells(std::uint32_t i, const std::uint32_t* cells, int nc);
@@ -136,6 +167,8 @@ class Simulation {
   std::uint64_t processed_at_rebase_ = 0;
   EventStats stats_;
   std::function<void(const EventInfo&)> observer_;
+  std::function<void(const Simulation&)> rebase_hook_;
+  bool at_rebase_ = false;  // no event since the last re-basing: state() is available
   // Per sphere, since its last full prediction: the earliest pair contact found (any partner,
   // with the partner's event counter for validity) and the earliest boundary contact (absolute
   // local time in BoundaryHit::dt). A cell transit keeps both and scans only the entering cells.

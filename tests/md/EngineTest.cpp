@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 #include "MdTestUtil.hpp"
 
@@ -77,6 +78,43 @@ TEST(Engine, SameConfigAndSeedGiveBitIdenticalTrajectories) {
   Simulation d = make_simulation(other);
   d.run_until(40.0);
   EXPECT_NE(snapshot(d), sa);
+}
+
+// Checkpoints: a run continued from the state at a re-basing is the uninterrupted run, bit for bit
+// (positions, velocities, numbering, statistics), in a driven cell and in a periodic box.
+TEST(Engine, ContinuingFromAReBasingStateIsBitIdentical) {
+  Config periodic = periodic_config(400, 0.25, 0.95, 7);
+  Config cell = cell_config(2, 500, 5);
+  for (Config c : {cell, periodic}) {
+    c.md.rebase_interval = 2.0;
+    Simulation a = make_simulation(c);
+    a.run_until(13.0);
+    Simulation b = make_simulation(c);
+    std::optional<EngineState> saved;
+    b.set_rebase_hook([&](const Simulation& s) {
+      if (s.stats().rebases == 3) saved = s.state();
+    });
+    b.run_until(7.0);
+    ASSERT_TRUE(saved.has_value());
+    EXPECT_EQ(saved->epoch, 6.0);
+    Simulation r(make_setup(c), *saved);
+    r.run_until(13.0);
+    const auto sa = snapshot(a), sr = snapshot(r);
+    ASSERT_EQ(sa.size(), sr.size());
+    EXPECT_EQ(std::memcmp(sa.data(), sr.data(), sa.size() * sizeof(double)), 0);
+    for (std::uint32_t i = 0; i < a.size(); ++i) ASSERT_EQ(a.original_index(i), r.original_index(i));
+    EXPECT_GT(a.stats().pairs(), 1000u);
+    EXPECT_EQ(a.stats().pairs(), r.stats().pairs());
+    EXPECT_EQ(a.stats().total(), r.stats().total());
+    EXPECT_EQ(a.stats().rebases, r.stats().rebases);
+    EXPECT_EQ(a.stats().virial, r.stats().virial);
+    EXPECT_EQ(a.stats().pair_energy_loss, r.stats().pair_energy_loss);
+    EXPECT_EQ(a.events_processed(), r.events_processed());
+    // The state exists at re-basings only: 13 is not one, 14 is (the clock stops after it).
+    EXPECT_THROW((void)a.state(), std::logic_error);
+    a.run_until(14.0);
+    EXPECT_NO_THROW((void)a.state());
+  }
 }
 
 TEST(Engine, SingleSphereOnSawtoothFloorFollowsTheAnalyticSequence) {

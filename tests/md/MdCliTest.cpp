@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -75,6 +76,96 @@ TEST(MdCommand, DrawsTheCountsPlotUnlessNoPlot) {
   EXPECT_FALSE(fs::exists(b / "counts.svg"));
   fs::remove_all(a);
   fs::remove_all(b);
+}
+
+std::string read_all(const fs::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// summary.json without what depends on wall time.
+nlohmann::json summary_without_timing(const fs::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  auto j = nlohmann::json::parse(in);
+  for (const char* k : {"wall_seconds", "events_per_s", "collisions_per_s"}) j["run"].erase(k);
+  return j;
+}
+
+const std::string kCheckpointed =
+    "md --set gas.N0=600 --set run.t_end=300 --set run.dt_sample=8 --set run.t_skip=0 --set md.rebase_interval=16 "
+    "--set md.checkpoint_every=2 --set md.progress_interval=0 --no-plot ";
+
+TEST(MdCommand, ResumedRunEqualsTheUninterruptedOneBitForBit) {
+  const fs::path a = granclock::test::scratch_path("md_ck_a"), b = granclock::test::scratch_path("md_ck_b");
+  fs::remove_all(a);
+  fs::remove_all(b);
+  ASSERT_EQ(run(kCheckpointed + "--out " + a.string() + " > /dev/null"), 0);
+  EXPECT_FALSE(fs::exists(a / "checkpoint.bin"));  // removed once the outputs are complete
+  // Stopped right after its third checkpoint (t = 96, a sample time too), then resumed; twice, so
+  // a resumed run's own checkpoints are tested as well.
+  ASSERT_EQ(run(kCheckpointed + "--exit-after-checkpoint 3 --out " + b.string() + " 2> /dev/null"), 3);
+  ASSERT_TRUE(fs::exists(b / "checkpoint.bin"));
+  ASSERT_EQ(run("md --resume --no-plot --exit-after-checkpoint 2 --out " + b.string() + " 2> /dev/null"), 3);
+  ASSERT_EQ(run("md --resume --no-plot --out " + b.string() + " > /dev/null"), 0);
+  EXPECT_EQ(read_all(a / "counts.csv"), read_all(b / "counts.csv"));
+  EXPECT_EQ(summary_without_timing(a), summary_without_timing(b));
+  EXPECT_EQ(read_all(a / "config.toml"), read_all(b / "config.toml"));
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST(MdCommand, KilledRunResumesFromItsLastCheckpoint) {
+  const fs::path a = granclock::test::scratch_path("md_kill_a"), b = granclock::test::scratch_path("md_kill_b");
+  fs::remove_all(a);
+  fs::remove_all(b);
+  const std::string args =
+      "md --set gas.N0=1600 --set run.t_end=1500 --set run.dt_sample=10 --set run.t_skip=0 --set md.rebase_interval=10 "
+      "--set md.checkpoint_every=1 --set md.progress_interval=0 --no-plot --out ";
+  ASSERT_EQ(run(args + a.string() + " > /dev/null"), 0);
+  // SIGKILL as soon as a checkpoint exists (no clean shutdown of any kind), then resume.
+  const std::string kill_script = "( " + std::string(GRANCLOCK_EXE) + " " + args + b.string() +
+                                  " > /dev/null & pid=$!; while [ ! -f " + (b / "checkpoint.bin").string() +
+                                  " ]; do sleep 0.01; if ! kill -0 $pid 2>/dev/null; then exit 9; fi; done; kill -9 $pid; "
+                                  "wait $pid; exit 0 )";
+  ASSERT_EQ(WEXITSTATUS(std::system(kill_script.c_str())), 0) << "the run ended before its first checkpoint";
+  ASSERT_FALSE(fs::exists(b / "summary.json"));
+  ASSERT_EQ(run("md --resume --no-plot --out " + b.string() + " > /dev/null"), 0);
+  EXPECT_EQ(read_all(a / "counts.csv"), read_all(b / "counts.csv"));
+  EXPECT_EQ(summary_without_timing(a), summary_without_timing(b));
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST(MdCommand, ResumeRefusesWhatItCannotContinue) {
+  const fs::path d = granclock::test::scratch_path("md_ck_bad");
+  fs::remove_all(d);
+  fs::create_directories(d);
+  EXPECT_EQ(run("md --resume --out " + d.string() + " 2> /dev/null"), 2);  // no checkpoint
+  ASSERT_EQ(run(kCheckpointed + "--exit-after-checkpoint 1 --out " + d.string() + " 2> /dev/null"), 3);
+  EXPECT_EQ(run("md --resume --set gas.N0=10 --out " + d.string() + " 2> /dev/null"), 2);
+  // A checkpoint of another configuration.
+  const std::string config = read_all(d / "config.toml");
+  {  // another seed: a valid configuration, but not the checkpoint's
+    std::string other = config;
+    const auto at = other.find("seed = ");
+    ASSERT_NE(at, std::string::npos);
+    other.replace(at, other.find('\n', at) - at, "seed = 987654");
+    std::ofstream out(d / "config.toml");
+    out << other;
+  }
+  EXPECT_EQ(run("md --resume --out " + d.string() + " 2> /dev/null"), 2);
+  {
+    std::ofstream out(d / "config.toml");
+    out << config;
+  }
+  // A truncated checkpoint.
+  const std::string ck = read_all(d / "checkpoint.bin");
+  {
+    std::ofstream out(d / "checkpoint.bin", std::ios::binary);
+    out << ck.substr(0, ck.size() / 2);
+  }
+  EXPECT_EQ(run("md --resume --out " + d.string() + " 2> /dev/null"), 2);
+  fs::remove_all(d);
 }
 
 TEST(MdCommand, BadKeyExitsWithStatus2) {

@@ -1,0 +1,153 @@
+#include "io/MdCheckpoint.hpp"
+
+#include <fmt/format.h>
+
+#include <cstring>
+#include <stdexcept>
+#include <type_traits>
+
+#include "io/ConfigFile.hpp"
+
+namespace granclock {
+
+namespace {
+
+constexpr char kMagic[8] = {'G', 'C', 'M', 'D', 'C', 'K', 'P', '1'};
+
+// The layout fingerprint: sizes of the raw records, so a checkpoint from another build with a
+// different layout is refused instead of misread.
+std::uint64_t layout_tag() {
+  return (sizeof(md::EventStats) << 32) ^ (sizeof(md::SphereInit) << 16) ^ sizeof(double);
+}
+
+class Writer {
+ public:
+  template <class T>
+  void put(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    buf_.append(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  template <class T>
+  void put_vector(const std::vector<T>& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    put<std::uint64_t>(v.size());
+    buf_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+  void put_string(const std::string& s) {
+    put<std::uint64_t>(s.size());
+    buf_.append(s);
+  }
+  [[nodiscard]] const std::string& bytes() const { return buf_; }
+
+ private:
+  std::string buf_;
+};
+
+class Reader {
+ public:
+  Reader(std::string bytes, std::string name) : buf_(std::move(bytes)), name_(std::move(name)) {}
+  template <class T>
+  T get() {
+    static_assert(std::is_trivially_copyable_v<T>);
+    need(sizeof(T));
+    T v;
+    std::memcpy(&v, buf_.data() + pos_, sizeof(T));
+    pos_ += sizeof(T);
+    return v;
+  }
+  template <class T>
+  std::vector<T> get_vector() {
+    const auto n = get<std::uint64_t>();
+    if (n > (buf_.size() - pos_) / sizeof(T)) fail("truncated array");
+    std::vector<T> v(n);
+    std::memcpy(v.data(), buf_.data() + pos_, n * sizeof(T));
+    pos_ += n * sizeof(T);
+    return v;
+  }
+  std::string get_string() {
+    const auto n = get<std::uint64_t>();
+    need(n);
+    std::string s = buf_.substr(pos_, n);
+    pos_ += n;
+    return s;
+  }
+  void expect_end() const {
+    if (pos_ != buf_.size()) fail("trailing bytes");
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw std::runtime_error(fmt::format("checkpoint {}: {} (not a checkpoint of this build?)", name_, what));
+  }
+
+ private:
+  void need(std::size_t n) const {
+    if (n > buf_.size() - pos_) fail("truncated");
+  }
+  std::string buf_;
+  std::string name_;
+  std::size_t pos_ = 0;
+};
+
+}  // namespace
+
+void write_md_checkpoint(const std::filesystem::path& file, const MdCheckpoint& ck) {
+  Writer w;
+  for (char c : kMagic) w.put(c);
+  w.put<std::uint64_t>(layout_tag());
+  w.put_string(ck.config_toml);
+  w.put(ck.wall_seconds);
+  const auto& e = ck.engine;
+  w.put(e.epoch);
+  w.put(e.processed);
+  w.put(e.processed_at_rebase);
+  w.put(e.stats);
+  w.put_vector(e.spheres);
+  w.put_vector(e.id);
+  w.put_vector(e.count);
+  w.put_vector(e.last_contact);
+  const auto& c = ck.counts;
+  w.put<std::int64_t>(c.K);
+  w.put_vector(c.t);
+  for (const auto* table : {&c.Nl, &c.Nh, &c.T}) {
+    w.put<std::uint64_t>(table->size());
+    for (const auto& row : *table) w.put_vector(row);
+  }
+  write_file_atomic(file, w.bytes());
+}
+
+MdCheckpoint read_md_checkpoint(const std::filesystem::path& file) {
+  if (!std::filesystem::exists(file)) throw std::runtime_error(fmt::format("checkpoint {}: no such file", file.string()));
+  Reader r(read_file(file), file.string());
+  for (char c : kMagic)
+    if (r.get<char>() != c) r.fail("wrong magic number");
+  if (r.get<std::uint64_t>() != layout_tag()) r.fail("different record layout");
+  MdCheckpoint ck;
+  ck.config_toml = r.get_string();
+  ck.wall_seconds = r.get<double>();
+  auto& e = ck.engine;
+  e.epoch = r.get<double>();
+  e.processed = r.get<std::uint64_t>();
+  e.processed_at_rebase = r.get<std::uint64_t>();
+  e.stats = r.get<md::EventStats>();
+  e.spheres = r.get_vector<md::SphereInit>();
+  e.id = r.get_vector<std::uint32_t>();
+  e.count = r.get_vector<std::uint32_t>();
+  e.last_contact = r.get_vector<double>();
+  auto& c = ck.counts;
+  c.K = static_cast<int>(r.get<std::int64_t>());
+  c.t = r.get_vector<double>();
+  for (auto* table : {&c.Nl, &c.Nh, &c.T}) {
+    const auto rows = r.get<std::uint64_t>();
+    if (rows != c.t.size()) r.fail("sample tables of different lengths");
+    table->resize(rows);
+    for (auto& row : *table) {
+      row = r.get_vector<double>();
+      if (row.size() != static_cast<std::size_t>(c.K)) r.fail("sample row of the wrong width");
+    }
+  }
+  r.expect_end();
+  const std::size_t n = e.spheres.size();
+  if (e.id.size() != n || e.count.size() != n || e.last_contact.size() != n) r.fail("sphere arrays of different lengths");
+  return ck;
+}
+
+}  // namespace granclock
