@@ -274,54 +274,41 @@ void Simulation::predict(std::uint32_t i) {
 void Simulation::schedule(std::uint32_t i) {
   const Kinematics& k = kin_[i];
   const double g = setup_.g;
-  ParticleEvent best;
-  double best_dt = kNever;
   const auto& c = grid_.coord(i);
-  // The face each axis is crossed through next. Without acceleration only the face ahead can be
-  // reached: t = gap / |u| (gap_closing_time with a = 0). Under gravity along z a sphere moving up
-  // reaches the upper face, if at all, before its apex, hence before it could fall back through the
-  // lower one: the lower face is solved for only when the upper one is not reached (same result as
-  // taking the minimum of both, one square root less).
-  for (int a = 0; a < 3; ++a) {
-    const double q = coord_of(k, a), u = vel_of(k, a);
-    const double size = grid_.cell_size(a);
-    const double lo = c[a] * size, hi = lo + size;
-    const bool periodic = grid_.periodic(a);
-    const bool bounded = a < 2 || periodic;
-    const bool up_ok = !bounded || periodic || c[a] < grid_.cells(a) - 1;
-    const bool down_ok = periodic || c[a] > 0;
-    if (a < 2 || g == 0.0) {
-      if (u > 0.0) {
-        if (up_ok) {
-          const double d = hi - q;
-          const double dt = d <= 0.0 ? 0.0 : d / u;
-          if (dt < best_dt) {
-            best_dt = dt;
-            best.kind = EventKind::CellTransit;
-            best.axis = static_cast<std::uint8_t>(a);
-            best.dir = +1;
-          }
-        }
-      } else if (u < 0.0 && down_ok) {
-        const double d = q - lo;
-        const double dt = d <= 0.0 ? 0.0 : d / -u;
-        if (dt < best_dt) {
-          best_dt = dt;
-          best.kind = EventKind::CellTransit;
-          best.axis = static_cast<std::uint8_t>(a);
-          best.dir = -1;
-        }
-      }
-      continue;
+  // x and y (and z without gravity): only the face ahead can be reached, at gap / |u|. The face
+  // is chosen and the time computed without branches on the direction; a face that cannot be
+  // crossed (the outer cell of a bounded axis: a wall is there) gives no transit.
+  double best_dt = kNever;
+  int best_axis = 0, best_dir = 0;
+  const int free_axes = g == 0.0 ? 3 : 2;
+  const double q[3] = {k.x, k.y, k.z}, u[3] = {k.vx, k.vy, k.vz};
+  for (int a = 0; a < free_axes; ++a) {
+    const bool up = u[a] > 0.0;
+    const int dir = up ? 1 : -1;
+    const double lo = c[a] * grid_.cell_size(a);
+    const double face = up ? lo + grid_.cell_size(a) : lo;
+    double dt = (face - q[a]) / u[a];  // >= 0 up to round-off; u = 0 gives inf or nan
+    dt = dt > 0.0 ? dt : 0.0;          // round-off past the face: cross now
+    const bool ok = u[a] != 0.0 && grid_.can_leave(a, c[a], dir);
+    if (ok && dt < best_dt) {
+      best_dt = dt;
+      best_axis = a;
+      best_dir = dir;
     }
+  }
+  if (free_axes == 2) {
+    // z under gravity: a sphere moving up reaches the upper face, if at all, before its apex,
+    // hence before it could fall back through the lower one: the lower face is solved for only when
+    // the upper one is not reached (same result as the minimum of both, one square root less).
+    const double lo = c[2] * grid_.cell_size(2), hi = lo + grid_.cell_size(2);
     double dt = kNever;
     int dir = 0;
-    if (up_ok && (u > 0.0 || g < 0.0)) {
-      dt = gap_closing_time(hi - q, -u, g);
+    if (grid_.can_leave(2, c[2], +1) && (u[2] > 0.0 || g < 0.0)) {
+      dt = gap_closing_time(hi - q[2], -u[2], g);
       dir = +1;
     }
-    if ((dt == kNever || g < 0.0) && down_ok) {  // g < 0 (upward pull): both faces, the earlier wins
-      const double dt_down = gap_closing_time(q - lo, u, -g);
+    if ((dt == kNever || g < 0.0) && grid_.can_leave(2, c[2], -1)) {  // g < 0: both faces, the earlier wins
+      const double dt_down = gap_closing_time(q[2] - lo, u[2], -g);
       if (dt_down < dt) {
         dt = dt_down;
         dir = -1;
@@ -329,12 +316,16 @@ void Simulation::schedule(std::uint32_t i) {
     }
     if (dt < best_dt) {
       best_dt = dt;
-      best.kind = EventKind::CellTransit;
-      best.axis = static_cast<std::uint8_t>(a);
-      best.dir = static_cast<std::int8_t>(dir);
+      best_axis = 2;
+      best_dir = dir;
     }
   }
+  ParticleEvent best;
+  best.kind = EventKind::CellTransit;
+  best.axis = static_cast<std::uint8_t>(best_axis);
+  best.dir = static_cast<std::int8_t>(best_dir);
   double best_t = now_ + best_dt;  // best_dt >= 0: never in the past
+  if (best_dt == kNever) best.kind = EventKind::None;
   if (wall_cache_[i].dt < best_t) {
     best_t = wall_cache_[i].dt;
     best.kind = EventKind::Boundary;

@@ -35,6 +35,13 @@ class CellGrid {
   [[nodiscard]] std::size_t cell_count() const { return count_.size(); }
   [[nodiscard]] std::uint32_t capacity() const { return cap_; }
 
+  // Whether a sphere in (unwrapped) layer c may cross into layer c + dir: always on periodic axes
+  // and upwards on the unbounded z; not out of the outer cells of a bounded axis or below z = 0.
+  [[nodiscard]] bool can_leave(int axis, int c, int dir) const {
+    if (periodic_[axis]) return true;
+    if (dir < 0) return c > 0;
+    return axis == 2 || c < n_[axis] - 1;
+  }
   // The (unwrapped) cell coordinate holding coordinate q along an axis; clamped into the grid on
   // bounded axes and for z < 0.
   [[nodiscard]] int coordinate(int axis, double q) const {
