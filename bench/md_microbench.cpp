@@ -4,9 +4,11 @@
 #include <benchmark/benchmark.h>
 
 #include <random>
+#include <type_traits>
 #include <vector>
 
 #include "md/Kinematics.hpp"
+#include "md/events/EventCalendar.hpp"
 #include "md/events/EventTree.hpp"
 
 namespace {
@@ -69,43 +71,54 @@ void BM_GapClosingTimeUnderGravity(benchmark::State& state) {
 BENCHMARK(BM_GapClosingTimeUnderGravity);
 
 // EDMD's queue pattern: take the earliest event, schedule that leaf's next event a little later
-// (exponential waiting times, one leaf per sphere).
-void BM_EventTreePopReschedule(benchmark::State& state) {
+// (exponential waiting times, one leaf per sphere). Both queues: the engine's calendar queue and
+// the tournament tree it replaced.
+template <class Queue>
+void prepare(Queue& q, std::size_t n, std::mt19937_64& rng, std::exponential_distribution<double>& wait) {
+  for (std::size_t i = 0; i < n; ++i) q.set(i, wait(rng));
+  if constexpr (std::is_same_v<Queue, EventCalendar>) q.tune_from_keys(0.0);
+}
+
+template <class Queue>
+void BM_QueuePopReschedule(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  EventTree tree(n);
+  Queue q(n);
   std::mt19937_64 rng(3);
   std::exponential_distribution<double> wait(1.0);
-  for (std::size_t i = 0; i < n; ++i) tree.set(i, wait(rng));
+  prepare(q, n, rng, wait);
   for (auto _ : state) {
-    const std::uint32_t leaf = tree.top();
-    tree.set(leaf, tree.top_time() + wait(rng));
+    const std::uint32_t leaf = q.top();
+    q.set(leaf, q.top_time() + wait(rng));
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
-BENCHMARK(BM_EventTreePopReschedule)->Arg(1600)->Arg(32000)->Arg(1 << 20);
+BENCHMARK(BM_QueuePopReschedule<EventCalendar>)->Arg(1600)->Arg(32000)->Arg(1 << 20);
+BENCHMARK(BM_QueuePopReschedule<EventTree>)->Arg(1600)->Arg(32000)->Arg(1 << 20);
 
 // A random leaf (a collision partner) rescheduled: the update does not start at the winner.
-void BM_EventTreeRandomUpdate(benchmark::State& state) {
+template <class Queue>
+void BM_QueueRandomUpdate(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  EventTree tree(n);
+  Queue q(n);
   std::mt19937_64 rng(5);
   std::exponential_distribution<double> wait(1.0);
   std::uniform_int_distribution<std::size_t> pick(0, n - 1);
   double now = 0;
-  for (std::size_t i = 0; i < n; ++i) tree.set(i, wait(rng));
+  prepare(q, n, rng, wait);
   for (auto _ : state) {
-    now = tree.top_time();
-    tree.set(pick(rng), now + wait(rng));
+    now = q.top_time();
+    q.set(pick(rng), now + wait(rng));
   }
   benchmark::DoNotOptimize(now);
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
-BENCHMARK(BM_EventTreeRandomUpdate)->Arg(1600)->Arg(32000);
+BENCHMARK(BM_QueueRandomUpdate<EventCalendar>)->Arg(1600)->Arg(32000);
+BENCHMARK(BM_QueueRandomUpdate<EventTree>)->Arg(1600)->Arg(32000);
 
 }  // namespace
 
 namespace {
-// The random-number cost included in the two tree benchmarks above (subtract it).
+// The random-number cost included in the queue benchmarks above (subtract it).
 void BM_TreeBenchmarkRngBaseline(benchmark::State& state) {
   std::mt19937_64 rng(3);
   std::exponential_distribution<double> wait(1.0);

@@ -15,8 +15,8 @@ void EventCalendar::reset(std::size_t leaves) {
   ring_.assign(nb_, kNone);
   ring_count_ = 0;
   overflow_ = kNone;
-  overflow_min_ = kFarBucket;
   cur_ = 0;
+  window_end_ = static_cast<std::int64_t>(nb_);
   // All keys infinite, linked in index order (the list is scanned only when nothing is finite).
   infinite_ = kNone;
   for (std::size_t i = leaves; i-- > 0;) {
@@ -57,25 +57,22 @@ void EventCalendar::rebuild() {
   double lo = kNever;
   for (double t : keys) lo = std::min(lo, t);
   cur_ = lo == kNever ? 0 : std::max<std::int64_t>(0, virtual_bucket(lo));
+  window_end_ = cur_ + static_cast<std::int64_t>(nb_);
   for (std::size_t i = 0; i < keys.size(); ++i)
     if (keys[i] != kNever) set(i, keys[i]);
 }
 
-void EventCalendar::pull_overflow() {
-  const std::int64_t end = cur_ + static_cast<std::int64_t>(nb_);
-  std::int64_t rest = kFarBucket;
+void EventCalendar::start_window(std::int64_t first) {
+  cur_ = first;
+  window_end_ = first + static_cast<std::int64_t>(nb_);
   for (std::int32_t k = overflow_; k != kNone;) {
     const auto leaf = static_cast<std::uint32_t>(k);
     k = next_[leaf];
-    const std::int64_t v = virtual_bucket(t_[leaf]);
-    if (v < end) {
+    if (virtual_bucket(t_[leaf]) < window_end_) {
       unlink(leaf);
       link(leaf);
-    } else {
-      rest = std::min(rest, v);
     }
   }
-  overflow_min_ = rest;
 }
 
 void EventCalendar::find_min() {
@@ -97,8 +94,7 @@ void EventCalendar::find_min() {
       std::int64_t lo = kFarBucket;
       for (std::int32_t k = overflow_; k != kNone; k = next_[static_cast<std::uint32_t>(k)])
         lo = std::min(lo, virtual_bucket(t_[static_cast<std::uint32_t>(k)]));
-      cur_ = lo;
-      pull_overflow();
+      start_window(lo);
       continue;
     }
     const std::int32_t head = ring_[static_cast<std::size_t>(static_cast<std::uint64_t>(cur_) & (nb_ - 1))];
@@ -113,7 +109,7 @@ void EventCalendar::find_min() {
       return;
     }
     ++cur_;
-    if (cur_ + static_cast<std::int64_t>(nb_) > overflow_min_) pull_overflow();
+    if (cur_ >= window_end_) start_window(cur_);  // one revolution: the ring is empty here
   }
 }
 
@@ -127,9 +123,12 @@ bool EventCalendar::consistent() const {
       if (leaf >= n || seen[leaf] || where_[leaf] != where || prev_[leaf] != prev) return false;
       seen[leaf] = 1;
       if (where == kInfinite ? t_[leaf] != kNever : t_[leaf] == kNever) return false;
+      if (where == kOverflow && std::max(cur_, static_cast<std::int64_t>(std::min(t_[leaf] * inv_width_, 4.0e18))) <
+                                    window_end_)
+        return false;  // an overflow key the window has reached
       if (where >= 0) {
         const std::int64_t v = std::max(cur_, static_cast<std::int64_t>(t_[leaf] * inv_width_));
-        if (v >= cur_ + static_cast<std::int64_t>(nb_) ||
+        if (v >= window_end_ ||
             static_cast<std::int32_t>(static_cast<std::uint64_t>(v) & (nb_ - 1)) != where)
           return false;
       }

@@ -11,9 +11,11 @@
 // are the same as with any other exact queue.
 //
 // Buckets: width w, nb of them in a ring; a key of time t has the virtual bucket
-// v = floor(t / w). Keys with cur <= v < cur + nb sit in ring slot v mod nb; later ones in the
-// overflow list (moved into the ring when the window reaches them); infinite keys in their own
-// list. The current bucket is advanced only over empty slots.
+// v = floor(t / w). The ring covers the window [start, end = start + nb) of virtual buckets, set
+// when the current bucket `cur` reaches its end (one revolution): keys with v < end sit in ring slot
+// v mod nb (cur <= v always, so slots are unique), later ones in the overflow list, moved into the
+// ring once per revolution (so a long overflow list costs O(1) per bucket, amortised); infinite
+// keys in their own list. The current bucket is advanced only over empty slots.
 #include <cstdint>
 #include <vector>
 
@@ -70,7 +72,7 @@ class EventCalendar {
       where = kInfinite;
     } else {
       const std::int64_t v = virtual_bucket(t);
-      if (v < cur_ + static_cast<std::int64_t>(nb_)) {
+      if (v < window_end_) {
         where = static_cast<std::int32_t>(static_cast<std::uint64_t>(v) & (nb_ - 1));
         ++ring_count_;
         // A key entering the current bucket may be the new minimum.
@@ -78,7 +80,6 @@ class EventCalendar {
           min_leaf_ = leaf;
       } else {
         where = kOverflow;
-        if (v < overflow_min_) overflow_min_ = v;
       }
     }
     where_[leaf] = where;
@@ -104,7 +105,7 @@ class EventCalendar {
   }
   void find_min();  // advances the current bucket over empty slots, then scans it
   void rebuild();
-  void pull_overflow();  // links overflow keys that the window now reaches into the ring
+  void start_window(std::int64_t first);  // window [first, first + nb); overflow keys in it to the ring
 
   static constexpr double kFar = 4.0e18;
   static constexpr std::int64_t kFarBucket = INT64_MAX / 4;
@@ -117,7 +118,7 @@ class EventCalendar {
   std::size_t ring_count_ = 0;  // keys linked into the ring
   double width_ = 1.0, inv_width_ = 1.0;
   std::int64_t cur_ = 0;                     // the current (virtual) bucket
-  std::int64_t overflow_min_ = kFarBucket;  // lower bound of the overflow keys' buckets
+  std::int64_t window_end_ = 1;  // end of the ring's window of virtual buckets
   bool min_valid_ = false;
   std::uint32_t min_leaf_ = 0;
 };
