@@ -81,6 +81,11 @@ int CellGrid::neighbourhood(const std::array<int, 3>& c, std::uint32_t out[27]) 
     for (int k = 0; k < 27; ++k) out[k] = static_cast<std::uint32_t>(base + offset27_[k]);
     return 27;
   }
+  if (interior_floor(c)) {  // the dz = 0, +1 part of the offsets, in the same order
+    const auto base = static_cast<std::int32_t>(linear_wrapped(c[0], c[1], 0));
+    for (int k = 0; k < 18; ++k) out[k] = static_cast<std::uint32_t>(base + offset27_[9 + k]);
+    return 18;
+  }
   return neighbourhood_general(c, out);
 }
 

@@ -120,6 +120,12 @@ class CellGrid {
   [[nodiscard]] bool interior(const std::array<int, 3>& c) const {
     return c[0] >= 1 && c[0] <= n_[0] - 2 && c[1] >= 1 && c[1] <= n_[1] - 2 && c[2] >= 1 && c[2] <= n_[2] - 2;
   }
+  // Bottom layer of a non-periodic z (the floor of the cell, where a driven gas is densest): the
+  // 18 neighbours of layers 0 and 1 are fixed offsets too when x and y are interior.
+  [[nodiscard]] bool interior_floor(const std::array<int, 3>& c) const {
+    return c[2] == 0 && !periodic_[2] && n_[2] >= 2 && c[0] >= 1 && c[0] <= n_[0] - 2 && c[1] >= 1 &&
+           c[1] <= n_[1] - 2;
+  }
   int neighbourhood_general(const std::array<int, 3>& c, std::uint32_t out[27]) const;
   int entering_layer_general(const std::array<int, 3>& c, int axis, int dir, std::uint32_t out[9]) const;
   void grow();
