@@ -3,17 +3,14 @@
 
 #include <random>
 
+#include "QueueTestUtil.hpp"
+
 #include "md/events/EventTree.hpp"
 
 namespace granclock::md {
 namespace {
 
-std::pair<std::size_t, double> brute_min(const std::vector<double>& t) {
-  std::size_t w = 0;
-  for (std::size_t i = 1; i < t.size(); ++i)
-    if (t[i] < t[w]) w = i;  // strict: the lower index wins ties
-  return {w, t[w]};
-}
+using testing::brute_min;
 
 TEST(EventTree, MatchesBruteForceUnderRandomUpdates) {
   for (std::size_t n : {1u, 2u, 3u, 7u, 64u, 1001u}) {
