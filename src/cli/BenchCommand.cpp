@@ -95,9 +95,11 @@ void register_bench_command(CLI::App& app) {
     for (const auto& bc : bench_cases(*quick)) {
       if (!only->empty() && std::find(only->begin(), only->end(), bc.name) == only->end()) continue;
       std::vector<Measurement> runs;
+      runs.reserve(static_cast<std::size_t>(*repeat));
       for (int r = 0; r < *repeat; ++r) runs.push_back(measure(bc, *quick));
       auto median = [&](auto field) {
         std::vector<double> v;
+        v.reserve(runs.size());
         for (const auto& m : runs) v.push_back(m.*field);
         std::sort(v.begin(), v.end());
         return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
@@ -110,9 +112,10 @@ void register_bench_command(CLI::App& app) {
                               {"description", bc.description},
                               {"collisions_timed", bc.collisions},
                               {"repeats", *repeat}});
-      if (!*json)
+      if (!*json) {
         fmt::print("{:<22} N = {:>6}  {:>10.4g} collisions/s  {:>10.4g} events/s  (median of {})\n", bc.name,
                    bc.cfg.gas.N0, cps, eps, *repeat);
+      }
     }
     if (*json) fmt::print("{}\n", out.dump(2));
   });

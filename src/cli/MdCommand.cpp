@@ -33,8 +33,8 @@ nlohmann::json md_stats_json(const md::Simulation& sim, double wall_seconds) {
     events[md::to_string(static_cast<EventKind>(k))] = s.events[k];
   for (int k = 0; k < static_cast<int>(BoundaryCategory::Count); ++k)
     boundary[md::to_string(static_cast<BoundaryCategory>(k))] = s.boundary[k];
-  const double pairs = static_cast<double>(s.pairs());
-  const double total = static_cast<double>(s.total());
+  const auto pairs = static_cast<double>(s.pairs());
+  const auto total = static_cast<double>(s.total());
   const auto& g = sim.grid();
   return {{"engine", "edmd part 1 (solid partitions, no windows)"},
           {"N", sim.size()},
@@ -78,10 +78,12 @@ void register_md_command(CLI::App& app) {
     if (*resume) {
       if (!opt->config_file.empty() || !opt->overrides.empty())
         throw ConfigError("md --resume: the run's configuration is DIR/config.toml; give neither CONFIG nor --set");
-      if (!std::filesystem::exists(checkpoint_file))
-        throw ConfigError(fmt::format("md --resume: no {} (the run finished, or was never checkpointed: "
-                                      "md.checkpoint_every)",
-                                      checkpoint_file.string()));
+      if (!std::filesystem::exists(checkpoint_file)) {
+        throw ConfigError(
+            fmt::format("md --resume: no {} (the run finished, or was never checkpointed: "
+                        "md.checkpoint_every)",
+                        checkpoint_file.string()));
+      }
       ConfigSource src;
       src.file = config_file;
       cfg = load_config(src);
@@ -90,9 +92,10 @@ void register_md_command(CLI::App& app) {
       } catch (const std::runtime_error& e) {
         throw ConfigError(fmt::format("md --resume: {}", e.what()));
       }
-      if (restart->config_toml != resolved_toml(cfg))
+      if (restart->config_toml != resolved_toml(cfg)) {
         throw ConfigError(fmt::format("md --resume: {} does not belong to {} (the configuration differs)",
                                       checkpoint_file.string(), config_file.string()));
+      }
     } else {
       cfg = load_config(opt->source());
       std::filesystem::create_directories(dir);
@@ -124,7 +127,7 @@ void register_md_command(CLI::App& app) {
     // resumed from one continues bit for bit. The samples taken so far travel with it.
     std::int64_t written = 0;
     const std::string config_text = resolved_toml(cfg);
-    if (cfg.md.checkpoint_every > 0)
+    if (cfg.md.checkpoint_every > 0) {
       sim.set_rebase_hook([&](const md::Simulation& s) {
         if (s.stats().rebases % static_cast<std::uint64_t>(cfg.md.checkpoint_every) != 0) return;
         write_md_checkpoint(checkpoint_file, MdCheckpoint{config_text, elapsed(), s.state(), counts});
@@ -134,6 +137,7 @@ void register_md_command(CLI::App& app) {
           std::exit(3);
         }
       });
+    }
     auto last_print = start;
     const double t_end = cfg.run.t_end, dt = cfg.run.dt_sample;
     const auto n_samples = static_cast<std::int64_t>(std::floor(t_end / dt + 1e-9));
@@ -147,10 +151,11 @@ void register_md_command(CLI::App& app) {
         sim.run_until(std::min(t, sim.time() + step));
         const auto now = clock::now();
         const double slice_wall = std::chrono::duration<double>(now - slice_start).count();
-        if (cfg.md.progress_interval > 0 && slice_wall > 0.25 * cfg.md.progress_interval)
+        if (cfg.md.progress_interval > 0 && slice_wall > 0.25 * cfg.md.progress_interval) {
           step *= 0.5;
-        else if (slice_wall < 0.05 * cfg.md.progress_interval && step < dt)
+        } else if (slice_wall < 0.05 * cfg.md.progress_interval && step < dt) {
           step *= 2.0;
+        }
         if (cfg.md.progress_interval > 0 &&
             std::chrono::duration<double>(now - last_print).count() >= cfg.md.progress_interval) {
           last_print = now;
@@ -158,9 +163,10 @@ void register_md_command(CLI::App& app) {
           const double rate = static_cast<double>(sim.stats().total()) / (wall + wall_before);
           const double eta = (wall + wall_before) * (t_end - sim.time()) / std::max(sim.time(), 1e-12);
           std::string n_text;
-          if (counts.size() > 0)
+          if (counts.size() > 0) {
             for (int s = 0; s < box.K; ++s)
               n_text += fmt::format("{}{:.0f}+{:.0f}", s ? " " : "", counts.Nl.back()[s], counts.Nh.back()[s]);
+          }
           fmt::print(stderr,
                      "md: t = {:.6g} / {:.6g} ({:.1f}%), {:.3g} events/s, ETA {:.0f} s, pairs {}, TC {}, "
                      "N_l+N_h [{}]\n",
@@ -173,10 +179,11 @@ void register_md_command(CLI::App& app) {
     const double wall = elapsed();
     const auto summary = write_run_outputs(dir, cfg, counts, "md", md_stats_json(sim, wall));
     std::filesystem::remove(checkpoint_file);  // the outputs are complete
-    if (!*no_plot)
+    if (!*no_plot) {
       plot_counts(dir,
                   fmt::format("event-driven MD, N0={}, v'={}, phi_h={}", cfg.gas.N0, cfg.drive.v_prime, cfg.gas.phi_h),
                   box.K);
+    }
     fmt::print("{}: t = {:.6g}, {} events ({} pair collisions, TC {}), {:.3g} events/s, state {}\n", opt->out_dir,
                sim.time(), sim.stats().total(), sim.stats().pairs(), sim.stats().tc_fired,
                static_cast<double>(sim.stats().total()) / wall, summary.value("state", std::string("?")));

@@ -115,7 +115,8 @@ void write_md_checkpoint(const std::filesystem::path& file, const MdCheckpoint& 
 }
 
 MdCheckpoint read_md_checkpoint(const std::filesystem::path& file) {
-  if (!std::filesystem::exists(file)) throw std::runtime_error(fmt::format("checkpoint {}: no such file", file.string()));
+  if (!std::filesystem::exists(file))
+    throw std::runtime_error(fmt::format("checkpoint {}: no such file", file.string()));
   Reader r(read_file(file), file.string());
   for (char c : kMagic)
     if (r.get<char>() != c) r.fail("wrong magic number");
@@ -146,7 +147,8 @@ MdCheckpoint read_md_checkpoint(const std::filesystem::path& file) {
   }
   r.expect_end();
   const std::size_t n = e.spheres.size();
-  if (e.id.size() != n || e.count.size() != n || e.last_contact.size() != n) r.fail("sphere arrays of different lengths");
+  if (e.id.size() != n || e.count.size() != n || e.last_contact.size() != n)
+    r.fail("sphere arrays of different lengths");
   return ck;
 }
 

@@ -113,16 +113,17 @@ std::vector<SphereInit> initial_state(const Config& cfg) {
       int c[3];
       for (int d = 0; d < 3; ++d) c[d] = cell_coord(d, p[d]);
       bool ok = true;
-      for (int dx = -1; dx <= 1 && ok; ++dx)
-        for (int dy = -1; dy <= 1 && ok; ++dy)
+      for (int dx = -1; dx <= 1 && ok; ++dx) {
+        for (int dy = -1; dy <= 1 && ok; ++dy) {
           for (int dz = -1; dz <= 1 && ok; ++dz) {
             int q[3] = {c[0] + dx, c[1] + dy, c[2] + dz};
             bool skip = false;
             for (int d = 0; d < 3; ++d) {
-              if (periodic)
+              if (periodic) {
                 q[d] = (q[d] + nc[d]) % nc[d];
-              else if (q[d] < 0 || q[d] >= nc[d])
+              } else if (q[d] < 0 || q[d] >= nc[d]) {
                 skip = true;
+              }
             }
             if (skip) continue;
             for (int j : cells[(static_cast<std::size_t>(q[2]) * nc[1] + q[1]) * nc[0] + q[0]]) {
@@ -135,6 +136,8 @@ std::vector<SphereInit> initial_state(const Config& cfg) {
               }
             }
           }
+        }
+      }
       if (!ok) continue;
       out[i].x = p[0], out[i].y = p[1], out[i].z = p[2];
       cells[(static_cast<std::size_t>(c[2]) * nc[1] + c[1]) * nc[0] + c[0]].push_back(i);

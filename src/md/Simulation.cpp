@@ -349,14 +349,16 @@ void Simulation::collide_pair(std::uint32_t i, std::uint32_t j) {
   Kinematics& a = kin_[i];
   Kinematics& b = kin_[j];
   double r[3] = {b.x - a.x, b.y - a.y, b.z - a.z};
-  for (int d = 0; d < 3; ++d)
+  for (int d = 0; d < 3; ++d) {
     if (grid_.periodic(d)) {
       const double L = grid_.extent(d);
-      if (r[d] > 0.5 * L)
+      if (r[d] > 0.5 * L) {
         r[d] -= L;
-      else if (r[d] < -0.5 * L)
+      } else if (r[d] < -0.5 * L) {
         r[d] += L;
+      }
     }
+  }
   const double dist = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
   const double n[3] = {r[0] / dist, r[1] / dist, r[2] / dist};
   const bool tc = setup_.pair_rule.tc_fires(now_, last_contact_[i], last_contact_[j]);
@@ -590,7 +592,7 @@ std::string Simulation::check_invariants() const {
   for (std::uint32_t i = 0; i < n; ++i) s[i] = state(i);
   const double tol = 1e-9;
   // Overlaps, all pairs, minimum image on periodic axes.
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
       double r[3] = {s[j].x - s[i].x, s[j].y - s[i].y, s[j].z - s[i].z};
       for (int d = 0; d < 3; ++d)
@@ -599,11 +601,15 @@ std::string Simulation::check_invariants() const {
       if (d2 < sigma2_ * (1.0 - tol))
         return fmt::format("spheres {} and {} overlap: distance {} < sigma at t = {}", i, j, std::sqrt(d2), time());
     }
+  }
   for (std::uint32_t i = 0; i < n; ++i) {
-    for (std::uint16_t b = 0; b < setup_.container.size(); ++b)
-      if (setup_.container.clearance(b, s[i], setup_.radius) < -tol)
+    for (std::size_t bb = 0; bb < setup_.container.size(); ++bb) {
+      const auto b = static_cast<std::uint16_t>(bb);  // boundary ids are 16-bit (Event.hpp)
+      if (setup_.container.clearance(b, s[i], setup_.radius) < -tol) {
         return fmt::format("sphere {} is through boundary {} ({}) at t = {}", i, b,
                            to_string(setup_.container.category(b)), time());
+      }
+    }
     const auto& c = grid_.coord(i);
     for (int a = 0; a < 3; ++a) {
       const double q = coord_of(s[i], a), size = grid_.cell_size(a);
@@ -611,9 +617,10 @@ std::string Simulation::check_invariants() const {
       const bool bounded = a < 2 || grid_.periodic(a);
       const bool at_lo_edge = !grid_.periodic(a) && c[a] == 0;
       const bool at_hi_edge = bounded && !grid_.periodic(a) && c[a] == grid_.cells(a) - 1;
-      if ((q < lo - tol && !at_lo_edge) || (q > hi + tol && !at_hi_edge))
+      if ((q < lo - tol && !at_lo_edge) || (q > hi + tol && !at_hi_edge)) {
         return fmt::format("sphere {} at {} = {} is outside its cell [{}, {}] at t = {}", i, "xyz"[a], q, lo, hi,
                            time());
+      }
     }
     if (grid_.cell_of(i) != grid_.linear(c[0], c[1], c[2])) return fmt::format("sphere {}: stale cell index", i);
     if (events_[i].t < now_) return fmt::format("sphere {} has an event in the past", i);

@@ -77,21 +77,23 @@ TEST(CellGrid, InteriorFastPathAgreesWithGeneralNeighbourhood) {
   // Offsets of interior cells must name the same cells, in the same order, as the wrapped path.
   CellGrid g({20.0, 14.0, 12.0}, {true, false, false}, 2.0, 1);
   CellGrid w({20.0, 14.0, 12.0}, {true, false, false}, 2.0, 1);
-  for (int x = 0; x < g.cells(0); ++x)
-    for (int y = 0; y < g.cells(1); ++y)
+  for (int x = 0; x < g.cells(0); ++x) {
+    for (int y = 0; y < g.cells(1); ++y) {
       for (int z = 0; z < g.cells(2) + 2; ++z) {
         std::uint32_t a[27], b[27];
         const int na = g.neighbourhood({x, y, z}, a);
         std::set<std::uint32_t> expect;
-        for (int dz = -1; dz <= 1; ++dz)
-          for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          for (int dy = -1; dy <= 1; ++dy) {
             for (int dx = -1; dx <= 1; ++dx) {
               const int cx = (x + dx + g.cells(0)) % g.cells(0), cy = y + dy, cz = z + dz;
               if (cy < 0 || cy >= g.cells(1) || cz < 0) continue;
               expect.insert(w.linear(cx, cy, cz));
             }
+          }
+        }
         ASSERT_EQ(std::set<std::uint32_t>(a, a + na), expect) << x << " " << y << " " << z;
-        for (int axis = 0; axis < 3; ++axis)
+        for (int axis = 0; axis < 3; ++axis) {
           for (int dir = -1; dir <= 1; dir += 2) {
             // Arriving in {x, y, z} from the previous cell along axis: the entering layer is
             // exactly what the new neighbourhood has and the old one had not.
@@ -107,7 +109,10 @@ TEST(CellGrid, InteriorFastPathAgreesWithGeneralNeighbourhood) {
             ASSERT_EQ(std::set<std::uint32_t>(b, b + nb), fresh) << x << " " << y << " " << z << " axis " << axis;
             ASSERT_EQ(static_cast<std::size_t>(nb), fresh.size());
           }
+        }
       }
+    }
+  }
 }
 
 }  // namespace

@@ -45,8 +45,7 @@ TEST(MdCommand, WritesConfigCountsAndSummaryWithEventStatistics) {
 }
 
 TEST(MdCommand, SameSeedSameSummaryCounts) {
-  const fs::path a = granclock::test::scratch_path("md_cli_a"),
-                 b = granclock::test::scratch_path("md_cli_b");
+  const fs::path a = granclock::test::scratch_path("md_cli_a"), b = granclock::test::scratch_path("md_cli_b");
   const std::string args =
       "md --set gas.N0=200 --set run.t_end=10 --set run.dt_sample=1 --set run.t_skip=0 --set md.progress_interval=0 "
       "--out ";
@@ -61,8 +60,7 @@ TEST(MdCommand, SameSeedSameSummaryCounts) {
 }
 
 TEST(MdCommand, DrawsTheCountsPlotUnlessNoPlot) {
-  const fs::path a = granclock::test::scratch_path("md_cli_plot"),
-                 b = granclock::test::scratch_path("md_cli_noplot");
+  const fs::path a = granclock::test::scratch_path("md_cli_plot"), b = granclock::test::scratch_path("md_cli_noplot");
   fs::remove_all(a);
   fs::remove_all(b);
   const std::string args =
@@ -123,10 +121,11 @@ TEST(MdCommand, KilledRunResumesFromItsLastCheckpoint) {
       "--set md.checkpoint_every=1 --set md.progress_interval=0 --no-plot --out ";
   ASSERT_EQ(run(args + a.string() + " > /dev/null"), 0);
   // SIGKILL as soon as a checkpoint exists (no clean shutdown of any kind), then resume.
-  const std::string kill_script = "( " + std::string(GRANCLOCK_EXE) + " " + args + b.string() +
-                                  " > /dev/null & pid=$!; while [ ! -f " + (b / "checkpoint.bin").string() +
-                                  " ]; do sleep 0.01; if ! kill -0 $pid 2>/dev/null; then exit 9; fi; done; kill -9 $pid; "
-                                  "wait $pid; exit 0 )";
+  const std::string kill_script =
+      "( " + std::string(GRANCLOCK_EXE) + " " + args + b.string() + " > /dev/null & pid=$!; while [ ! -f " +
+      (b / "checkpoint.bin").string() +
+      " ]; do sleep 0.01; if ! kill -0 $pid 2>/dev/null; then exit 9; fi; done; kill -9 $pid; "
+      "wait $pid; exit 0 )";
   ASSERT_EQ(WEXITSTATUS(std::system(kill_script.c_str())), 0) << "the run ended before its first checkpoint";
   ASSERT_FALSE(fs::exists(b / "summary.json"));
   ASSERT_EQ(run("md --resume --no-plot --out " + b.string() + " > /dev/null"), 0);

@@ -22,7 +22,7 @@ inline Config periodic_config(int n, double phi, double e = 1.0, std::uint64_t s
 }
 
 inline Simulation make_simulation(const Config& c) {
-  return Simulation(make_setup(c), initial_state(c));
+  return {make_setup(c), initial_state(c)};
 }
 
 }  // namespace granclock::md::testing

@@ -92,7 +92,7 @@ INSTANTIATE_TEST_SUITE_P(PackingFractions, HardSphereEos, ::testing::Values(0.1,
 // Kolmogorov-Smirnov distance of a sample from N(0, s^2).
 double ks_normal(std::vector<double> x, double s) {
   std::sort(x.begin(), x.end());
-  const double n = static_cast<double>(x.size());
+  const auto n = static_cast<double>(x.size());
   double d = 0;
   for (std::size_t i = 0; i < x.size(); ++i) {
     const double F = 0.5 * std::erfc(-x[i] / (s * std::sqrt(2.0)));
@@ -125,7 +125,7 @@ TEST(ElasticGas, VelocityDistributionIsMaxwellianAfterEquilibration) {
       }
     }
   }
-  const double n = static_cast<double>(comp.size());
+  const auto n = static_cast<double>(comp.size());
   const double d = ks_normal(comp, std::sqrt(T));
   const double kurt = (m4 / n) / std::pow(m2 / n, 2);
   // KS critical value at significance 0.001: 1.95 / sqrt(n); kurtosis standard error sqrt(96 / n).
@@ -190,10 +190,11 @@ TEST(GravityElastic, EnergyConservedAndDensityProfilesBarometricPerSpecies) {
       sim.run_until(sim.time() + 2.0);
       for (std::uint32_t i = 0; i < sim.size(); ++i) {
         const double h = sim.state(i).z - 1.0;  // centre height above contact with the floor
-        if (sim.species(i) == 1)
+        if (sim.species(i) == 1) {
           sh += h, ++nh;
-        else
+        } else {
           sl += h, ++nl;
+        }
       }
       st += 2.0 * sim.kinetic_energy() / (3.0 * static_cast<double>(sim.size()));
     }

@@ -28,31 +28,34 @@ CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, d
   coord_.assign(particles, {0, 0, 0});
   const std::int32_t sx = 1, sy = n_[0], sz = n_[0] * n_[1];
   int k = 0;
-  for (int dz = -1; dz <= 1; ++dz)
+  for (int dz = -1; dz <= 1; ++dz) {
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) offset27_[k++] = dz * sz + dy * sy + dx * sx;
+  }
   const std::array<std::int32_t, 3> stride{sx, sy, sz};
-  for (int axis = 0; axis < 3; ++axis)
+  for (int axis = 0; axis < 3; ++axis) {
     for (int up = 0; up < 2; ++up) {
       // Layer at +-1 along `axis` (relative to the new cell), the 3 x 3 cells of the other two axes
       // in the order of the general path (z outer, x inner).
       const int dir = up != 0 ? 1 : -1;
       int m = 0;
-      for (int dz = -1; dz <= 1; ++dz)
-        for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz) {
+        for (int dy = -1; dy <= 1; ++dy) {
           for (int dx = -1; dx <= 1; ++dx) {
             const std::array<int, 3> d{dx, dy, dz};
             if (d[axis] != dir) continue;
             offset9_[2 * axis + up][m++] = d[0] * stride[0] + d[1] * stride[1] + d[2] * stride[2];
           }
+        }
+      }
     }
+  }
 }
 
 void CellGrid::grow() {
   const std::uint32_t cap = 2 * cap_;
   std::vector<std::uint32_t> slots(count_.size() * cap, 0);
-  for (std::size_t c = 0; c < count_.size(); ++c)
-    std::copy_n(&slots_[c * cap_], count_[c], &slots[c * cap]);
+  for (std::size_t c = 0; c < count_.size(); ++c) std::copy_n(&slots_[c * cap_], count_[c], &slots[c * cap]);
   slots_.swap(slots);
   cap_ = cap;
 }
@@ -95,11 +98,12 @@ int CellGrid::neighbourhood_general(const std::array<int, 3>& c, std::uint32_t o
   const int ny = axis_neighbours(c[1], n_[1], periodic_[1], false, ys);
   const int nz = axis_neighbours(c[2], n_[2], periodic_[2], !periodic_[2], zs);
   int k = 0;
-  for (int iz = 0; iz < nz; ++iz)
+  for (int iz = 0; iz < nz; ++iz) {
     for (int iy = 0; iy < ny; ++iy) {
       const std::uint32_t row = linear_wrapped(0, ys[iy], zs[iz]);
       for (int ix = 0; ix < nx; ++ix) out[k++] = row + static_cast<std::uint32_t>(xs[ix]);
     }
+  }
   return k;
 }
 
@@ -134,11 +138,12 @@ int CellGrid::entering_layer_general(const std::array<int, 3>& c, int axis, int 
     count[a] = k;
   }
   int k = 0;
-  for (int iz = 0; iz < count[2]; ++iz)
+  for (int iz = 0; iz < count[2]; ++iz) {
     for (int iy = 0; iy < count[1]; ++iy) {
       const std::uint32_t row = linear_wrapped(0, vals[1][iy], vals[2][iz]);
       for (int ix = 0; ix < count[0]; ++ix) out[k++] = row + static_cast<std::uint32_t>(vals[0][ix]);
     }
+  }
   return k;
 }
 

@@ -123,8 +123,7 @@ class CellGrid {
   // Bottom layer of a non-periodic z (the floor of the cell, where a driven gas is densest): the
   // 18 neighbours of layers 0 and 1 are fixed offsets too when x and y are interior.
   [[nodiscard]] bool interior_floor(const std::array<int, 3>& c) const {
-    return c[2] == 0 && !periodic_[2] && n_[2] >= 2 && c[0] >= 1 && c[0] <= n_[0] - 2 && c[1] >= 1 &&
-           c[1] <= n_[1] - 2;
+    return c[2] == 0 && !periodic_[2] && n_[2] >= 2 && c[0] >= 1 && c[0] <= n_[0] - 2 && c[1] >= 1 && c[1] <= n_[1] - 2;
   }
   int neighbourhood_general(const std::array<int, 3>& c, std::uint32_t out[27]) const;
   int entering_layer_general(const std::array<int, 3>& c, int axis, int dir, std::uint32_t out[9]) const;
@@ -133,13 +132,13 @@ class CellGrid {
   std::array<int, 3> n_{1, 1, 1};
   std::array<double, 3> a_{1, 1, 1}, inv_a_{1, 1, 1}, L_{1, 1, 1};
   std::array<bool, 3> periodic_{false, false, false};
-  std::uint32_t cap_ = 4;              // slots per cell, a multiple of 4
-  std::vector<std::uint32_t> count_;   // per cell
-  std::vector<std::uint32_t> slots_;   // cell * cap_ + slot -> sphere
-  std::vector<std::uint32_t> cell_;    // per sphere: linear (wrapped) cell
-  std::vector<std::uint32_t> slot_;    // per sphere: slot within its cell
+  std::uint32_t cap_ = 4;             // slots per cell, a multiple of 4
+  std::vector<std::uint32_t> count_;  // per cell
+  std::vector<std::uint32_t> slots_;  // cell * cap_ + slot -> sphere
+  std::vector<std::uint32_t> cell_;   // per sphere: linear (wrapped) cell
+  std::vector<std::uint32_t> slot_;   // per sphere: slot within its cell
   std::vector<std::array<int, 3>> coord_;
-  std::array<std::int32_t, 27> offset27_{};           // interior neighbourhood, in scan order
+  std::array<std::int32_t, 27> offset27_{};               // interior neighbourhood, in scan order
   std::array<std::array<std::int32_t, 9>, 6> offset9_{};  // interior entering layers, [2 axis + (dir > 0)]
 };
 

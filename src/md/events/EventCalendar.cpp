@@ -38,11 +38,12 @@ void EventCalendar::tune(double events_per_time) {
 void EventCalendar::tune_from_keys(double now) {
   double sum = 0.0;
   std::size_t finite = 0;
-  for (double t : t_)
+  for (double t : t_) {
     if (t != kNever) {
       sum += std::max(t - now, 0.0);
       ++finite;
     }
+  }
   if (finite > 0 && sum > 0.0) tune(static_cast<double>(finite) * static_cast<double>(finite) / sum);
 }
 
@@ -81,11 +82,12 @@ void EventCalendar::find_min() {
       if (overflow_ == kNone) {  // nothing finite: the lowest-index infinite key (or leaf 0)
         std::uint32_t best = 0;
         bool any = false;
-        for (std::int32_t k = infinite_; k != kNone; k = next_[static_cast<std::uint32_t>(k)])
+        for (std::int32_t k = infinite_; k != kNone; k = next_[static_cast<std::uint32_t>(k)]) {
           if (!any || static_cast<std::uint32_t>(k) < best) {
             best = static_cast<std::uint32_t>(k);
             any = true;
           }
+        }
         min_leaf_ = best;
         min_valid_ = false;  // not cached: a finite key set later need not enter the current bucket
         return;
@@ -123,13 +125,12 @@ bool EventCalendar::consistent() const {
       if (leaf >= n || seen[leaf] || where_[leaf] != where || prev_[leaf] != prev) return false;
       seen[leaf] = 1;
       if (where == kInfinite ? t_[leaf] != kNever : t_[leaf] == kNever) return false;
-      if (where == kOverflow && std::max(cur_, static_cast<std::int64_t>(std::min(t_[leaf] * inv_width_, 4.0e18))) <
-                                    window_end_)
+      if (where == kOverflow &&
+          std::max(cur_, static_cast<std::int64_t>(std::min(t_[leaf] * inv_width_, 4.0e18))) < window_end_)
         return false;  // an overflow key the window has reached
       if (where >= 0) {
         const std::int64_t v = std::max(cur_, static_cast<std::int64_t>(t_[leaf] * inv_width_));
-        if (v >= window_end_ ||
-            static_cast<std::int32_t>(static_cast<std::uint64_t>(v) & (nb_ - 1)) != where)
+        if (v >= window_end_ || static_cast<std::int32_t>(static_cast<std::uint64_t>(v) & (nb_ - 1)) != where)
           return false;
       }
       prev = k;

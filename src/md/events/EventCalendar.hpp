@@ -61,9 +61,9 @@ class EventCalendar {
 
   [[nodiscard]] std::int64_t virtual_bucket(double t) const {
     const double v = t * inv_width_;
-    if (!(v < kFar)) return kFarBucket;  // beyond any window (also NaN-safe)
+    if (!(v < kFar)) return kFarBucket;           // beyond any window (also NaN-safe)
     const auto b = static_cast<std::int64_t>(v);  // t >= 0 in the engine; floor == truncation
-    return b < cur_ ? cur_ : b;  // a key before the current bucket belongs to it (it is the minimum)
+    return b < cur_ ? cur_ : b;                   // a key before the current bucket belongs to it (it is the minimum)
   }
   void link(std::uint32_t leaf) {
     const double t = t_[leaf];
@@ -92,10 +92,11 @@ class EventCalendar {
   void unlink(std::uint32_t leaf) {
     const std::int32_t where = where_[leaf];
     const std::int32_t p = prev_[leaf], n = next_[leaf];
-    if (p != kNone)
+    if (p != kNone) {
       next_[static_cast<std::uint32_t>(p)] = n;
-    else
+    } else {
       head_of(where) = n;
+    }
     if (n != kNone) prev_[static_cast<std::uint32_t>(n)] = p;
     if (where >= 0) --ring_count_;
     if (leaf == min_leaf_) min_valid_ = false;  // removing any other key leaves the minimum
@@ -114,10 +115,10 @@ class EventCalendar {
   std::vector<std::int32_t> prev_, next_, where_;
   std::vector<std::int32_t> ring_;
   std::int32_t overflow_ = kNone, infinite_ = kNone;
-  std::uint64_t nb_ = 1;  // ring size, a power of two
+  std::uint64_t nb_ = 1;        // ring size, a power of two
   std::size_t ring_count_ = 0;  // keys linked into the ring
   double width_ = 1.0, inv_width_ = 1.0;
-  std::int64_t cur_ = 0;                     // the current (virtual) bucket
+  std::int64_t cur_ = 0;         // the current (virtual) bucket
   std::int64_t window_end_ = 1;  // end of the ring's window of virtual buckets
   bool min_valid_ = false;
   std::uint32_t min_leaf_ = 0;

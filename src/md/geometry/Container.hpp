@@ -46,7 +46,7 @@ class Container {
   [[nodiscard]] double clearance(std::uint16_t id, const Kinematics& k, double r) const {
     const auto& w = planes_[id];
     const double q = w.axis == 0 ? k.x : w.axis == 1 ? k.y : k.z;
-    const double s = static_cast<double>(w.side);
+    const auto s = static_cast<double>(w.side);
     // A partition face does not see spheres on the other side (its twin face does); an outer wall
     // does: a centre behind it has gone through.
     if (w.category == BoundaryCategory::Partition && s * (q - w.position) < 0.0) return kNever;

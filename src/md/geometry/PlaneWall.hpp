@@ -26,7 +26,7 @@ struct PlaneWall {
   [[nodiscard]] double contact_time(const Kinematics& k, double r, double g) const {
     const double q = axis == 0 ? k.x : axis == 1 ? k.y : k.z;
     const double u = axis == 0 ? k.vx : axis == 1 ? k.vy : k.vz;
-    const double s = static_cast<double>(side);
+    const auto s = static_cast<double>(side);
     if (s * (q - position) < 0.0) return kNever;
     const double accel = axis == 2 ? -g : 0.0;
     return gap_closing_time(s * (q - position) - r, s * u, s * accel);
@@ -35,7 +35,7 @@ struct PlaneWall {
   // Applies the wall rule to a sphere at contact. Returns the change of its normal velocity.
   double collide(Kinematics& k) const {
     double& v = axis == 0 ? k.vx : axis == 1 ? k.vy : k.vz;
-    const double s = static_cast<double>(side);
+    const auto s = static_cast<double>(side);
     const double u = s * v;
     if (u >= 0.0) return 0.0;  // already leaving (contact found by round-off): leave it alone
     const double u_out = sawtooth ? SawtoothFloor{e_w, plate_speed}.rebound(u) : InelasticWall{e_w}.rebound(u);
