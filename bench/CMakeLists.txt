@@ -3,3 +3,7 @@
 add_executable(granclock_microbench md_microbench.cpp)
 target_link_libraries(granclock_microbench PRIVATE granclock::md benchmark::benchmark benchmark::benchmark_main
                       granclock::warnings)
+
+# Instruction counts per collision under callgrind (docs/PERFORMANCE.md).
+add_executable(granclock_instruction_count md_instruction_count.cpp)
+target_link_libraries(granclock_instruction_count PRIVATE granclock::md granclock::warnings)
