@@ -177,6 +177,11 @@ std::vector<std::string> run_command(const SweepPlan& plan, const SweepRun& run,
   return args;
 }
 
+bool resumes_from_checkpoint(const SweepPlan& plan, const SweepRun& run, const RunStore& store) {
+  return plan.model == "md" && plan.command == kDefaultCommand &&
+         fs::exists(store.run_dir(run) / files::kOut / "checkpoint.bin");
+}
+
 LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, const RunStore& store,
                       const LocalOptions& opt) {
   LocalResult res;
@@ -270,8 +275,12 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
     }
     pid_t pid = -1;
     try {
-      prepare_attempt(dir, run);
-      pid = spawn(run_command(plan, run, store, opt.exe), dir / files::kLog, claim.fd());
+      const bool resume = resumes_from_checkpoint(plan, run, store);
+      prepare_attempt(dir, run, resume);
+      auto args = run_command(plan, run, store, opt.exe);
+      if (resume) args = {opt.exe.string(), "md", "--resume", "--out", (dir / files::kOut).string(), "--no-plot"};
+      if (resume) append_history(dir, "resume", "from out/checkpoint.bin");
+      pid = spawn(args, dir / files::kLog, claim.fd());
     } catch (const std::exception& e) {  // this run cannot start; the others still can
       mark_failed(dir, run,
                   {{"status", "failed"}, {"reason", e.what()}, {"host", host_name()}, {"finished", utc_now()}});

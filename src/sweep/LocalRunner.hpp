@@ -38,6 +38,11 @@ struct LocalResult {
 // Replaces the placeholders of plan.command for one run (see kDefaultCommand).
 [[nodiscard]] std::vector<std::string> run_command(const SweepPlan& plan, const SweepRun& run, const RunStore& store,
                                                    const std::filesystem::path& exe);
+// Whether an attempt at this run continues an interrupted MD run from its checkpoint instead of
+// starting over: model md with the default command, and out/checkpoint.bin left by the last
+// attempt. The command is then `granclock md --resume --out OUT --no-plot`, whose outputs are those
+// of an uninterrupted run (docs/MD_ENGINE.md).
+[[nodiscard]] bool resumes_from_checkpoint(const SweepPlan& plan, const SweepRun& run, const RunStore& store);
 
 // SIGINT and SIGTERM stop the launching of runs, are passed on to running children, and make the
 // call return (result.signal set) once every child has exited.

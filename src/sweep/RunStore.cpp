@@ -174,7 +174,7 @@ std::string last_history_line(const fs::path& run_dir) {
   return last;
 }
 
-void prepare_attempt(const fs::path& run_dir, const SweepRun& run) {
+void prepare_attempt(const fs::path& run_dir, const SweepRun& run, bool keep_outputs) {
   fs::create_directories(run_dir);
   const auto config = run_dir / files::kConfig;
   if (fs::exists(config)) {
@@ -184,7 +184,7 @@ void prepare_attempt(const fs::path& run_dir, const SweepRun& run) {
                       config.string(), run.id));
     }
   }
-  fs::remove_all(run_dir / files::kOut);
+  if (!keep_outputs) fs::remove_all(run_dir / files::kOut);
   for (const char* f : {files::kComplete, files::kFailed, "complete.json.tmp", "failed.json.tmp"})
     fs::remove(run_dir / f);
   if (!fs::exists(config)) write_file_atomic(config, run.config_text);

@@ -80,10 +80,10 @@ void append_history(const std::filesystem::path& run_dir, const std::string& eve
 [[nodiscard]] std::string utc_now();
 [[nodiscard]] std::string host_name();
 
-// Prepares a claimed run for a fresh attempt: checks that an existing config.toml is this run's
-// (a differing one means an id collision: error), removes partial outputs and old markers, and
-// writes config.toml.
-void prepare_attempt(const std::filesystem::path& run_dir, const SweepRun& run);
+// Prepares a claimed run for an attempt: checks that an existing config.toml is this run's
+// (a differing one means an id collision: error), removes old markers and, unless the attempt
+// resumes from a checkpoint the outputs hold, the partial outputs, and writes config.toml.
+void prepare_attempt(const std::filesystem::path& run_dir, const SweepRun& run, bool keep_outputs = false);
 
 // The final, atomic step of a successful attempt: complete.json.tmp, then rename.
 void mark_complete(const std::filesystem::path& run_dir, const SweepRun& run, const nlohmann::json& details);

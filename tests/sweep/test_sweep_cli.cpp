@@ -380,3 +380,53 @@ dt_sample = 1.0
   }
   EXPECT_NE(runs[0].seed, runs[1].seed);
 }
+
+// An MD run cut short by the death of its sweep continues from its checkpoint when the sweep is
+// started again (not from t = 0), and ends with the counts of the run that was never cut.
+TEST(SweepCli, KilledMdSweepResumesItsRunsFromTheirCheckpoints) {
+  TempDir tmp;
+  const auto plan = write_text(tmp / "md.toml", R"([sweep]
+model = "md"
+axes.drive.v_prime = [0.85, 0.9]
+[gas]
+N0 = 1600
+[run]
+t_end = 1500.0
+t_skip = 0.0
+dt_sample = 10.0
+[md]
+rebase_interval = 10.0
+checkpoint_every = 1
+progress_interval = 0.0
+)")
+                        .string();
+  const auto ref = tmp / "reference", cut = tmp / "interrupted";
+  const auto r0 = run({"sweep", plan, "--out", ref.string(), "-j", "2", "--no-plot"}, tmp);
+  ASSERT_EQ(r0.exit_status, 0) << r0.output;
+
+  const pid_t pid = start({"sweep", plan, "--out", cut.string(), "-j", "2", "--no-plot"}, tmp / "cut.log");
+  const auto runs = expand_plan(load_plan(plan));
+  const RunStore ref_store(ref), cut_store(cut);
+  auto checkpoints = [&] {
+    int n = 0;
+    for (const auto& r : runs) n += fs::exists(cut_store.run_dir(r) / "out" / "checkpoint.bin") ? 1 : 0;
+    return n;
+  };
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (checkpoints() < 2 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ::kill(pid, SIGKILL);
+  const int st = wait_status(pid);
+  ASSERT_TRUE(WIFSIGNALED(st)) << "the sweep ended before it was killed";
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // its children die with it
+
+  const auto r1 = run({"sweep", plan, "--out", cut.string(), "-j", "2", "--no-plot"}, tmp);
+  ASSERT_EQ(r1.exit_status, 0) << r1.output;
+  for (const auto& r : runs) {
+    const auto dir = cut_store.run_dir(r);
+    EXPECT_EQ(cut_store.status(r), RunStatus::Complete);
+    EXPECT_EQ(history_count(dir, "resume"), 1) << dir;  // continued, not started over
+    EXPECT_EQ(slurp(dir / "out" / "counts.csv"), slurp(ref_store.run_dir(r) / "out" / "counts.csv")) << dir;
+    EXPECT_FALSE(fs::exists(dir / "out" / "checkpoint.bin"));
+  }
+}
