@@ -178,15 +178,38 @@ Kinematics Simulation::state(std::uint32_t i) const {
 // cache. Contacts are computed without any time limit, so the cache is the minimum over every
 // pair examined since i's last full prediction (what transit() relies on).
 void Simulation::scan_cells(std::uint32_t i, const std::uint32_t* cells, int nc) {
-  // The common layouts get their own instantiation; any other takes the general one (all axes
-  // corrected: on a bounded axis the correction adds 0).
-  const int mask = (grid_.periodic(0) ? 1 : 0) | (grid_.periodic(1) ? 2 : 0) | (grid_.periodic(2) ? 4 : 0);
+  // Minimum images are needed only along a periodic axis on which sphere i sits in an outer cell:
+  // from an inner cell the neighbours' cells, and so their positions (a sphere is inside its cell,
+  // up to round-off, until it transits), lie within 2 cells of it, which is less than half the box
+  // when the axis has at least 5 cells: the correction would never fire. Each combination gets its
+  // own instantiation, so inner cells pay for no correction at all.
+  const auto& c = grid_.coord(i);
+  int mask = 0;
+  for (int a = 0; a < 3; ++a) {
+    const int n = grid_.cells(a);
+    if (grid_.periodic(a) && (n < 5 || c[a] == 0 || c[a] == n - 1)) mask |= 1 << a;
+  }
   switch (mask) {
     case 0:
       scan_cells_impl<0>(i, cells, nc);
       return;
     case 1:
       scan_cells_impl<1>(i, cells, nc);
+      return;
+    case 2:
+      scan_cells_impl<2>(i, cells, nc);
+      return;
+    case 3:
+      scan_cells_impl<3>(i, cells, nc);
+      return;
+    case 4:
+      scan_cells_impl<4>(i, cells, nc);
+      return;
+    case 5:
+      scan_cells_impl<5>(i, cells, nc);
+      return;
+    case 6:
+      scan_cells_impl<6>(i, cells, nc);
       return;
     default:
       scan_cells_impl<7>(i, cells, nc);
