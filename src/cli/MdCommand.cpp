@@ -16,6 +16,7 @@
 #include "cli/Commands.hpp"
 #include "io/ConfigFile.hpp"
 #include "io/MdCheckpoint.hpp"
+#include "io/OutputLayout.hpp"
 #include "io/Plot.hpp"
 #include "io/RunOutput.hpp"
 #include "md/MdSystem.hpp"
@@ -72,7 +73,9 @@ void register_md_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->callback([opt, no_plot, resume, exit_after] {
     const std::filesystem::path dir = opt->out_dir;
-    const std::filesystem::path config_file = dir / "config.toml", checkpoint_file = dir / "checkpoint.bin";
+    const std::filesystem::path config_file = dir / layout::kConfig.name,
+                                checkpoint_file = dir / layout::kCheckpoint.name,
+                                snapshot_dir = dir / layout::kSnapshots.name;
     Config cfg;
     std::optional<MdCheckpoint> restart;
     if (*resume) {
@@ -99,8 +102,9 @@ void register_md_command(CLI::App& app) {
     } else {
       cfg = load_config(opt->source());
       std::filesystem::create_directories(dir);
-      std::filesystem::remove(checkpoint_file);  // a fresh run: an old checkpoint is not ours
-      write_resolved_config(cfg, config_file);   // now, so that a killed run can be resumed
+      std::filesystem::remove(checkpoint_file);   // a fresh run: an old checkpoint is not ours,
+      std::filesystem::remove_all(snapshot_dir);  // nor are old snapshots
+      write_resolved_config(cfg, config_file);    // now, so that a killed run can be resumed
     }
     const md::BoxShape box = md::box_shape(cfg);
     md::Simulation sim = [&] {
@@ -117,6 +121,11 @@ void register_md_command(CLI::App& app) {
     const double wall_before = restart ? restart->wall_seconds : 0.0;
     restart.reset();
     auto sample = [&] {
+      const auto k = static_cast<long long>(counts.size());  // this sample's index
+      if (cfg.md.snapshot_every > 0 && k % cfg.md.snapshot_every == 0) {
+        std::filesystem::create_directories(snapshot_dir);
+        write_md_snapshot(snapshot_dir / layout::snapshot_name(k), sim);
+      }
       auto c = md::sample_compartments(sim, box);
       counts.push(sim.time(), std::move(c.Nl), std::move(c.Nh), std::move(c.T));
     };

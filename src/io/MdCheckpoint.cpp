@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "io/ConfigFile.hpp"
+#include "io/OutputLayout.hpp"
 
 namespace granclock {
 
@@ -112,6 +113,21 @@ void write_md_checkpoint(const std::filesystem::path& file, const MdCheckpoint& 
     for (const auto& row : *table) w.put_vector(row);
   }
   write_file_atomic(file, w.bytes());
+}
+
+void write_md_snapshot(const std::filesystem::path& file, const md::Simulation& sim) {
+  std::vector<std::uint32_t> by_id(sim.size());
+  for (std::uint32_t i = 0; i < sim.size(); ++i) by_id[sim.original_index(i)] = i;
+  std::string text = fmt::format("# t = {:.17g}\n", sim.time());
+  const auto& cols = layout::snapshot_columns();
+  for (std::size_t c = 0; c < cols.size(); ++c) text += (c ? "," : "") + cols[c];
+  text += '\n';
+  for (std::uint32_t id = 0; id < by_id.size(); ++id) {
+    const md::Kinematics k = sim.state(by_id[id]);
+    text += fmt::format("{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", id, sim.species(by_id[id]), k.x, k.y,
+                        k.z, k.vx, k.vy, k.vz);
+  }
+  write_file_atomic(file, text);
 }
 
 MdCheckpoint read_md_checkpoint(const std::filesystem::path& file) {

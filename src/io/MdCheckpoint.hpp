@@ -19,6 +19,8 @@ struct MdCheckpoint {
 };
 
 void write_md_checkpoint(const std::filesystem::path& file, const MdCheckpoint& ck);
+// A snapshot of every sphere (layout::snapshot_columns), written atomically, exact (%.17g).
+void write_md_snapshot(const std::filesystem::path& file, const md::Simulation& sim);
 // Throws std::runtime_error naming the file and what is wrong (missing, truncated, other layout).
 [[nodiscard]] MdCheckpoint read_md_checkpoint(const std::filesystem::path& file);
 

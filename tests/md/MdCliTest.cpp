@@ -2,12 +2,15 @@
 // prints its JSON; bad keys exit with status 2.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "ScratchDir.hpp"
 
@@ -164,6 +167,45 @@ TEST(MdCommand, ResumeRefusesWhatItCannotContinue) {
     out << ck.substr(0, ck.size() / 2);
   }
   EXPECT_EQ(run("md --resume --out " + d.string() + " 2> /dev/null"), 2);
+  fs::remove_all(d);
+}
+
+TEST(MdCommand, SnapshotsHoldEverySphereInsideTheCellWithoutOverlaps) {
+  const fs::path d = granclock::test::scratch_path("md_snap");
+  fs::remove_all(d);
+  ASSERT_EQ(run("md --set gas.N0=300 --set run.t_end=20 --set run.dt_sample=1 --set run.t_skip=0 --set "
+                "md.snapshot_every=5 --set md.progress_interval=0 --no-plot --out " +
+                d.string() + " > /dev/null"),
+            0);
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(d / "snapshots")) files += e.path().extension() == ".csv" ? 1 : 0;
+  EXPECT_EQ(files, 5);  // samples 0, 5, 10, 15, 20
+  std::ifstream in(d / "snapshots" / "snapshot_10.csv");
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "# t = 10");
+  std::getline(in, line);
+  EXPECT_EQ(line, "id,species,x,y,z,vx,vy,vz");
+  std::vector<std::array<double, 3>> r;
+  int heavy = 0;
+  for (int id = 0; std::getline(in, line); ++id) {
+    std::istringstream row(line);
+    std::string f[8];
+    for (auto& x : f) std::getline(row, x, ',');
+    EXPECT_EQ(std::stoi(f[0]), id);
+    heavy += std::stoi(f[1]);
+    r.push_back({std::stod(f[2]), std::stod(f[3]), std::stod(f[4])});
+    EXPECT_GE(r.back()[1], 1.0 - 1e-9);  // lateral walls at y = 0 and 60, radius 1
+    EXPECT_LE(r.back()[1], 59.0 + 1e-9);
+    EXPECT_GE(r.back()[2], 1.0 - 1e-9);  // above the floor
+  }
+  ASSERT_EQ(r.size(), 300u);
+  EXPECT_EQ(heavy, 60);  // round(phi_h N0) = 0.2 * 300
+  for (std::size_t i = 0; i < r.size(); ++i)
+    for (std::size_t j = i + 1; j < r.size(); ++j) {
+      const double dx = r[i][0] - r[j][0], dy = r[i][1] - r[j][1], dz = r[i][2] - r[j][2];
+      ASSERT_GE(dx * dx + dy * dy + dz * dz, 4.0 * (1.0 - 1e-9)) << i << " " << j;
+    }
   fs::remove_all(d);
 }
 
