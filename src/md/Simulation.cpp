@@ -104,6 +104,8 @@ void Simulation::allocate(const std::vector<SphereInit>& spheres) {
   events_.assign(n, ParticleEvent{});
   pair_cache_.assign(n, PairCache{});
   wall_cache_.assign(n, BoundaryHit{});
+  transit_cache_.assign(n, TransitCache{});
+  file_boundaries();
   for (std::size_t i = 0; i < n; ++i) {
     const auto& s = spheres[i];
     kin_[i] = Kinematics{s.x, s.y, s.z, 0.0, s.vx, s.vy, s.vz, 0.0};
@@ -183,6 +185,10 @@ void Simulation::scan_cells(std::uint32_t i, const std::uint32_t* cells, int nc)
   // up to round-off, until it transits), lie within 2 cells of it, which is less than half the box
   // when the axis has at least 5 cells: the correction would never fire. Each combination gets its
   // own instantiation, so inner cells pay for no correction at all.
+  if (!grid_.any_periodic()) {  // a cell with walls all round: no images at all
+    scan_cells_impl<0>(i, cells, nc);
+    return;
+  }
   const auto& c = grid_.coord(i);
   int mask = 0;
   for (int a = 0; a < 3; ++a) {
@@ -284,8 +290,13 @@ void Simulation::scan_cells_impl(std::uint32_t i, const std::uint32_t* cells, in
 
 void Simulation::predict(std::uint32_t i) {
   advance(i);
-  wall_cache_[i] = setup_.container.next_contact(kin_[i], setup_.radius, setup_.g, kNever);
-  wall_cache_[i].dt += now_;  // stored as an absolute local time
+  wall_cache_[i] = BoundaryHit{};
+  find_boundaries(i, 0);
+  find_boundaries(i, 1);
+  find_boundaries(i, 2);
+  find_face<0>(i);
+  find_face<1>(i);
+  find_face<2>(i);
   pair_cache_[i] = PairCache{};
   std::uint32_t cells[27];
   const int nc = grid_.neighbourhood(grid_.coord(i), cells);
@@ -293,62 +304,59 @@ void Simulation::predict(std::uint32_t i) {
   schedule(i);
 }
 
-// The sphere's next event from its caches and its next cell transit (always recomputed: cheap).
-void Simulation::schedule(std::uint32_t i) {
+// The next crossing of a face of sphere i's cell along one axis, from its state now, into the
+// transit cache. Between two changes of velocity a crossing along one axis leaves the crossing
+// times of the other two unchanged (the motions along the axes are independent and the cell
+// coordinates of the other axes stay), so a transit recomputes only its own axis.
+template <int axis>
+void Simulation::find_face(std::uint32_t i) {
   const Kinematics& k = kin_[i];
   const double g = setup_.g;
-  const auto& c = grid_.coord(i);
-  // x and y (and z without gravity): only the face ahead can be reached, at gap / |u|. The face
-  // is chosen and the time computed without branches on the direction; a face that cannot be
-  // crossed (the outer cell of a bounded axis: a wall is there) gives no transit.
-  double best_dt = kNever;
-  int best_axis = 0, best_dir = 0;
-  const int free_axes = g == 0.0 ? 3 : 2;
-  const double q[3] = {k.x, k.y, k.z}, u[3] = {k.vx, k.vy, k.vz};
-  for (int a = 0; a < free_axes; ++a) {
-    const bool up = u[a] > 0.0;
-    const int dir = up ? 1 : -1;
-    const double lo = c[a] * grid_.cell_size(a);
-    const double face = up ? lo + grid_.cell_size(a) : lo;
-    double dt = (face - q[a]) / u[a];  // >= 0 up to round-off; u = 0 gives inf or nan
-    dt = dt > 0.0 ? dt : 0.0;          // round-off past the face: cross now
-    const bool ok = u[a] != 0.0 && grid_.can_leave(a, c[a], dir);
-    if (ok && dt < best_dt) {
-      best_dt = dt;
-      best_axis = a;
-      best_dir = dir;
+  const int c = grid_.coord(i)[axis];
+  const double q = axis == 0 ? k.x : axis == 1 ? k.y : k.z;
+  const double u = axis == 0 ? k.vx : axis == 1 ? k.vy : k.vz;
+  const double lo = c * grid_.cell_size(axis), hi = lo + grid_.cell_size(axis);
+  double dt = kNever;
+  int dir = 0;
+  if (axis < 2 || g == 0.0) {
+    // Uniform motion: only the face ahead can be reached, at gap / |u|; a face that cannot be
+    // crossed (the outer cell of a bounded axis: a wall is there) gives no transit.
+    dir = u > 0.0 ? 1 : -1;
+    if (u != 0.0 && grid_.can_leave(axis, c, dir)) {
+      dt = ((u > 0.0 ? hi : lo) - q) / u;  // >= 0 up to round-off
+      dt = dt > 0.0 ? dt : 0.0;            // round-off past the face: cross now
     }
-  }
-  if (free_axes == 2) {
+  } else {
     // z under gravity: a sphere moving up reaches the upper face, if at all, before its apex,
-    // hence before it could fall back through the lower one: the lower face is solved for only when
-    // the upper one is not reached (same result as the minimum of both, one square root less).
-    const double lo = c[2] * grid_.cell_size(2), hi = lo + grid_.cell_size(2);
-    double dt = kNever;
-    int dir = 0;
-    if (grid_.can_leave(2, c[2], +1) && (u[2] > 0.0 || g < 0.0)) {
-      dt = gap_closing_time(hi - q[2], -u[2], g);
+    // hence before it could fall back through the lower one: the lower face is solved for only
+    // when the upper one is not reached (same result as the minimum of both, one square root less).
+    if (grid_.can_leave(2, c, +1) && (u > 0.0 || g < 0.0)) {
+      dt = gap_closing_time(hi - q, -u, g);
       dir = +1;
     }
-    if ((dt == kNever || g < 0.0) && grid_.can_leave(2, c[2], -1)) {  // g < 0: both faces, the earlier wins
-      const double dt_down = gap_closing_time(q[2] - lo, u[2], -g);
+    if ((dt == kNever || g < 0.0) && grid_.can_leave(2, c, -1)) {  // g < 0: both faces, the earlier wins
+      const double dt_down = gap_closing_time(q - lo, u, -g);
       if (dt_down < dt) {
         dt = dt_down;
         dir = -1;
       }
     }
-    if (dt < best_dt) {
-      best_dt = dt;
-      best_axis = 2;
-      best_dir = dir;
-    }
   }
+  TransitCache& tc = transit_cache_[i];
+  tc.t[axis] = now_ + dt;  // dt >= 0: never in the past
+  tc.dir[axis] = static_cast<std::int8_t>(dir);
+}
+
+// The sphere's next event: the earliest of its cached face crossings, boundary and pair contacts.
+void Simulation::schedule(std::uint32_t i) {
+  const TransitCache& tc = transit_cache_[i];
+  int axis = tc.t[1] < tc.t[0] ? 1 : 0;
+  axis = tc.t[2] < tc.t[axis] ? 2 : axis;
   ParticleEvent best;
-  best.kind = EventKind::CellTransit;
-  best.axis = static_cast<std::uint8_t>(best_axis);
-  best.dir = static_cast<std::int8_t>(best_dir);
-  double best_t = now_ + best_dt;  // best_dt >= 0: never in the past
-  if (best_dt == kNever) best.kind = EventKind::None;
+  double best_t = tc.t[axis];
+  best.kind = best_t == kNever ? EventKind::None : EventKind::CellTransit;
+  best.axis = static_cast<std::uint8_t>(axis);
+  best.dir = tc.dir[axis];
   if (wall_cache_[i].dt < best_t) {
     best_t = wall_cache_[i].dt;
     best.kind = EventKind::Boundary;
@@ -364,6 +372,53 @@ void Simulation::schedule(std::uint32_t i) {
   best.t = best_t;
   events_[i] = best;
   queue_.set(i, best.t);
+}
+
+// Contacts of sphere i (at now_) with the boundaries filed under its layer along one axis, folded
+// into its boundary cache (the minimum over every boundary examined since its last full
+// prediction, as for pairs). A boundary can only be touched from the layers of its contact range,
+// so after a transit along an axis only the new layer of that axis needs examining.
+void Simulation::find_boundaries(std::uint32_t i, int axis) {
+  const auto& layers = boundary_layers_[axis];
+  const auto layer = static_cast<std::size_t>(grid_.coord(i)[axis]);
+  if (layer + 1 >= layers.size()) return;  // above every filed layer (the unbounded z)
+  for (std::uint32_t k = layers[layer]; k < layers[layer + 1]; ++k) {
+    const std::uint16_t b = boundary_ids_[axis][k];
+    const double dt = setup_.container.contact_time(b, kin_[i], setup_.radius, setup_.g);
+    if (now_ + dt < wall_cache_[i].dt) wall_cache_[i] = BoundaryHit{now_ + dt, b};
+  }
+}
+
+// Files every boundary under the cell layers (along the axis of its contact range) from which a
+// sphere can touch it. The range is widened by a round-off margin, so a contact exactly on a cell
+// face is filed under both layers.
+void Simulation::file_boundaries() {
+  std::array<std::vector<std::vector<std::uint16_t>>, 3> by_layer;
+  for (std::size_t bb = 0; bb < setup_.container.size(); ++bb) {
+    const auto b = static_cast<std::uint16_t>(bb);
+    const Container::ContactRange cr = setup_.container.contact_range(b, setup_.radius);
+    const double margin = 1e-9 * std::max({1.0, std::abs(cr.lo), std::abs(cr.hi)});
+    const int from = grid_.coordinate(cr.axis, cr.lo - margin), to = grid_.coordinate(cr.axis, cr.hi + margin);
+    auto& layers = by_layer[cr.axis];
+    if (layers.size() <= static_cast<std::size_t>(to)) layers.resize(static_cast<std::size_t>(to) + 1);
+    for (int l = from; l <= to; ++l) layers[static_cast<std::size_t>(l)].push_back(b);
+  }
+  for (int a = 0; a < 3; ++a) {
+    boundary_layers_[a].assign(1, 0);
+    boundary_ids_[a].clear();
+    for (const auto& ids : by_layer[a]) {
+      boundary_ids_[a].insert(boundary_ids_[a].end(), ids.begin(), ids.end());
+      boundary_layers_[a].push_back(static_cast<std::uint32_t>(boundary_ids_[a].size()));
+    }
+  }
+}
+
+// Pairs only, from scratch (the sphere's trajectory is unchanged; it is at now_).
+void Simulation::rescan_pairs(std::uint32_t i) {
+  pair_cache_[i] = PairCache{};
+  std::uint32_t cells[27];
+  scan_cells(i, cells, grid_.neighbourhood(grid_.coord(i), cells));
+  schedule(i);
 }
 
 void Simulation::collide_pair(std::uint32_t i, std::uint32_t j) {
@@ -419,12 +474,20 @@ void Simulation::transit(std::uint32_t i, int axis, int dir) {
   grid_.remove(i);
   grid_.insert(i, c);
   ++stats_.events[static_cast<int>(EventKind::CellTransit)];
+  find_boundaries(i, axis);
   // The trajectory is unchanged: events of others that name i stay valid, and so do i's wall and
   // pair caches if its cached partner has not moved on. Then only the layer of cells that has just
   // come into range needs scanning (9 cells instead of 27).
+  if (axis == 0) {
+    find_face<0>(i);
+  } else if (axis == 1) {
+    find_face<1>(i);
+  } else {
+    find_face<2>(i);
+  }
   const PairCache& pc = pair_cache_[i];
   if (pc.t != kNever && count_[pc.partner] != pc.partner_count) {
-    predict(i);
+    rescan_pairs(i);
     return;
   }
   std::uint32_t cells[9];
@@ -439,12 +502,9 @@ void Simulation::process(std::uint32_t i) {
     case EventKind::Pair:
       if (count_[ev.partner] != ev.partner_count) {  // the partner moved on: re-predict only
         ++stats_.events[static_cast<int>(EventKind::Stale)];
-        // i's own trajectory is unchanged, so its boundary cache holds; only pairs are rescanned.
+        // i's own trajectory is unchanged, so its boundary and transit caches hold.
         advance(i);
-        pair_cache_[i] = PairCache{};
-        std::uint32_t cells[27];
-        scan_cells(i, cells, grid_.neighbourhood(grid_.coord(i), cells));
-        schedule(i);
+        rescan_pairs(i);
         return;
       }
       collide_pair(i, ev.partner);
@@ -525,6 +585,7 @@ void Simulation::reorder_by_cell() {
   permute(events_);
   permute(pair_cache_);
   permute(wall_cache_);
+  permute(transit_cache_);
   std::vector<std::array<int, 3>> coords(n);
   for (std::size_t k = 0; k < n; ++k) coords[k] = grid_.coord(old_of[k]);
   for (std::size_t k = 0; k < n; ++k) {

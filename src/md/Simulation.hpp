@@ -144,6 +144,11 @@ class Simulation {
   template <int kImages>
   void scan_cells_impl(std::uint32_t i, const std::uint32_t* cells, int nc);
   void schedule(std::uint32_t i);
+  template <int axis>
+  void find_face(std::uint32_t i);
+  void rescan_pairs(std::uint32_t i);
+  void find_boundaries(std::uint32_t i, int axis);
+  void file_boundaries();
   void notify(const EventInfo& e) {
     if (observer_) observer_(e);
   }
@@ -179,6 +184,16 @@ class Simulation {
   };
   std::vector<PairCache> pair_cache_;
   std::vector<BoundaryHit> wall_cache_;
+  // Per sphere and axis, the next crossing of a face of its cell (absolute local time, direction).
+  struct TransitCache {
+    std::array<double, 3> t{kNever, kNever, kNever};
+    std::array<std::int8_t, 3> dir{0, 0, 0};
+  };
+  std::vector<TransitCache> transit_cache_;
+  // Per axis, the boundaries that can be touched from each cell layer (compressed rows: the ids
+  // of layer l are boundary_ids_[a][boundary_layers_[a][l] .. boundary_layers_[a][l + 1])).
+  std::array<std::vector<std::uint32_t>, 3> boundary_layers_;
+  std::array<std::vector<std::uint16_t>, 3> boundary_ids_;
   std::vector<std::uint32_t> scan_buffer_;  // the gathered candidates of one neighbour scan
 };
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstring>
 #include <optional>
+#include <set>
+#include <vector>
 
 #include "MdTestUtil.hpp"
 
@@ -145,6 +147,47 @@ TEST(Engine, SingleSphereOnSawtoothFloorFollowsTheAnalyticSequence) {
     t += 2.0 * u_out / g;
     u_in = -u_out;
   }
+}
+
+// The engine examines only the boundaries filed under a sphere's own cell layers. A lone sphere
+// touring a three-compartment cell (walls, floor, both faces of both partitions) must meet them
+// exactly when a brute-force search over every boundary says, in the same order.
+TEST(Engine, LoneSphereMeetsEveryBoundaryWhenABruteForceSearchSays) {
+  Config c = cell_config(3, 1);
+  c.gas.e_wall = 1.0;
+  c.md.floor = FloorKind::Fixed;
+  const SimulationSetup setup = make_setup(c);
+  Kinematics k{55.3, 7.1, 3.2, 0.0, 4.3, -2.9, 1.7, 0.0};  // in compartment 1, near the partition at x = 60
+  Simulation sim(setup, {{k.x, k.y, k.z, k.vx, k.vy, k.vz, 1.0, 0}});
+  std::vector<double> engine_hits;
+  std::vector<BoundaryCategory> categories;
+  sim.set_observer([&](const EventInfo& e) {
+    if (e.kind != EventKind::Boundary) return;
+    engine_hits.push_back(e.t);
+    categories.push_back(e.category);
+  });
+  sim.run_until(400.0);
+  ASSERT_GT(engine_hits.size(), 100u);
+  // Brute force: from each contact, the earliest contact with any boundary.
+  const Container& box = setup.container;
+  double t = 0.0;
+  for (std::size_t n = 0; n < engine_hits.size(); ++n) {
+    double best = kNever;
+    std::uint16_t id = 0;
+    for (std::size_t b = 0; b < box.size(); ++b) {
+      const double dt = box.contact_time(static_cast<std::uint16_t>(b), k, setup.radius, setup.g);
+      if (dt < best) best = dt, id = static_cast<std::uint16_t>(b);
+    }
+    ASSERT_LT(best, kNever);
+    free_flight(k, best, setup.g);
+    box.collide(id, k);
+    t += best;
+    ASSERT_NEAR(engine_hits[n], t, 1e-9 * (1.0 + t)) << "contact " << n;
+    ASSERT_EQ(categories[n], box.category(id)) << "contact " << n;
+  }
+  std::set<BoundaryCategory> seen(categories.begin(), categories.end());
+  EXPECT_TRUE(seen.count(BoundaryCategory::Floor) && seen.count(BoundaryCategory::LateralWall) &&
+              seen.count(BoundaryCategory::Partition));
 }
 
 TEST(Engine, LongRunsKeepTheirTimeResolution) {

@@ -181,40 +181,66 @@ TEST(GravityElastic, EnergyConservedAndDensityProfilesBarometricPerSpecies) {
   auto total_energy = [&] { return sim.kinetic_energy() + sim.potential_energy(); };
   const double E0 = total_energy();
   sim.run_until(300.0);
-  const int blocks = 10, per_block = 200;
-  std::vector<double> zl, zh, temp;
+  // Each species' mean height against its own kinetic temperature: in this dilute gas light and
+  // heavy spheres exchange energy in rare collisions, so T_l - T_h fluctuates slowly, and a
+  // species' heights follow its own temperature; equipartition, T_l = T_h, is checked on its own.
+  // The ideal barometric law gives <z_i> = H_i = T_i / (m_i g). Hard spheres are not ideal: with
+  // the second virial coefficient B = 2 pi sigma^3 / 3 the excess chemical potential 2 B n(z)
+  // lifts every species, to first order in B (nu_j = N_j / area, the column densities)
+  //   <z_i> / H_i = 1 + 2 B sum_j nu_j H_i / (H_i + H_j)^2,
+  // +1.7 % here, which the run resolves (it is what the ideal law misses).
+  const int blocks = 20, per_block = 200;
+  std::vector<double> zl, zh, tl, th;
   for (int b = 0; b < blocks; ++b) {
-    double sl = 0, sh = 0, st = 0;
+    double sl = 0, sh = 0, kl = 0, kh = 0;
     int nl = 0, nh = 0;
     for (int k = 0; k < per_block; ++k) {
       sim.run_until(sim.time() + 2.0);
       for (std::uint32_t i = 0; i < sim.size(); ++i) {
-        const double h = sim.state(i).z - 1.0;  // centre height above contact with the floor
+        const Kinematics s = sim.state(i);
+        const double h = s.z - 1.0;  // centre height above contact with the floor
+        const double mv2 = sim.mass(i) * (s.vx * s.vx + s.vy * s.vy + s.vz * s.vz);
         if (sim.species(i) == 1) {
-          sh += h, ++nh;
+          sh += h, kh += mv2, ++nh;
         } else {
-          sl += h, ++nl;
+          sl += h, kl += mv2, ++nl;
         }
       }
-      st += 2.0 * sim.kinetic_energy() / (3.0 * static_cast<double>(sim.size()));
     }
     zl.push_back(sl / nl);
     zh.push_back(sh / nh);
-    temp.push_back(st / per_block);
+    tl.push_back(kl / (3.0 * nl));
+    th.push_back(kh / (3.0 * nh));
   }
   const double drift = total_energy() / E0 - 1.0;
-  const MeanErr l = block_stats(zl), h = block_stats(zh), T = block_stats(temp);
-  // Barometric n_i(z) ~ exp(-m_i g z / T): the mean height above contact is the scale height T/(m_i g).
+  const double ml = 1.0, mh = c.gas.mass_ratio, g = c.md.g;  // MODEL.md: m_l = 1
+  std::vector<double> rl, rh, eq;                            // per block: <z_i> m_i g / T_i, T_l / T_h
+  for (int b = 0; b < blocks; ++b) {
+    rl.push_back(zl[b] * ml * g / tl[b]);
+    rh.push_back(zh[b] * mh * g / th[b]);
+    eq.push_back(tl[b] / th[b]);
+  }
+  const MeanErr l = block_stats(rl), h = block_stats(rh), q = block_stats(eq);
+  const MeanErr Tl = block_stats(tl), Th = block_stats(th);
+  int n_light = 0;
+  for (std::uint32_t i = 0; i < sim.size(); ++i) n_light += sim.species(i) == 0 ? 1 : 0;
+  const double area = c.cell.Lx * c.cell.Ly, sigma = 2.0, B = 2.0 * std::numbers::pi * std::pow(sigma, 3) / 3.0;
+  const double nu_l = n_light / area, nu_h = (static_cast<double>(sim.size()) - n_light) / area;
+  const double Hl = Tl.mean / (ml * g), Hh = Th.mean / (mh * g);
+  const double pred_l = 1.0 + 2.0 * B * (nu_l * Hl / std::pow(2.0 * Hl, 2) + nu_h * Hl / std::pow(Hl + Hh, 2));
+  const double pred_h = 1.0 + 2.0 * B * (nu_l * Hh / std::pow(Hh + Hl, 2) + nu_h * Hh / std::pow(2.0 * Hh, 2));
   std::printf(
-      "energy drift %.2e; T = %.3f +- %.3f; light <z> = %.3f +- %.3f (T/m %.3f); heavy <z> = %.3f +- %.3f "
-      "(T/m %.3f); events %llu\n",
-      drift, T.mean, T.err, l.mean, l.err, T.mean, h.mean, h.err, T.mean / 2.0,
+      "energy drift %.2e; T_l = %.3f, T_h = %.3f (T_l / T_h = %.4f +- %.4f); <z> m g / T: light %.4f +- %.4f "
+      "(second virial %.4f), heavy %.4f +- %.4f (second virial %.4f); events %llu\n",
+      drift, Tl.mean, Th.mean, q.mean, q.err, l.mean, l.err, pred_l, h.mean, h.err, pred_h,
       static_cast<unsigned long long>(sim.events_processed()));
   EXPECT_LT(std::abs(drift), 1e-9);
-  EXPECT_NEAR(l.mean / T.mean, 1.0, std::max(0.03, 3 * l.err / l.mean));
-  EXPECT_NEAR(h.mean / (T.mean / 2.0), 1.0, std::max(0.03, 3 * h.err / h.mean));
-  EXPECT_LT(3 * l.err / l.mean, 0.03);  // the run is long enough to resolve the criterion
-  EXPECT_LT(3 * h.err / h.mean, 0.03);
+  // 3 standard errors, plus 0.3 % for the neglected O((B n)^2) terms (B n <= 0.04 at the floor).
+  EXPECT_NEAR(l.mean, pred_l, 3 * l.err + 0.003);
+  EXPECT_NEAR(h.mean, pred_h, 3 * h.err + 0.003);
+  EXPECT_NEAR(q.mean, 1.0, 3 * q.err + 0.003);
+  EXPECT_LT(3 * l.err, 0.03);  // the run resolves the few-per-cent criterion
+  EXPECT_LT(3 * h.err, 0.03);
 }
 
 TEST(TcModel, KeepsADenseStronglyDissipativeDrivenLayerRunning) {

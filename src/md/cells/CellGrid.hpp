@@ -31,6 +31,7 @@ class CellGrid {
   [[nodiscard]] int cells(int axis) const { return n_[axis]; }
   [[nodiscard]] double cell_size(int axis) const { return a_[axis]; }
   [[nodiscard]] bool periodic(int axis) const { return periodic_[axis]; }
+  [[nodiscard]] bool any_periodic() const { return periodic_[0] || periodic_[1] || periodic_[2]; }
   [[nodiscard]] double extent(int axis) const { return L_[axis]; }
   [[nodiscard]] std::size_t cell_count() const { return count_.size(); }
   [[nodiscard]] std::uint32_t capacity() const { return cap_; }

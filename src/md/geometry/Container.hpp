@@ -20,21 +20,21 @@ class Container {
   [[nodiscard]] const std::vector<PlaneWall>& planes() const { return planes_; }
   [[nodiscard]] std::size_t size() const { return planes_.size(); }
 
-  // Earliest boundary contact after k.t (relative time), searching only below `limit`.
-  [[nodiscard]] BoundaryHit next_contact(const Kinematics& k, double r, double g, double limit) const {
-    BoundaryHit h;
-    h.dt = limit;
-    bool found = false;
-    for (std::size_t b = 0; b < planes_.size(); ++b) {
-      const double dt = planes_[b].contact_time(k, r, g);
-      if (dt < h.dt) {
-        h.dt = dt;
-        h.id = static_cast<std::uint16_t>(b);
-        found = true;
-      }
-    }
-    if (!found) h.dt = kNever;
-    return h;
+  // Where boundary id can be touched: an axis and the closed range of centre coordinates along it
+  // at contact (a plane: one coordinate). The engine files each boundary under the cell layers
+  // of that range, so a sphere examines only the boundaries of its own layers.
+  struct ContactRange {
+    int axis;
+    double lo, hi;
+  };
+  [[nodiscard]] ContactRange contact_range(std::uint16_t id, double r) const {
+    const auto& w = planes_[id];
+    const double q = w.position + static_cast<double>(w.side) * r;
+    return {w.axis, q, q};
+  }
+  // Earliest contact (relative to k.t) with one boundary; kNever if none.
+  [[nodiscard]] double contact_time(std::uint16_t id, const Kinematics& k, double r, double g) const {
+    return planes_[id].contact_time(k, r, g);
   }
   // Resolves a contact with boundary id; returns its category for the statistics.
   BoundaryCategory collide(std::uint16_t id, Kinematics& k) const {
