@@ -21,8 +21,8 @@ CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, d
     inv_a_[d] = 1.0 / a_[d];
     total *= static_cast<std::size_t>(n_[d]);
   }
-  count_.assign(total, 0);
-  slots_.assign(total * cap_, 0);
+  cells_ = total;
+  blocks_.assign(total * stride_ + 4, 0);
   cell_.assign(particles, 0);
   slot_.assign(particles, 0);
   coord_.assign(particles, {0, 0, 0});
@@ -53,11 +53,12 @@ CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, d
 }
 
 void CellGrid::grow() {
-  const std::uint32_t cap = 2 * cap_;
-  std::vector<std::uint32_t> slots(count_.size() * cap, 0);
-  for (std::size_t c = 0; c < count_.size(); ++c) std::copy_n(&slots_[c * cap_], count_[c], &slots[c * cap]);
-  slots_.swap(slots);
-  cap_ = cap;
+  const std::uint32_t stride = 2 * stride_;
+  std::vector<std::uint32_t> blocks(cells_ * stride + 4, 0);
+  for (std::size_t c = 0; c < cells_; ++c) std::copy_n(&blocks_[c * stride_], 1 + blocks_[c * stride_], &blocks[c * stride]);
+  blocks_.swap(blocks);
+  stride_ = stride;
+  cap_ = stride - 1;
 }
 
 namespace {
@@ -149,10 +150,10 @@ int CellGrid::entering_layer_general(const std::array<int, 3>& c, int axis, int 
 
 bool CellGrid::lists_consistent(std::size_t particles) const {
   std::vector<char> seen(particles, 0);
-  for (std::uint32_t cell = 0; cell < count_.size(); ++cell) {
-    if (count_[cell] > cap_) return false;
-    for (std::uint32_t s = 0; s < count_[cell]; ++s) {
-      const std::uint32_t i = slots_[static_cast<std::size_t>(cell) * cap_ + s];
+  for (std::uint32_t cell = 0; cell < cells_; ++cell) {
+    if (occupancy(cell) > cap_) return false;
+    for (std::uint32_t s = 0; s < occupancy(cell); ++s) {
+      const std::uint32_t i = occupants(cell)[s];
       if (i >= particles || seen[i] || cell_[i] != cell || slot_[i] != s) return false;
       seen[i] = 1;
     }

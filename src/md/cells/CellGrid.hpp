@@ -8,11 +8,13 @@
 // grid still find each other in adjacent (wrapped) cells; they merely share cells with low ones.
 // Each sphere keeps its unwrapped integer cell coordinates, which define its transit planes.
 //
-// Storage: every cell owns `capacity` consecutive slots of sphere indices plus a count (no linked
-// lists). A neighbour scan first *gathers* the occupants of its cells into one buffer by copying
-// whole slot blocks, with no branch per cell (most cells of a dilute gas are empty, and a loop
-// per cell would mispredict its exit on every one of them), then loops once over the buffer.
-// A cell that overflows doubles the capacity of all (rare: a deterministic function of the state).
+// Storage: every cell owns one block of 4, 8, 16, ... words: its occupant count, then `capacity`
+// slots of sphere indices (no linked lists; count and first slots share a cache line, and the
+// three cells of a row of a neighbourhood are adjacent in memory). A neighbour scan first
+// *gathers* the occupants of its cells into one buffer by copying whole slot blocks, with no
+// branch per cell (most cells of a dilute gas are empty, and a loop per cell would mispredict its
+// exit on every one of them), then loops once over the buffer. A cell that overflows doubles the
+// block size of all (rare: a deterministic function of the state).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -33,7 +35,7 @@ class CellGrid {
   [[nodiscard]] bool periodic(int axis) const { return periodic_[axis]; }
   [[nodiscard]] bool any_periodic() const { return periodic_[0] || periodic_[1] || periodic_[2]; }
   [[nodiscard]] double extent(int axis) const { return L_[axis]; }
-  [[nodiscard]] std::size_t cell_count() const { return count_.size(); }
+  [[nodiscard]] std::size_t cell_count() const { return cells_; }
   [[nodiscard]] std::uint32_t capacity() const { return cap_; }
 
   // Whether a sphere in (unwrapped) layer c may cross into layer c + dir: always on periodic axes
@@ -68,40 +70,39 @@ class CellGrid {
   void insert(std::uint32_t i, std::array<int, 3> c) {
     coord_[i] = c;
     const std::uint32_t cell = linear(c[0], c[1], c[2]);
-    if (count_[cell] == cap_) grow();
+    if (block(cell)[0] == cap_) grow();
+    std::uint32_t* b = block(cell);
     cell_[i] = cell;
-    const std::uint32_t s = count_[cell]++;
+    const std::uint32_t s = b[0]++;
     slot_[i] = s;
-    slots_[static_cast<std::size_t>(cell) * cap_ + s] = i;
+    b[1 + s] = i;
   }
   void remove(std::uint32_t i) {
-    const std::uint32_t cell = cell_[i];
-    std::uint32_t* base = &slots_[static_cast<std::size_t>(cell) * cap_];
-    const std::uint32_t last = --count_[cell];
-    const std::uint32_t moved = base[last];
-    base[slot_[i]] = moved;  // the last occupant fills the hole (moved == i when i was last)
+    std::uint32_t* b = block(cell_[i]);
+    const std::uint32_t last = --b[0];
+    const std::uint32_t moved = b[1 + last];
+    b[1 + slot_[i]] = moved;  // the last occupant fills the hole (moved == i when i was last)
     slot_[moved] = slot_[i];
   }
-  void clear() { std::fill(count_.begin(), count_.end(), 0U); }
+  void clear() {
+    for (std::size_t c = 0; c < cells_; ++c) blocks_[c * stride_] = 0;
+  }
 
   [[nodiscard]] const std::array<int, 3>& coord(std::uint32_t i) const { return coord_[i]; }
   [[nodiscard]] std::uint32_t cell_of(std::uint32_t i) const { return cell_[i]; }
-  [[nodiscard]] std::uint32_t occupancy(std::uint32_t cell) const { return count_[cell]; }
-  [[nodiscard]] const std::uint32_t* occupants(std::uint32_t cell) const {
-    return &slots_[static_cast<std::size_t>(cell) * cap_];
-  }
+  [[nodiscard]] std::uint32_t occupancy(std::uint32_t cell) const { return block(cell)[0]; }
+  [[nodiscard]] const std::uint32_t* occupants(std::uint32_t cell) const { return block(cell) + 1; }
 
   // The occupants of the given cells, concatenated into out; returns how many. out must hold
-  // gather_bound(nc) entries: blocks are copied four slots at a time and may write up to three
-  // entries past the returned count.
+  // gather_bound(nc) entries: slots are copied four at a time (reading into the next block or the
+  // padding at the end) and may write up to three entries past the returned count.
   std::size_t gather(const std::uint32_t* cells, int nc, std::uint32_t* out) const {
     std::size_t w = 0;
     for (int k = 0; k < nc; ++k) {
-      const std::uint32_t c = cells[k];
-      const std::uint32_t m = count_[c];
-      const std::uint32_t* src = &slots_[static_cast<std::size_t>(c) * cap_];
-      std::memcpy(out + w, src, 4 * sizeof(std::uint32_t));  // the common case: at most 4 occupants
-      for (std::uint32_t b = 4; b < m; b += 4) std::memcpy(out + w + b, src + b, 4 * sizeof(std::uint32_t));
+      const std::uint32_t* b = block(cells[k]);
+      const std::uint32_t m = b[0];
+      std::memcpy(out + w, b + 1, 4 * sizeof(std::uint32_t));  // the common case: at most 3 occupants
+      for (std::uint32_t s = 4; s < m; s += 4) std::memcpy(out + w + s, b + 1 + s, 4 * sizeof(std::uint32_t));
       w += m;
     }
     return w;
@@ -129,13 +130,18 @@ class CellGrid {
   int neighbourhood_general(const std::array<int, 3>& c, std::uint32_t out[27]) const;
   int entering_layer_general(const std::array<int, 3>& c, int axis, int dir, std::uint32_t out[9]) const;
   void grow();
+  [[nodiscard]] std::uint32_t* block(std::uint32_t cell) { return &blocks_[static_cast<std::size_t>(cell) * stride_]; }
+  [[nodiscard]] const std::uint32_t* block(std::uint32_t cell) const {
+    return &blocks_[static_cast<std::size_t>(cell) * stride_];
+  }
 
   std::array<int, 3> n_{1, 1, 1};
   std::array<double, 3> a_{1, 1, 1}, inv_a_{1, 1, 1}, L_{1, 1, 1};
   std::array<bool, 3> periodic_{false, false, false};
-  std::uint32_t cap_ = 4;             // slots per cell, a multiple of 4
-  std::vector<std::uint32_t> count_;  // per cell
-  std::vector<std::uint32_t> slots_;  // cell * cap_ + slot -> sphere
+  std::size_t cells_ = 0;
+  std::uint32_t stride_ = 4;           // words per cell block: a power of two, at least 4
+  std::uint32_t cap_ = 3;              // slots per cell: stride_ - 1
+  std::vector<std::uint32_t> blocks_;  // [cell * stride_]: count, then cap_ slots; padded by 4 words
   std::vector<std::uint32_t> cell_;   // per sphere: linear (wrapped) cell
   std::vector<std::uint32_t> slot_;   // per sphere: slot within its cell
   std::vector<std::array<int, 3>> coord_;
