@@ -101,10 +101,7 @@ void Simulation::allocate(const std::vector<SphereInit>& spheres) {
   id_.resize(n);
   count_.assign(n, 0);
   last_contact_.assign(n, -kNever);
-  events_.assign(n, ParticleEvent{});
-  pair_cache_.assign(n, PairCache{});
-  wall_cache_.assign(n, BoundaryHit{});
-  transit_cache_.assign(n, TransitCache{});
+  pred_.assign(n, Prediction{});
   file_boundaries();
   for (std::size_t i = 0; i < n; ++i) {
     const auto& s = spheres[i];
@@ -128,7 +125,7 @@ void Simulation::start() {
   }
   system_ = {};
   system_seq_ = 0;
-  for (auto& e : events_) e = ParticleEvent{};
+  for (auto& p : pred_) p = Prediction{};
   queue_.reset(n + 1);
   reorder_by_cell();
   for (std::uint32_t i = 0; i < n; ++i) predict(i);
@@ -233,8 +230,8 @@ void Simulation::scan_cells_impl(std::uint32_t i, const std::uint32_t* cells, in
   // Minimum image on periodic axes; infinite half-lengths on bounded axes mean "no image".
   const double hx = grid_.periodic(0) ? 0.5 * Lx : kNever, hy = grid_.periodic(1) ? 0.5 * Ly : kNever,
                hz = grid_.periodic(2) ? 0.5 * Lz : kNever;
-  PairCache& pc = pair_cache_[i];
-  double best_dt = pc.t - now_;
+  Prediction& pc = pred_[i];
+  double best_dt = pc.pair_t - now_;
   double inv_best = 1.0 / best_dt;  // 0 when there is no contact yet
   std::int64_t best_j = -1;
   const std::size_t bound = grid_.gather_bound(nc);
@@ -282,7 +279,7 @@ void Simulation::scan_cells_impl(std::uint32_t i, const std::uint32_t* cells, in
     }
   }
   if (best_j >= 0) {
-    pc.t = now_ + best_dt;
+    pc.pair_t = now_ + best_dt;
     pc.partner = static_cast<std::uint32_t>(best_j);
     pc.partner_count = count_[pc.partner];
   }
@@ -290,14 +287,14 @@ void Simulation::scan_cells_impl(std::uint32_t i, const std::uint32_t* cells, in
 
 void Simulation::predict(std::uint32_t i) {
   advance(i);
-  wall_cache_[i] = BoundaryHit{};
+  pred_[i].wall_t = kNever;
   find_boundaries(i, 0);
   find_boundaries(i, 1);
   find_boundaries(i, 2);
   find_face<0>(i);
   find_face<1>(i);
   find_face<2>(i);
-  pair_cache_[i] = PairCache{};
+  pred_[i].pair_t = kNever;
   std::uint32_t cells[27];
   const int nc = grid_.neighbourhood(grid_.coord(i), cells);
   scan_cells(i, cells, nc);
@@ -342,36 +339,29 @@ void Simulation::find_face(std::uint32_t i) {
       }
     }
   }
-  TransitCache& tc = transit_cache_[i];
-  tc.t[axis] = now_ + dt;  // dt >= 0: never in the past
-  tc.dir[axis] = static_cast<std::int8_t>(dir);
+  Prediction& p = pred_[i];
+  p.face_t[axis] = now_ + dt;  // dt >= 0: never in the past
+  p.face_dir[axis] = static_cast<std::int8_t>(dir);
 }
 
 // The sphere's next event: the earliest of its cached face crossings, boundary and pair contacts.
 void Simulation::schedule(std::uint32_t i) {
-  const TransitCache& tc = transit_cache_[i];
-  int axis = tc.t[1] < tc.t[0] ? 1 : 0;
-  axis = tc.t[2] < tc.t[axis] ? 2 : axis;
-  ParticleEvent best;
-  double best_t = tc.t[axis];
-  best.kind = best_t == kNever ? EventKind::None : EventKind::CellTransit;
-  best.axis = static_cast<std::uint8_t>(axis);
-  best.dir = tc.dir[axis];
-  if (wall_cache_[i].dt < best_t) {
-    best_t = wall_cache_[i].dt;
-    best.kind = EventKind::Boundary;
-    best.boundary = wall_cache_[i].id;
+  Prediction& p = pred_[i];
+  int axis = p.face_t[1] < p.face_t[0] ? 1 : 0;
+  axis = p.face_t[2] < p.face_t[axis] ? 2 : axis;
+  double best_t = p.face_t[axis];
+  EventKind kind = best_t == kNever ? EventKind::None : EventKind::CellTransit;
+  if (p.wall_t < best_t) {
+    best_t = p.wall_t;
+    kind = EventKind::Boundary;
   }
-  const PairCache& pc = pair_cache_[i];
-  if (pc.t < best_t) {
-    best_t = pc.t;
-    best.kind = EventKind::Pair;
-    best.partner = pc.partner;
-    best.partner_count = pc.partner_count;
+  if (p.pair_t < best_t) {
+    best_t = p.pair_t;
+    kind = EventKind::Pair;
   }
-  best.t = best_t;
-  events_[i] = best;
-  queue_.set(i, best.t);
+  p.next = kind;
+  p.next_axis = static_cast<std::uint8_t>(axis);
+  queue_.set(i, best_t);
 }
 
 // Contacts of sphere i (at now_) with the boundaries filed under its layer along one axis, folded
@@ -385,7 +375,10 @@ void Simulation::find_boundaries(std::uint32_t i, int axis) {
   for (std::uint32_t k = layers[layer]; k < layers[layer + 1]; ++k) {
     const std::uint16_t b = boundary_ids_[axis][k];
     const double dt = setup_.container.contact_time(b, kin_[i], setup_.radius, setup_.g);
-    if (now_ + dt < wall_cache_[i].dt) wall_cache_[i] = BoundaryHit{now_ + dt, b};
+    if (now_ + dt < pred_[i].wall_t) {
+      pred_[i].wall_t = now_ + dt;
+      pred_[i].wall_id = b;
+    }
   }
 }
 
@@ -415,7 +408,7 @@ void Simulation::file_boundaries() {
 
 // Pairs only, from scratch (the sphere's trajectory is unchanged; it is at now_).
 void Simulation::rescan_pairs(std::uint32_t i) {
-  pair_cache_[i] = PairCache{};
+  pred_[i].pair_t = kNever;
   std::uint32_t cells[27];
   scan_cells(i, cells, grid_.neighbourhood(grid_.coord(i), cells));
   schedule(i);
@@ -485,8 +478,8 @@ void Simulation::transit(std::uint32_t i, int axis, int dir) {
   } else {
     find_face<2>(i);
   }
-  const PairCache& pc = pair_cache_[i];
-  if (pc.t != kNever && count_[pc.partner] != pc.partner_count) {
+  const Prediction& pc = pred_[i];
+  if (pc.pair_t != kNever && count_[pc.partner] != pc.partner_count) {
     rescan_pairs(i);
     return;
   }
@@ -497,21 +490,21 @@ void Simulation::transit(std::uint32_t i, int axis, int dir) {
 }
 
 void Simulation::process(std::uint32_t i) {
-  const ParticleEvent ev = events_[i];
-  switch (ev.kind) {
+  const Prediction& p = pred_[i];  // as schedule() left it: only i's own events change it
+  switch (p.next) {
     case EventKind::Pair:
-      if (count_[ev.partner] != ev.partner_count) {  // the partner moved on: re-predict only
+      if (count_[p.partner] != p.partner_count) {  // the partner moved on: re-predict only
         ++stats_.events[static_cast<int>(EventKind::Stale)];
         // i's own trajectory is unchanged, so its boundary and transit caches hold.
         advance(i);
         rescan_pairs(i);
         return;
       }
-      collide_pair(i, ev.partner);
+      collide_pair(i, p.partner);
       return;
     case EventKind::Boundary: {
       advance(i);
-      const BoundaryCategory cat = setup_.container.collide(ev.boundary, kin_[i]);
+      const BoundaryCategory cat = setup_.container.collide(p.wall_id, kin_[i]);
       ++count_[i];
       last_contact_[i] = now_;
       ++stats_.events[static_cast<int>(EventKind::Boundary)];
@@ -521,7 +514,7 @@ void Simulation::process(std::uint32_t i) {
       return;
     }
     case EventKind::CellTransit:
-      transit(i, ev.axis, ev.dir);
+      transit(i, p.next_axis, p.face_dir[p.next_axis]);
       return;
     default:
       throw std::logic_error(fmt::format("MD: sphere {} popped with no event at t = {}", i, time()));
@@ -582,20 +575,18 @@ void Simulation::reorder_by_cell() {
   permute(id_);
   permute(count_);
   permute(last_contact_);
-  permute(events_);
-  permute(pair_cache_);
-  permute(wall_cache_);
-  permute(transit_cache_);
+  permute(pred_);
+  std::vector<double> keys(n);
+  for (std::size_t k = 0; k < n; ++k) keys[k] = queue_.time(old_of[k]);
   std::vector<std::array<int, 3>> coords(n);
   for (std::size_t k = 0; k < n; ++k) coords[k] = grid_.coord(old_of[k]);
   for (std::size_t k = 0; k < n; ++k) {
-    events_[k].partner = new_of[events_[k].partner];
-    pair_cache_[k].partner = new_of[pair_cache_[k].partner];
+    pred_[k].partner = new_of[pred_[k].partner];
   }
   grid_.clear();
   for (std::uint32_t k = 0; k < n; ++k) grid_.insert(k, coords[k]);
   queue_.reset(n + 1);
-  for (std::uint32_t k = 0; k < n; ++k) queue_.set(k, events_[k].t);
+  for (std::uint32_t k = 0; k < n; ++k) queue_.set(k, keys[k]);
   queue_.set(system_leaf_, system_.empty() ? kNever : system_.top().t);
 }
 
@@ -707,8 +698,10 @@ std::string Simulation::check_invariants() const {
       }
     }
     if (grid_.cell_of(i) != grid_.linear(c[0], c[1], c[2])) return fmt::format("sphere {}: stale cell index", i);
-    if (events_[i].t < now_) return fmt::format("sphere {} has an event in the past", i);
-    if (queue_.time(i) != events_[i].t) return fmt::format("sphere {}: queue key differs from its event", i);
+    const Prediction& p = pred_[i];
+    const double t_next = std::min({p.face_t[0], p.face_t[1], p.face_t[2], p.wall_t, p.pair_t});
+    if (queue_.time(i) < now_) return fmt::format("sphere {} has an event in the past", i);
+    if (queue_.time(i) != t_next) return fmt::format("sphere {}: queue key differs from its event", i);
   }
   if (!grid_.lists_consistent(n)) return "cell lists inconsistent";
   if (!queue_.consistent()) return "event queue inconsistent";

@@ -161,7 +161,6 @@ class Simulation {
   std::vector<std::uint32_t> id_;     // index in the initial state
   std::vector<std::uint32_t> count_;  // event counter: bumps when the trajectory changes
   std::vector<double> last_contact_;  // local time of the latest collision (TC model)
-  std::vector<ParticleEvent> events_;
   CellGrid grid_;
   EventCalendar queue_;
   std::uint32_t system_leaf_ = 0;
@@ -175,21 +174,22 @@ class Simulation {
   std::function<void(const Simulation&)> rebase_hook_;
   bool at_rebase_ = false;  // no event since the last re-basing: state() is available
   // Per sphere, since its last full prediction: the earliest pair contact found (any partner,
-  // with the partner's event counter for validity) and the earliest boundary contact (absolute
-  // local time in BoundaryHit::dt). A cell transit keeps both and scans only the entering cells.
-  struct PairCache {
-    double t = kNever;
+  // with the partner's event counter for validity), the earliest boundary contact, and per axis
+  // the next crossing of a face of its cell (absolute local times). A cell transit keeps them and
+  // examines only what has come into range. `next` says which of them is the sphere's pending
+  // event (its time is the queue key). One cache line: an event touches it as a whole.
+  struct alignas(64) Prediction {
+    double pair_t = kNever;
+    double wall_t = kNever;
+    std::array<double, 3> face_t{kNever, kNever, kNever};
     std::uint32_t partner = 0;
     std::uint32_t partner_count = 0;
+    std::uint16_t wall_id = 0;
+    std::array<std::int8_t, 3> face_dir{0, 0, 0};
+    EventKind next = EventKind::None;
+    std::uint8_t next_axis = 0;  // CellTransit: the axis
   };
-  std::vector<PairCache> pair_cache_;
-  std::vector<BoundaryHit> wall_cache_;
-  // Per sphere and axis, the next crossing of a face of its cell (absolute local time, direction).
-  struct TransitCache {
-    std::array<double, 3> t{kNever, kNever, kNever};
-    std::array<std::int8_t, 3> dir{0, 0, 0};
-  };
-  std::vector<TransitCache> transit_cache_;
+  std::vector<Prediction> pred_;
   // Per axis, the boundaries that can be touched from each cell layer (compressed rows: the ids
   // of layer l are boundary_ids_[a][boundary_layers_[a][l] .. boundary_layers_[a][l + 1])).
   std::array<std::vector<std::uint32_t>, 3> boundary_layers_;

@@ -23,9 +23,7 @@ CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, d
   }
   cells_ = total;
   blocks_.assign(total * stride_ + 4, 0);
-  cell_.assign(particles, 0);
-  slot_.assign(particles, 0);
-  coord_.assign(particles, {0, 0, 0});
+  member_.assign(particles, Membership{{0, 0, 0}, 0, 0});
   const std::int32_t sx = 1, sy = n_[0], sz = n_[0] * n_[1];
   int k = 0;
   for (int dz = -1; dz <= 1; ++dz) {
@@ -154,7 +152,7 @@ bool CellGrid::lists_consistent(std::size_t particles) const {
     if (occupancy(cell) > cap_) return false;
     for (std::uint32_t s = 0; s < occupancy(cell); ++s) {
       const std::uint32_t i = occupants(cell)[s];
-      if (i >= particles || seen[i] || cell_[i] != cell || slot_[i] != s) return false;
+      if (i >= particles || seen[i] || member_[i].cell != cell || member_[i].slot != s) return false;
       seen[i] = 1;
     }
   }

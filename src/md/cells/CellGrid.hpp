@@ -68,28 +68,27 @@ class CellGrid {
   }
 
   void insert(std::uint32_t i, std::array<int, 3> c) {
-    coord_[i] = c;
     const std::uint32_t cell = linear(c[0], c[1], c[2]);
     if (block(cell)[0] == cap_) grow();
     std::uint32_t* b = block(cell);
-    cell_[i] = cell;
     const std::uint32_t s = b[0]++;
-    slot_[i] = s;
     b[1 + s] = i;
+    member_[i] = Membership{c, cell, s};
   }
   void remove(std::uint32_t i) {
-    std::uint32_t* b = block(cell_[i]);
+    const Membership& m = member_[i];
+    std::uint32_t* b = block(m.cell);
     const std::uint32_t last = --b[0];
     const std::uint32_t moved = b[1 + last];
-    b[1 + slot_[i]] = moved;  // the last occupant fills the hole (moved == i when i was last)
-    slot_[moved] = slot_[i];
+    b[1 + m.slot] = moved;  // the last occupant fills the hole (moved == i when i was last)
+    member_[moved].slot = m.slot;
   }
   void clear() {
     for (std::size_t c = 0; c < cells_; ++c) blocks_[c * stride_] = 0;
   }
 
-  [[nodiscard]] const std::array<int, 3>& coord(std::uint32_t i) const { return coord_[i]; }
-  [[nodiscard]] std::uint32_t cell_of(std::uint32_t i) const { return cell_[i]; }
+  [[nodiscard]] const std::array<int, 3>& coord(std::uint32_t i) const { return member_[i].coord; }
+  [[nodiscard]] std::uint32_t cell_of(std::uint32_t i) const { return member_[i].cell; }
   [[nodiscard]] std::uint32_t occupancy(std::uint32_t cell) const { return block(cell)[0]; }
   [[nodiscard]] const std::uint32_t* occupants(std::uint32_t cell) const { return block(cell) + 1; }
 
@@ -142,9 +141,12 @@ class CellGrid {
   std::uint32_t stride_ = 4;           // words per cell block: a power of two, at least 4
   std::uint32_t cap_ = 3;              // slots per cell: stride_ - 1
   std::vector<std::uint32_t> blocks_;  // [cell * stride_]: count, then cap_ slots; padded by 4 words
-  std::vector<std::uint32_t> cell_;   // per sphere: linear (wrapped) cell
-  std::vector<std::uint32_t> slot_;   // per sphere: slot within its cell
-  std::vector<std::array<int, 3>> coord_;
+  struct Membership {
+    std::array<int, 3> coord;  // unwrapped cell coordinates (they define the transit planes)
+    std::uint32_t cell;        // linear (wrapped) cell
+    std::uint32_t slot;        // slot within the cell's block
+  };
+  std::vector<Membership> member_;  // per sphere
   std::array<std::int32_t, 27> offset27_{};               // interior neighbourhood, in scan order
   std::array<std::array<std::int32_t, 9>, 6> offset9_{};  // interior entering layers, [2 axis + (dir > 0)]
 };

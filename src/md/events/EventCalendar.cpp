@@ -6,10 +6,7 @@
 namespace granclock::md {
 
 void EventCalendar::reset(std::size_t leaves) {
-  t_.assign(leaves, kNever);
-  prev_.assign(leaves, kNone);
-  next_.assign(leaves, kNone);
-  where_.assign(leaves, kInfinite);
+  nodes_.assign(leaves, Node{});
   nb_ = 16;
   while (nb_ < 2 * leaves) nb_ <<= 1;
   ring_.assign(nb_, kNone);
@@ -20,8 +17,8 @@ void EventCalendar::reset(std::size_t leaves) {
   // All keys infinite, linked in index order (the list is scanned only when nothing is finite).
   infinite_ = kNone;
   for (std::size_t i = leaves; i-- > 0;) {
-    next_[i] = infinite_;
-    if (infinite_ != kNone) prev_[static_cast<std::size_t>(infinite_)] = static_cast<std::int32_t>(i);
+    nodes_[i].next = infinite_;
+    if (infinite_ != kNone) nodes_[static_cast<std::size_t>(infinite_)].prev = static_cast<std::int32_t>(i);
     infinite_ = static_cast<std::int32_t>(i);
   }
   min_valid_ = false;
@@ -38,7 +35,8 @@ void EventCalendar::tune(double events_per_time) {
 void EventCalendar::tune_from_keys(double now) {
   double sum = 0.0;
   std::size_t finite = 0;
-  for (double t : t_) {
+  for (const Node& node : nodes_) {
+    const double t = node.t;
     if (t != kNever) {
       sum += std::max(t - now, 0.0);
       ++finite;
@@ -48,12 +46,13 @@ void EventCalendar::tune_from_keys(double now) {
 }
 
 void EventCalendar::shift(double dt) {
-  for (double& t : t_) t -= dt;
+  for (Node& node : nodes_) node.t -= dt;
   rebuild();
 }
 
 void EventCalendar::rebuild() {
-  const std::vector<double> keys = t_;
+  std::vector<double> keys(nodes_.size());
+  for (std::size_t i = 0; i < keys.size(); ++i) keys[i] = nodes_[i].t;
   reset(keys.size());
   double lo = kNever;
   for (double t : keys) lo = std::min(lo, t);
@@ -68,8 +67,8 @@ void EventCalendar::start_window(std::int64_t first) {
   window_end_ = first + static_cast<std::int64_t>(nb_);
   for (std::int32_t k = overflow_; k != kNone;) {
     const auto leaf = static_cast<std::uint32_t>(k);
-    k = next_[leaf];
-    if (virtual_bucket(t_[leaf]) < window_end_) {
+    k = nodes_[leaf].next;
+    if (virtual_bucket(nodes_[leaf].t) < window_end_) {
       unlink(leaf);
       link(leaf);
     }
@@ -82,7 +81,7 @@ void EventCalendar::find_min() {
       if (overflow_ == kNone) {  // nothing finite: the lowest-index infinite key (or leaf 0)
         std::uint32_t best = 0;
         bool any = false;
-        for (std::int32_t k = infinite_; k != kNone; k = next_[static_cast<std::uint32_t>(k)]) {
+        for (std::int32_t k = infinite_; k != kNone; k = nodes_[static_cast<std::uint32_t>(k)].next) {
           if (!any || static_cast<std::uint32_t>(k) < best) {
             best = static_cast<std::uint32_t>(k);
             any = true;
@@ -94,17 +93,17 @@ void EventCalendar::find_min() {
       }
       // Jump the window to the earliest overflow key.
       std::int64_t lo = kFarBucket;
-      for (std::int32_t k = overflow_; k != kNone; k = next_[static_cast<std::uint32_t>(k)])
-        lo = std::min(lo, virtual_bucket(t_[static_cast<std::uint32_t>(k)]));
+      for (std::int32_t k = overflow_; k != kNone; k = nodes_[static_cast<std::uint32_t>(k)].next)
+        lo = std::min(lo, virtual_bucket(nodes_[static_cast<std::uint32_t>(k)].t));
       start_window(lo);
       continue;
     }
     const std::int32_t head = ring_[static_cast<std::size_t>(static_cast<std::uint64_t>(cur_) & (nb_ - 1))];
     if (head != kNone) {
       auto best = static_cast<std::uint32_t>(head);
-      for (std::int32_t k = next_[best]; k != kNone; k = next_[static_cast<std::uint32_t>(k)]) {
+      for (std::int32_t k = nodes_[best].next; k != kNone; k = nodes_[static_cast<std::uint32_t>(k)].next) {
         const auto leaf = static_cast<std::uint32_t>(k);
-        if (t_[leaf] < t_[best] || (t_[leaf] == t_[best] && leaf < best)) best = leaf;
+        if (nodes_[leaf].t < nodes_[best].t || (nodes_[leaf].t == nodes_[best].t && leaf < best)) best = leaf;
       }
       min_leaf_ = best;
       min_valid_ = true;
@@ -116,20 +115,20 @@ void EventCalendar::find_min() {
 }
 
 bool EventCalendar::consistent() const {
-  const std::size_t n = t_.size();
+  const std::size_t n = nodes_.size();
   std::vector<char> seen(n, 0);
   auto walk = [&](std::int32_t head, std::int32_t where) {
     std::int32_t prev = kNone;
-    for (std::int32_t k = head; k != kNone; k = next_[static_cast<std::uint32_t>(k)]) {
+    for (std::int32_t k = head; k != kNone; k = nodes_[static_cast<std::uint32_t>(k)].next) {
       const auto leaf = static_cast<std::uint32_t>(k);
-      if (leaf >= n || seen[leaf] || where_[leaf] != where || prev_[leaf] != prev) return false;
+      if (leaf >= n || seen[leaf] || nodes_[leaf].where != where || nodes_[leaf].prev != prev) return false;
       seen[leaf] = 1;
-      if (where == kInfinite ? t_[leaf] != kNever : t_[leaf] == kNever) return false;
+      if (where == kInfinite ? nodes_[leaf].t != kNever : nodes_[leaf].t == kNever) return false;
       if (where == kOverflow &&
-          std::max(cur_, static_cast<std::int64_t>(std::min(t_[leaf] * inv_width_, 4.0e18))) < window_end_)
+          std::max(cur_, static_cast<std::int64_t>(std::min(nodes_[leaf].t * inv_width_, 4.0e18))) < window_end_)
         return false;  // an overflow key the window has reached
       if (where >= 0) {
-        const std::int64_t v = std::max(cur_, static_cast<std::int64_t>(t_[leaf] * inv_width_));
+        const std::int64_t v = std::max(cur_, static_cast<std::int64_t>(nodes_[leaf].t * inv_width_));
         if (v >= window_end_ || static_cast<std::int32_t>(static_cast<std::uint64_t>(v) & (nb_ - 1)) != where)
           return false;
       }
@@ -144,8 +143,8 @@ bool EventCalendar::consistent() const {
   if (min_valid_) {
     std::uint32_t best = 0;
     for (std::uint32_t i = 1; i < n; ++i)
-      if (t_[i] < t_[best]) best = i;
-    if (n > 0 && best != min_leaf_ && t_[best] != kNever) return false;
+      if (nodes_[i].t < nodes_[best].t) best = i;
+    if (n > 0 && best != min_leaf_ && nodes_[best].t != kNever) return false;
   }
   return true;
 }

@@ -36,7 +36,7 @@ class EventCalendar {
 
   void set(std::size_t leaf, double t) {
     unlink(static_cast<std::uint32_t>(leaf));
-    t_[leaf] = t;
+    nodes_[leaf].t = t;
     link(static_cast<std::uint32_t>(leaf));
   }
   // The leaf with the earliest key (not const: it advances the current bucket and caches).
@@ -44,9 +44,9 @@ class EventCalendar {
     if (!min_valid_) find_min();
     return min_leaf_;
   }
-  [[nodiscard]] double top_time() { return t_[top()]; }
-  [[nodiscard]] double time(std::size_t leaf) const { return t_[leaf]; }
-  [[nodiscard]] std::size_t leaves() const { return t_.size(); }
+  [[nodiscard]] double top_time() { return nodes_[top()].t; }
+  [[nodiscard]] double time(std::size_t leaf) const { return nodes_[leaf].t; }
+  [[nodiscard]] std::size_t leaves() const { return nodes_.size(); }
   [[nodiscard]] double bucket_width() const { return width_; }
   // Subtracts dt from every key (time re-basing) and rebuilds.
   void shift(double dt);
@@ -66,7 +66,7 @@ class EventCalendar {
     return b < cur_ ? cur_ : b;                   // a key before the current bucket belongs to it (it is the minimum)
   }
   void link(std::uint32_t leaf) {
-    const double t = t_[leaf];
+    const double t = nodes_[leaf].t;
     std::int32_t where;
     if (t == kNever) {
       where = kInfinite;
@@ -76,28 +76,28 @@ class EventCalendar {
         where = static_cast<std::int32_t>(static_cast<std::uint64_t>(v) & (nb_ - 1));
         ++ring_count_;
         // A key entering the current bucket may be the new minimum.
-        if (v == cur_ && min_valid_ && (t < t_[min_leaf_] || (t == t_[min_leaf_] && leaf < min_leaf_)))
+        if (v == cur_ && min_valid_ && (t < nodes_[min_leaf_].t || (t == nodes_[min_leaf_].t && leaf < min_leaf_)))
           min_leaf_ = leaf;
       } else {
         where = kOverflow;
       }
     }
-    where_[leaf] = where;
+    nodes_[leaf].where = where;
     std::int32_t& head = head_of(where);
-    prev_[leaf] = kNone;
-    next_[leaf] = head;
-    if (head != kNone) prev_[static_cast<std::uint32_t>(head)] = static_cast<std::int32_t>(leaf);
+    nodes_[leaf].prev = kNone;
+    nodes_[leaf].next = head;
+    if (head != kNone) nodes_[static_cast<std::uint32_t>(head)].prev = static_cast<std::int32_t>(leaf);
     head = static_cast<std::int32_t>(leaf);
   }
   void unlink(std::uint32_t leaf) {
-    const std::int32_t where = where_[leaf];
-    const std::int32_t p = prev_[leaf], n = next_[leaf];
+    const std::int32_t where = nodes_[leaf].where;
+    const std::int32_t p = nodes_[leaf].prev, n = nodes_[leaf].next;
     if (p != kNone) {
-      next_[static_cast<std::uint32_t>(p)] = n;
+      nodes_[static_cast<std::uint32_t>(p)].next = n;
     } else {
       head_of(where) = n;
     }
-    if (n != kNone) prev_[static_cast<std::uint32_t>(n)] = p;
+    if (n != kNone) nodes_[static_cast<std::uint32_t>(n)].prev = p;
     if (where >= 0) --ring_count_;
     if (leaf == min_leaf_) min_valid_ = false;  // removing any other key leaves the minimum
   }
@@ -111,8 +111,13 @@ class EventCalendar {
   static constexpr double kFar = 4.0e18;
   static constexpr std::int64_t kFarBucket = INT64_MAX / 4;
 
-  std::vector<double> t_;
-  std::vector<std::int32_t> prev_, next_, where_;
+  // Per leaf, everything an update touches in one record (one cache line access, not four).
+  struct Node {
+    double t = kNever;
+    std::int32_t prev = kNone, next = kNone;
+    std::int32_t where = kInfinite;
+  };
+  std::vector<Node> nodes_;
   std::vector<std::int32_t> ring_;
   std::int32_t overflow_ = kNone, infinite_ = kNone;
   std::uint64_t nb_ = 1;        // ring size, a power of two

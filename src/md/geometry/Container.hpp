@@ -9,11 +9,6 @@
 
 namespace granclock::md {
 
-struct BoundaryHit {
-  double dt = kNever;
-  std::uint16_t id = 0;
-};
-
 class Container {
  public:
   void add(const PlaneWall& w) { planes_.push_back(w); }
