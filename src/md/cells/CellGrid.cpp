@@ -113,6 +113,13 @@ int CellGrid::entering_layer(const std::array<int, 3>& c, int axis, int dir, std
     for (int k = 0; k < 9; ++k) out[k] = static_cast<std::uint32_t>(base + off[k]);
     return 9;
   }
+  if (interior_floor(c)) {  // the floor layer: nothing below it; x, y transits see 6 cells
+    if (axis == 2) return 0;  // arrived from above: the layer below the floor does not exist
+    const auto base = static_cast<std::int32_t>(linear_wrapped(c[0], c[1], 0));
+    const auto& off = offset9_[2 * axis + (dir > 0 ? 1 : 0)];
+    for (int k = 0; k < 6; ++k) out[k] = static_cast<std::uint32_t>(base + off[3 + k]);  // the dz = 0, +1 rows
+    return 6;
+  }
   return entering_layer_general(c, axis, dir, out);
 }
 

@@ -96,9 +96,12 @@ class CellGrid {
   // gather_bound(nc) entries: slots are copied four at a time (reading into the next block or the
   // padding at the end) and may write up to three entries past the returned count.
   std::size_t gather(const std::uint32_t* cells, int nc, std::uint32_t* out) const {
+    // Locals: stores through `out` could alias the members, which would be reloaded per cell.
+    const std::uint32_t* const blocks = blocks_.data();
+    const std::size_t stride = stride_;
     std::size_t w = 0;
     for (int k = 0; k < nc; ++k) {
-      const std::uint32_t* b = block(cells[k]);
+      const std::uint32_t* b = blocks + cells[k] * stride;
       const std::uint32_t m = b[0];
       std::memcpy(out + w, b + 1, 4 * sizeof(std::uint32_t));  // the common case: at most 3 occupants
       for (std::uint32_t s = 4; s < m; s += 4) std::memcpy(out + w + s, b + 1 + s, 4 * sizeof(std::uint32_t));
