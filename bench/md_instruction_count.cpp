@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   } else {  // as the bilayer cases
     c.cell.K = 1;
     c.cell.Lx = c.cell.Ly = 60;
+    c.cell.cyclic = false;  // as the bench: walls all round
     c.gas.N0 = 1600;
     c.drive.v_prime = std::atof(argv[2]);
   }

@@ -40,6 +40,7 @@ Config driven_bilayer(double v_prime) {
   Config c;  // MODEL.md defaults: e = e_w = 0.9, m_h/m_l = 8, phi_h = 0.2, g = 1, saw-tooth floor
   c.cell.K = 1;
   c.cell.Lx = c.cell.Ly = 60;
+  c.cell.cyclic = false;  // walls all round (a cyclic cell of one compartment would be periodic in x)
   c.gas.N0 = 1600;
   c.drive.v_prime = v_prime;
   return c;
