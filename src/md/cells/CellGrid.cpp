@@ -53,7 +53,8 @@ CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, d
 void CellGrid::grow() {
   const std::uint32_t stride = 2 * stride_;
   std::vector<std::uint32_t> blocks(cells_ * stride + 4, 0);
-  for (std::size_t c = 0; c < cells_; ++c) std::copy_n(&blocks_[c * stride_], 1 + blocks_[c * stride_], &blocks[c * stride]);
+  for (std::size_t c = 0; c < cells_; ++c)
+    std::copy_n(&blocks_[c * stride_], 1 + blocks_[c * stride_], &blocks[c * stride]);
   blocks_.swap(blocks);
   stride_ = stride;
   cap_ = stride - 1;
@@ -113,7 +114,7 @@ int CellGrid::entering_layer(const std::array<int, 3>& c, int axis, int dir, std
     for (int k = 0; k < 9; ++k) out[k] = static_cast<std::uint32_t>(base + off[k]);
     return 9;
   }
-  if (interior_floor(c)) {  // the floor layer: nothing below it; x, y transits see 6 cells
+  if (interior_floor(c)) {    // the floor layer: nothing below it; x, y transits see 6 cells
     if (axis == 2) return 0;  // arrived from above: the layer below the floor does not exist
     const auto base = static_cast<std::int32_t>(linear_wrapped(c[0], c[1], 0));
     const auto& off = offset9_[2 * axis + (dir > 0 ? 1 : 0)];

@@ -149,7 +149,7 @@ class CellGrid {
     std::uint32_t cell;        // linear (wrapped) cell
     std::uint32_t slot;        // slot within the cell's block
   };
-  std::vector<Membership> member_;  // per sphere
+  std::vector<Membership> member_;                        // per sphere
   std::array<std::int32_t, 27> offset27_{};               // interior neighbourhood, in scan order
   std::array<std::array<std::int32_t, 9>, 6> offset9_{};  // interior entering layers, [2 axis + (dir > 0)]
 };
