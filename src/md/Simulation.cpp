@@ -301,8 +301,8 @@ void Simulation::predict(std::uint32_t i) {
   schedule(i);
 }
 
-// The next crossing of a face of sphere i's cell along one axis, from its state now, into the
-// transit cache. Between two changes of velocity a crossing along one axis leaves the crossing
+// The next crossing of a face of sphere i's cell along one axis, from its state now, into its
+// Prediction (face_t, face_dir). Between two changes of velocity a crossing along one axis leaves the crossing
 // times of the other two unchanged (the motions along the axes are independent and the cell
 // coordinates of the other axes stay), so a transit recomputes only its own axis.
 template <int axis>
