@@ -2,6 +2,7 @@
 # No file I/O and no CLI here; granclock md / bench live in src/cli.
 add_library(granclock_md STATIC
   Simulation.cpp
+  PairScan.cpp
   MdSystem.cpp
   events/EventTree.cpp
   events/EventCalendar.cpp

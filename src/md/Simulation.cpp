@@ -6,6 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "md/PairScan.hpp"
+
 namespace granclock::md {
 
 const char* to_string(EventKind k) {
@@ -103,6 +105,7 @@ void Simulation::allocate(const std::vector<SphereInit>& spheres) {
   last_contact_.assign(n, -kNever);
   pred_.assign(n, Prediction{});
   file_boundaries();
+  vector_scan_ = setup_.vector_scan && cpu_has_avx2();
   for (std::size_t i = 0; i < n; ++i) {
     const auto& s = spheres[i];
     kin_[i] = Kinematics{s.x, s.y, s.z, 0.0, s.vx, s.vy, s.vz, 0.0};
@@ -221,66 +224,31 @@ void Simulation::scan_cells(std::uint32_t i, const std::uint32_t* cells, int nc)
 }
 
 // kImages: bit a set = minimum-image correction along axis a (periodic axes); the corrections
-// of the other axes are left out (on a bounded axis they add 0).
+// of the other axes are left out (on a bounded axis they add 0). Without images the AVX2 loop
+// runs where the CPU has it: the same result as the scalar loop, bit for bit (PairScan.hpp).
 template <int kImages>
 void Simulation::scan_cells_impl(std::uint32_t i, const std::uint32_t* cells, int nc) {
-  const Kinematics& k = kin_[i];
-  const double g = setup_.g;
-  const double Lx = grid_.extent(0), Ly = grid_.extent(1), Lz = grid_.extent(2);
-  // Minimum image on periodic axes; infinite half-lengths on bounded axes mean "no image".
-  const double hx = grid_.periodic(0) ? 0.5 * Lx : kNever, hy = grid_.periodic(1) ? 0.5 * Ly : kNever,
-               hz = grid_.periodic(2) ? 0.5 * Lz : kNever;
+  PairScan scan{kin_[i], now_, setup_.g, sigma2_};
+  if constexpr (kImages != 0) {
+    scan.Lx = grid_.extent(0), scan.Ly = grid_.extent(1), scan.Lz = grid_.extent(2);
+    scan.hx = 0.5 * scan.Lx, scan.hy = 0.5 * scan.Ly, scan.hz = 0.5 * scan.Lz;
+  }
   Prediction& pc = pred_[i];
-  double best_dt = pc.pair_t - now_;
-  double inv_best = 1.0 / best_dt;  // 0 when there is no contact yet
-  std::int64_t best_j = -1;
+  scan.best_dt = pc.pair_t - now_;
+  scan.inv_best = 1.0 / scan.best_dt;  // 0 when there is no contact yet
   const std::size_t bound = grid_.gather_bound(nc);
   if (scan_buffer_.size() < bound) scan_buffer_.resize(bound);
   std::uint32_t* const candidates = scan_buffer_.data();
   const std::size_t m = grid_.gather(cells, nc, candidates);
-  {
-    for (std::size_t jj = 0; jj < m; ++jj) {
-      const std::uint32_t j = candidates[jj];
-      if (j == i) continue;
-      const Kinematics& o = kin_[j];
-      const double dtj = now_ - o.t;
-      double rx = o.x + o.vx * dtj - k.x;
-      double ry = o.y + o.vy * dtj - k.y;
-      double rz = o.z + (o.vz - 0.5 * g * dtj) * dtj - k.z;
-      if constexpr ((kImages & 1) != 0) {
-        rx += rx < -hx ? Lx : 0.0;
-        rx -= rx > hx ? Lx : 0.0;
-      }
-      if constexpr ((kImages & 2) != 0) {
-        ry += ry < -hy ? Ly : 0.0;
-        ry -= ry > hy ? Ly : 0.0;
-      }
-      if constexpr ((kImages & 4) != 0) {
-        rz += rz < -hz ? Lz : 0.0;
-        rz -= rz > hz ? Lz : 0.0;
-      }
-      const double vx = o.vx - k.vx, vy = o.vy - k.vy, vz = o.vz - g * dtj - k.vz;
-      // pair_contact_time(), reorganised so that the common case (no contact before the current
-      // best) is decided without sqrt or division and with one well-predicted branch:
-      // t = c / (sqrt(disc) - b) < best  <=>  sqrt(disc) > c / best + b = q.
-      const double b = rx * vx + ry * vy + rz * vz;
-      const double cc = rx * rx + ry * ry + rz * rz - sigma2_;
-      const double disc = b * b - (vx * vx + vy * vy + vz * vz) * cc;
-      const double q = cc * inv_best + b;
-      const bool candidate = (b < 0.0) & (disc >= 0.0) & ((q < 0.0) | (q * q < disc));
-      if (candidate) {
-        const double dt = cc <= 0.0 ? 0.0 : cc / (std::sqrt(disc) - b);
-        if (dt < best_dt) {
-          best_dt = dt;
-          inv_best = 1.0 / dt;
-          best_j = j;
-        }
-      }
-    }
+  if (kImages == 0 && vector_scan_ && m >= 4) {  // at least one group of four
+    const PairScan done = scan_pairs_avx2(scan, kin_.data(), candidates, m, i);
+    scan.best_dt = done.best_dt, scan.inv_best = done.inv_best, scan.best_j = done.best_j;
+  } else {
+    scan_pairs_scalar<kImages>(scan, kin_.data(), candidates, m, i);
   }
-  if (best_j >= 0) {
-    pc.pair_t = now_ + best_dt;
-    pc.partner = static_cast<std::uint32_t>(best_j);
+  if (scan.best_j >= 0) {
+    pc.pair_t = now_ + scan.best_dt;
+    pc.partner = static_cast<std::uint32_t>(scan.best_j);
     pc.partner_count = count_[pc.partner];
   }
 }

@@ -27,7 +27,8 @@ struct SimulationSetup {
   Container container;
   std::int64_t check_every = 0;  // invariant checks every this many events (0: never)
   double rebase_interval = 64.0;
-  double min_cell = 0.0;  // smallest cell side; 0 (or anything below sigma) means sigma
+  double min_cell = 0.0;    // smallest cell side; 0 (or anything below sigma) means sigma
+  bool vector_scan = true;  // the AVX2 pair scan where the CPU has it (same results as the scalar one)
 };
 
 struct SphereInit {
@@ -195,6 +196,7 @@ class Simulation {
   std::array<std::vector<std::uint32_t>, 3> boundary_layers_;
   std::array<std::vector<std::uint16_t>, 3> boundary_ids_;
   std::vector<std::uint32_t> scan_buffer_;  // the gathered candidates of one neighbour scan
+  bool vector_scan_ = false;                // setup_.vector_scan and the CPU has AVX2
 };
 
 }  // namespace granclock::md

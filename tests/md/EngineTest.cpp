@@ -6,9 +6,11 @@
 #include <cstring>
 #include <optional>
 #include <set>
+#include <utility>
 #include <vector>
 
 #include "MdTestUtil.hpp"
+#include "md/PairScan.hpp"
 
 namespace granclock::md {
 namespace {
@@ -80,6 +82,28 @@ TEST(Engine, SameConfigAndSeedGiveBitIdenticalTrajectories) {
   Simulation d = make_simulation(other);
   d.run_until(40.0);
   EXPECT_NE(snapshot(d), sa);
+}
+
+// The AVX2 pair scan (where the CPU has it) must give the scalar scan's results, so the two runs
+// are the same bit for bit: a dense periodic box (many candidates per scan) and a driven cell.
+TEST(Engine, VectorPairScanGivesTheScalarTrajectoryBitForBit) {
+  if (!cpu_has_avx2()) GTEST_SKIP() << "no AVX2 on this CPU: only the scalar scan runs";
+  const std::pair<Config, double> cases[] = {{periodic_config(600, 0.35, 1.0, 3), 10.0},
+                                             {cell_config(2, 500, 9), 120.0}};
+  for (const auto& [c, t_end] : cases) {
+    SimulationSetup scalar = make_setup(c), vector = make_setup(c);
+    scalar.vector_scan = false;
+    vector.vector_scan = true;
+    Simulation a(scalar, initial_state(c)), b(vector, initial_state(c));
+    a.run_until(t_end);
+    b.run_until(t_end);
+    EXPECT_GT(a.stats().pairs(), 10000u);
+    EXPECT_EQ(a.stats().pairs(), b.stats().pairs());
+    EXPECT_EQ(a.events_processed(), b.events_processed());
+    const auto sa = snapshot(a), sb = snapshot(b);
+    ASSERT_EQ(sa.size(), sb.size());
+    EXPECT_EQ(std::memcmp(sa.data(), sb.data(), sa.size() * sizeof(double)), 0);
+  }
 }
 
 // Checkpoints: a run continued from the state at a re-basing is the uninterrupted run, bit for bit

@@ -1,0 +1,87 @@
+#pragma once
+// The inner loop of the neighbour scan: the earliest contact of one sphere with a list of
+// candidate spheres, before the best contact found so far. A scalar loop (the reference, with the
+// minimum-image corrections a periodic axis needs) and an AVX2 loop for the common case without
+// images, which tests four candidates at a time and re-decides every candidate it cannot reject
+// with the scalar step, in order: its result is the scalar result, bit for bit.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "md/Kinematics.hpp"
+
+namespace granclock::md {
+
+struct PairScan {
+  const Kinematics& k;  // the scanning sphere, at time `now`
+  double now = 0, g = 0, sigma2 = 4;
+  // Minimum images: box lengths and half lengths (only the axes named by kImages are used).
+  double Lx = 0, Ly = 0, Lz = 0, hx = 0, hy = 0, hz = 0;
+  double best_dt = kNever;  // relative to now
+  double inv_best = 0.0;    // 1 / best_dt (0 while there is no contact)
+  std::int64_t best_j = -1;
+
+  // One candidate j (state o at its own time stamp). kImages: bit a set = minimum-image
+  // correction along axis a.
+  template <int kImages>
+  [[gnu::always_inline]] void consider(const Kinematics& o, std::uint32_t j) {
+    const double dtj = now - o.t;
+    double rx = o.x + o.vx * dtj - k.x;
+    double ry = o.y + o.vy * dtj - k.y;
+    double rz = o.z + (o.vz - 0.5 * g * dtj) * dtj - k.z;
+    if constexpr ((kImages & 1) != 0) {
+      rx += rx < -hx ? Lx : 0.0;
+      rx -= rx > hx ? Lx : 0.0;
+    }
+    if constexpr ((kImages & 2) != 0) {
+      ry += ry < -hy ? Ly : 0.0;
+      ry -= ry > hy ? Ly : 0.0;
+    }
+    if constexpr ((kImages & 4) != 0) {
+      rz += rz < -hz ? Lz : 0.0;
+      rz -= rz > hz ? Lz : 0.0;
+    }
+    const double vx = o.vx - k.vx, vy = o.vy - k.vy, vz = o.vz - g * dtj - k.vz;
+    // pair_contact_time(), reorganised so that the common case (no contact before the current
+    // best) is decided without sqrt or division and with one well-predicted branch:
+    // t = c / (sqrt(disc) - b) < best  <=>  sqrt(disc) > c / best + b = q.
+    const double b = rx * vx + ry * vy + rz * vz;
+    const double cc = rx * rx + ry * ry + rz * rz - sigma2;
+    const double disc = b * b - (vx * vx + vy * vy + vz * vz) * cc;
+    const double q = cc * inv_best + b;
+    const bool candidate = (b < 0.0) & (disc >= 0.0) & ((q < 0.0) | (q * q < disc));
+    if (candidate) {
+      const double dt = cc <= 0.0 ? 0.0 : cc / (std::sqrt(disc) - b);
+      if (dt < best_dt) {
+        best_dt = dt;
+        inv_best = 1.0 / dt;
+        best_j = j;
+      }
+    }
+  }
+};
+
+// Candidates kin[cand[0 .. m)], skipping `self`, in order. Inlined into the scan: it is the hot
+// loop of the engine.
+template <int kImages>
+[[gnu::always_inline]] inline void scan_pairs_scalar(PairScan& s, const Kinematics* kin, const std::uint32_t* cand,
+                                                     std::size_t m, std::uint32_t self) {
+  PairScan l = s;  // a copy of its own, which the compiler can keep in registers
+  for (std::size_t jj = 0; jj < m; ++jj) {
+    const std::uint32_t j = cand[jj];
+    if (j == self) continue;
+    l.consider<kImages>(kin[j], j);
+  }
+  s.best_dt = l.best_dt;
+  s.inv_best = l.inv_best;
+  s.best_j = l.best_j;
+}
+
+// The same as scan_pairs_scalar<0> (no images), four candidates at a time; returns the scan with
+// its best contact updated (taken and returned by value, so that the caller's scan can stay in
+// registers). Call only where cpu_has_avx2() says so.
+[[nodiscard]] PairScan scan_pairs_avx2(PairScan s, const Kinematics* kin, const std::uint32_t* cand, std::size_t m,
+                                       std::uint32_t self);
+[[nodiscard]] bool cpu_has_avx2();
+
+}  // namespace granclock::md

@@ -1,0 +1,48 @@
+// The pair scan kernel: the AVX2 loop gives the scalar loop's result (earliest contact and partner)
+// on random candidate lists, with ties, overlaps, receding pairs, a best already set and lists of
+// every length modulo four.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "md/PairScan.hpp"
+
+namespace granclock::md {
+namespace {
+
+TEST(PairScan, VectorLoopGivesTheScalarResult) {
+  if (!cpu_has_avx2()) GTEST_SKIP() << "no AVX2 on this CPU";
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> pos(-4.0, 4.0), vel(-2.0, 2.0), age(0.0, 0.3);
+  int contacts = 0, ties = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const std::size_t n = 1 + trial % 23;
+    std::vector<Kinematics> kin(n + 1);
+    const double now = 1.0;
+    for (auto& o : kin) o = Kinematics{pos(rng), pos(rng), pos(rng), now - age(rng), vel(rng), vel(rng), vel(rng), 0.0};
+    if (trial % 5 == 0 && n >= 3) kin[2] = kin[1];  // an exact duplicate: equal contact times, the first must win
+    kin[n] = Kinematics{0.0, 0.0, 0.0, now, 0.3, -0.2, 0.1, 0.0};  // the scanning sphere
+    std::vector<std::uint32_t> cand;
+    for (std::uint32_t j = 0; j <= n; ++j) cand.push_back(j);  // includes itself (must be skipped)
+    PairScan s{kin[n], now, trial % 2 == 0 ? 1.0 : 0.0, 4.0};
+    if (trial % 3 == 0) {  // a contact already known
+      s.best_dt = 0.5;
+      s.inv_best = 2.0;
+    }
+    PairScan a = s;
+    scan_pairs_scalar<0>(a, kin.data(), cand.data(), cand.size(), static_cast<std::uint32_t>(n));
+    const PairScan b = scan_pairs_avx2(s, kin.data(), cand.data(), cand.size(), static_cast<std::uint32_t>(n));
+    ASSERT_EQ(a.best_j, b.best_j) << "trial " << trial;
+    ASSERT_EQ(a.best_dt, b.best_dt) << "trial " << trial;
+    ASSERT_EQ(a.inv_best, b.inv_best) << "trial " << trial;
+    contacts += a.best_j >= 0 ? 1 : 0;
+    ties += trial % 5 == 0 && a.best_j == 1 ? 1 : 0;
+  }
+  EXPECT_GT(contacts, 1000);  // the lists do hold contacts to find
+  EXPECT_GT(ties, 10);        // and duplicates that tie
+}
+
+}  // namespace
+}  // namespace granclock::md
