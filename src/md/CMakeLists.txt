@@ -10,4 +10,6 @@ add_library(granclock_md STATIC
 add_library(granclock::md ALIAS granclock_md)
 target_link_libraries(granclock_md PUBLIC granclock::core random123 PRIVATE granclock::warnings)
 # sqrt without errno lets the contact-time loop vectorise; results are unchanged (IEEE sqrt).
-target_compile_options(granclock_md PRIVATE -fno-math-errno)
+# No contraction into FMA (which -march=native would allow): the AVX2 pair scan must round as the
+# scalar one does, and results must not depend on the target machine's instruction set.
+target_compile_options(granclock_md PRIVATE -fno-math-errno -ffp-contract=off)
