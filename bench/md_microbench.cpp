@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "md/Kinematics.hpp"
+#include "md/PairScan.hpp"
 #include "md/events/EventCalendar.hpp"
 #include "md/events/EventTree.hpp"
 
@@ -53,6 +54,60 @@ void BM_PairContactTime(benchmark::State& state) {
   state.counters["hit_fraction"] = static_cast<double>(hits) / static_cast<double>(state.iterations() * n);
 }
 BENCHMARK(BM_PairContactTime);
+
+// The engine's neighbour scan kernel on lists of `range(0)` candidates (a full prediction in the
+// dense periodic case has about 20): the scalar loop and the AVX2 loop (same results).
+struct CandidateLists {
+  std::vector<Kinematics> kin;
+  std::vector<std::uint32_t> cand;
+  std::size_t lists, per_list;
+  CandidateLists(std::size_t lists_, std::size_t per_list_) : lists(lists_), per_list(per_list_) {
+    std::mt19937_64 rng(5);
+    // Neighbours within the 27 cells of side sigma = 2 around the scanning sphere at the origin,
+    // none overlapping it.
+    std::uniform_real_distribution<double> pos(-4.0, 4.0), vel(-1.0, 1.0), age(0.0, 0.2);
+    kin.resize(lists * (per_list + 1));
+    for (std::size_t i = 0; i < kin.size(); ++i) {
+      double x, y, z;
+      do {
+        x = pos(rng), y = pos(rng), z = pos(rng);
+      } while (x * x + y * y + z * z < 4.0);
+      const bool self = i % (per_list + 1) == per_list;
+      kin[i] = self ? Kinematics{0, 0, 0, 1.0, vel(rng), vel(rng), vel(rng), 0.0}
+                    : Kinematics{x, y, z, 1.0 - age(rng), vel(rng), vel(rng), vel(rng), 0.0};
+    }
+    cand.resize(kin.size());
+    for (std::uint32_t j = 0; j < cand.size(); ++j) cand[j] = j;
+  }
+};
+
+template <bool kVector>
+void BM_PairScan(benchmark::State& state) {
+  if (kVector && !cpu_has_avx2()) {
+    state.SkipWithError("no AVX2 on this CPU");
+    return;
+  }
+  const auto per_list = static_cast<std::size_t>(state.range(0));
+  const CandidateLists c(256, per_list);
+  std::int64_t found = 0;
+  for (auto _ : state) {
+    for (std::size_t l = 0; l < c.lists; ++l) {
+      const std::size_t first = l * (per_list + 1);
+      const auto self = static_cast<std::uint32_t>(first + per_list);  // the last of each list scans the others
+      PairScan s{c.kin[self], 1.0, 1.0, 4.0};
+      if constexpr (kVector) {
+        s.best_j = scan_pairs_avx2(s, c.kin.data(), &c.cand[first], per_list, self).j;
+      } else {
+        scan_pairs_scalar<0>(s, c.kin.data(), &c.cand[first], per_list, self);
+      }
+      found += s.best_j;
+    }
+  }
+  benchmark::DoNotOptimize(found);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * c.lists * per_list));
+}
+BENCHMARK(BM_PairScan<false>)->Arg(4)->Arg(20)->Arg(60);
+BENCHMARK(BM_PairScan<true>)->Arg(4)->Arg(20)->Arg(60);
 
 void BM_GapClosingTimeUnderGravity(benchmark::State& state) {
   const std::size_t n = 4096;

@@ -19,8 +19,9 @@ bool cpu_has_avx2() {
 // (q = c / best + b grows with 1 / best for c > 0), so a lane rejected with the older best is
 // rejected by the scalar step too, and every lane not rejected is re-decided by the scalar step,
 // in order.
-__attribute__((target("avx2"))) PairScan scan_pairs_avx2(PairScan s, const Kinematics* kin, const std::uint32_t* cand,
-                                                         std::size_t m, std::uint32_t self) {
+__attribute__((target("avx2"))) PairBest scan_pairs_avx2(const PairScan& scan, const Kinematics* kin,
+                                                         const std::uint32_t* cand, std::size_t m, std::uint32_t self) {
+  PairScan s = scan;  // a copy of its own, which the compiler can keep in registers
   const __m256d now = _mm256_set1_pd(s.now), g = _mm256_set1_pd(s.g), half_g = _mm256_set1_pd(0.5 * s.g);
   const __m256d kx = _mm256_set1_pd(s.k.x), ky = _mm256_set1_pd(s.k.y), kz = _mm256_set1_pd(s.k.z);
   const __m256d kvx = _mm256_set1_pd(s.k.vx), kvy = _mm256_set1_pd(s.k.vy), kvz = _mm256_set1_pd(s.k.vz);
@@ -69,7 +70,7 @@ __attribute__((target("avx2"))) PairScan scan_pairs_avx2(PairScan s, const Kinem
     }
   }
   scan_pairs_scalar<0>(s, kin, cand + jj, m - jj, self);
-  return s;
+  return {s.best_dt, s.inv_best, s.best_j};
 }
 
 #else
@@ -77,10 +78,11 @@ __attribute__((target("avx2"))) PairScan scan_pairs_avx2(PairScan s, const Kinem
 bool cpu_has_avx2() {
   return false;
 }
-PairScan scan_pairs_avx2(PairScan s, const Kinematics* kin, const std::uint32_t* cand, std::size_t m,
+PairBest scan_pairs_avx2(const PairScan& scan, const Kinematics* kin, const std::uint32_t* cand, std::size_t m,
                          std::uint32_t self) {
+  PairScan s = scan;
   scan_pairs_scalar<0>(s, kin, cand, m, self);
-  return s;
+  return {s.best_dt, s.inv_best, s.best_j};
 }
 
 #endif

@@ -77,11 +77,15 @@ template <int kImages>
   s.best_j = l.best_j;
 }
 
-// The same as scan_pairs_scalar<0> (no images), four candidates at a time; returns the scan with
-// its best contact updated (taken and returned by value, so that the caller's scan can stay in
-// registers). Call only where cpu_has_avx2() says so.
-[[nodiscard]] PairScan scan_pairs_avx2(PairScan s, const Kinematics* kin, const std::uint32_t* cand, std::size_t m,
-                                       std::uint32_t self);
+// The best contact of a scan.
+struct PairBest {
+  double dt, inv;
+  std::int64_t j;
+};
+// The same as scan_pairs_scalar<0> (no images), four candidates at a time; returns the best
+// contact (s is not modified). Call only where cpu_has_avx2() says so.
+[[nodiscard]] PairBest scan_pairs_avx2(const PairScan& s, const Kinematics* kin, const std::uint32_t* cand,
+                                       std::size_t m, std::uint32_t self);
 [[nodiscard]] bool cpu_has_avx2();
 
 }  // namespace granclock::md

@@ -241,8 +241,8 @@ void Simulation::scan_cells_impl(std::uint32_t i, const std::uint32_t* cells, in
   std::uint32_t* const candidates = scan_buffer_.data();
   const std::size_t m = grid_.gather(cells, nc, candidates);
   if (kImages == 0 && vector_scan_ && m >= 4) {  // at least one group of four
-    const PairScan done = scan_pairs_avx2(scan, kin_.data(), candidates, m, i);
-    scan.best_dt = done.best_dt, scan.inv_best = done.inv_best, scan.best_j = done.best_j;
+    const PairBest best = scan_pairs_avx2(scan, kin_.data(), candidates, m, i);
+    scan.best_dt = best.dt, scan.inv_best = best.inv, scan.best_j = best.j;
   } else {
     scan_pairs_scalar<kImages>(scan, kin_.data(), candidates, m, i);
   }

@@ -33,10 +33,10 @@ TEST(PairScan, VectorLoopGivesTheScalarResult) {
     }
     PairScan a = s;
     scan_pairs_scalar<0>(a, kin.data(), cand.data(), cand.size(), static_cast<std::uint32_t>(n));
-    const PairScan b = scan_pairs_avx2(s, kin.data(), cand.data(), cand.size(), static_cast<std::uint32_t>(n));
-    ASSERT_EQ(a.best_j, b.best_j) << "trial " << trial;
-    ASSERT_EQ(a.best_dt, b.best_dt) << "trial " << trial;
-    ASSERT_EQ(a.inv_best, b.inv_best) << "trial " << trial;
+    const PairBest b = scan_pairs_avx2(s, kin.data(), cand.data(), cand.size(), static_cast<std::uint32_t>(n));
+    ASSERT_EQ(a.best_j, b.j) << "trial " << trial;
+    ASSERT_EQ(a.best_dt, b.dt) << "trial " << trial;
+    ASSERT_EQ(a.inv_best, b.inv) << "trial " << trial;
     contacts += a.best_j >= 0 ? 1 : 0;
     ties += trial % 5 == 0 && a.best_j == 1 ? 1 : 0;
   }
