@@ -10,6 +10,9 @@ namespace granclock {
 enum class MdGeometry { Cell, Periodic };
 // The floor of the cell: the driven saw-tooth plate of MODEL.md §3, or a fixed wall with e_wall.
 enum class FloorKind { Sawtooth, Fixed };
+// The neighbour-search grid of the cell: cells coarsened where the gas is dilute (layer plan from
+// the density profile at every re-basing), or one cell size everywhere. Speed only.
+enum class CellGrading { Density, Uniform };
 
 struct MdConfig {
   double t_c = 1e-5;  // TC model: a collision within t_c of a sphere's last one is elastic
@@ -22,6 +25,7 @@ struct MdConfig {
   double init_phi = 0.2;                // cell: packing fraction of the slab the spheres start in
   double grid_height = 128.0;           // cell: height covered by the cell grid before it wraps in z
   double cell_size = 2.0;               // smallest side of a grid cell; at least sigma = 2 (the interaction range)
+  CellGrading cell_grading = CellGrading::Density;
   std::int64_t check_every = 0;         // check all invariants every this many events (0: never)
   double rebase_interval = 64.0;        // re-base the time origin this often (time resolution)
   double progress_interval = 2.0;       // wall-clock seconds between progress lines (0: none)

@@ -31,6 +31,10 @@ std::vector<KeySpec> md_config_keys() {
                    "smallest side of a neighbour-search cell (>= sigma = 2); larger cells mean fewer cell "
                    "transits and more neighbours per prediction (a speed knob only)",
                    closed(2.0, 1e3)));
+  k.push_back(choice("md.cell_grading", &C::md, &MdConfig::cell_grading,
+                     "cell: neighbour-search cells coarsened where the gas is dilute (planned from the density "
+                     "profile at every re-basing) or md.cell_size everywhere (a speed knob only)",
+                     {"density", "uniform"}, {CellGrading::Density, CellGrading::Uniform}));
   k.push_back(integer("md.check_every", &C::md, &MdConfig::check_every, "events",
                       "check every invariant (overlaps, walls, cells, queue) every this many events; 0 = never",
                       closed(0, 9e18)));

@@ -48,6 +48,7 @@ SimulationSetup make_setup(const Config& cfg) {
   s.check_every = cfg.md.check_every;
   s.rebase_interval = cfg.md.rebase_interval;
   s.min_cell = cfg.md.cell_size;
+  s.graded_grid = cfg.md.cell_grading == CellGrading::Density;
   s.extent = {b.X, b.Y, b.Z};
   if (cfg.md.geometry == MdGeometry::Periodic) {
     for (double L : s.extent)

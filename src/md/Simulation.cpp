@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "md/PairScan.hpp"
+#include "md/cells/GridPlan.hpp"
 
 namespace granclock::md {
 
@@ -120,12 +121,9 @@ void Simulation::allocate(const std::vector<SphereInit>& spheres) {
 // positions, renumbering by cell, every event predicted from scratch, the next re-basing.
 void Simulation::start() {
   const std::size_t n = kin_.size();
+  plan_grid();
   grid_.clear();
-  for (std::uint32_t i = 0; i < n; ++i) {
-    std::array<int, 3> c{};
-    for (int a = 0; a < 3; ++a) c[a] = grid_.coordinate(a, coord_of(kin_[i], a));
-    grid_.insert(i, c);
-  }
+  for (std::uint32_t i = 0; i < n; ++i) grid_.insert(i, grid_.locate(kin_[i].x, kin_[i].y, kin_[i].z));
   system_ = {};
   system_seq_ = 0;
   for (auto& p : pred_) p = Prediction{};
@@ -179,22 +177,13 @@ Kinematics Simulation::state(std::uint32_t i) const {
 // Earliest contact of sphere i (at now_) with the spheres of the given cells, folded into its pair
 // cache. Contacts are computed without any time limit, so the cache is the minimum over every
 // pair examined since i's last full prediction (what transit() relies on).
-void Simulation::scan_cells(std::uint32_t i, const std::uint32_t* cells, int nc) {
-  // Minimum images are needed only along a periodic axis on which sphere i sits in an outer cell:
-  // from an inner cell the neighbours' cells, and so their positions (a sphere is inside its cell,
-  // up to round-off, until it transits), lie within 2 cells of it, which is less than half the box
-  // when the axis has at least 5 cells: the correction would never fire. Each combination gets its
-  // own instantiation, so inner cells pay for no correction at all.
-  if (!grid_.any_periodic()) {  // a cell with walls all round: no images at all
-    scan_cells_impl<0>(i, cells, nc);
-    return;
-  }
-  const auto& c = grid_.coord(i);
-  int mask = 0;
-  for (int a = 0; a < 3; ++a) {
-    const int n = grid_.cells(a);
-    if (grid_.periodic(a) && (n < 5 || c[a] == 0 || c[a] == n - 1)) mask |= 1 << a;
-  }
+void Simulation::scan_cells(std::uint32_t i, const std::uint32_t* cells, CellGrid::CellSet set) {
+  // Minimum images are needed only along a periodic axis on which the cells named wrap (or which
+  // has so few cells that any two are close, CellGrid::CellSet): otherwise the neighbours lie
+  // within a few cells, less than half the box. Each combination gets its own instantiation, so
+  // most scans pay for no correction at all.
+  const int nc = set.n;
+  const int mask = set.images;
   switch (mask) {
     case 0:
       scan_cells_impl<0>(i, cells, nc);
@@ -263,9 +252,8 @@ void Simulation::predict(std::uint32_t i) {
   find_face<1>(i);
   find_face<2>(i);
   pred_[i].pair_t = kNever;
-  std::uint32_t cells[27];
-  const int nc = grid_.neighbourhood(grid_.coord(i), cells);
-  scan_cells(i, cells, nc);
+  std::uint32_t cells[CellGrid::kMaxCells];
+  scan_cells(i, cells, grid_.neighbourhood(grid_.coord(i), cells));
   schedule(i);
 }
 
@@ -277,17 +265,18 @@ template <int axis>
 void Simulation::find_face(std::uint32_t i) {
   const Kinematics& k = kin_[i];
   const double g = setup_.g;
-  const int c = grid_.coord(i)[axis];
+  const std::array<int, 3>& c = grid_.coord(i);
   const double q = axis == 0 ? k.x : axis == 1 ? k.y : k.z;
   const double u = axis == 0 ? k.vx : axis == 1 ? k.vy : k.vz;
-  const double lo = c * grid_.cell_size(axis), hi = lo + grid_.cell_size(axis);
+  const CellGrid::Faces f = grid_.faces(axis, c);
+  const double lo = f.lo, hi = f.hi;
   double dt = kNever;
   int dir = 0;
   if (axis < 2 || g == 0.0) {
     // Uniform motion: only the face ahead can be reached, at gap / |u|; a face that cannot be
     // crossed (the outer cell of a bounded axis: a wall is there) gives no transit.
     dir = u > 0.0 ? 1 : -1;
-    if (u != 0.0 && grid_.can_leave(axis, c, dir)) {
+    if (u != 0.0 && (u > 0.0 ? f.up : f.down)) {
       dt = ((u > 0.0 ? hi : lo) - q) / u;  // >= 0 up to round-off
       dt = dt > 0.0 ? dt : 0.0;            // round-off past the face: cross now
     }
@@ -295,11 +284,11 @@ void Simulation::find_face(std::uint32_t i) {
     // z under gravity: a sphere moving up reaches the upper face, if at all, before its apex,
     // hence before it could fall back through the lower one: the lower face is solved for only
     // when the upper one is not reached (same result as the minimum of both, one square root less).
-    if (grid_.can_leave(2, c, +1) && (u > 0.0 || g < 0.0)) {
+    if (f.up && (u > 0.0 || g < 0.0)) {
       dt = gap_closing_time(hi - q, -u, g);
       dir = +1;
     }
-    if ((dt == kNever || g < 0.0) && grid_.can_leave(2, c, -1)) {  // g < 0: both faces, the earlier wins
+    if ((dt == kNever || g < 0.0) && f.down) {  // g < 0: both faces, the earlier wins
       const double dt_down = gap_closing_time(q - lo, u, -g);
       if (dt_down < dt) {
         dt = dt_down;
@@ -337,11 +326,13 @@ void Simulation::schedule(std::uint32_t i) {
 // prediction, as for pairs). A boundary can only be touched from the layers of its contact range,
 // so after a transit along an axis only the new layer of that axis needs examining.
 void Simulation::find_boundaries(std::uint32_t i, int axis) {
-  const auto& layers = boundary_layers_[axis];
-  const auto layer = static_cast<std::size_t>(grid_.coord(i)[axis]);
-  if (layer + 1 >= layers.size()) return;  // above every filed layer (the unbounded z)
-  for (std::uint32_t k = layers[layer]; k < layers[layer + 1]; ++k) {
-    const std::uint16_t b = boundary_ids_[axis][k];
+  const std::array<int, 3>& c = grid_.coord(i);
+  const BoundaryFiling& f =
+      axis == 2 ? z_filing_ : xy_filing_[2 * static_cast<std::size_t>(grid_.plane_of(c[2])) + static_cast<std::size_t>(axis)];
+  const auto layer = static_cast<std::size_t>(c[axis]);
+  if (layer + 1 >= f.start.size()) return;  // above every filed layer (the unbounded z)
+  for (std::uint32_t k = f.start[layer]; k < f.start[layer + 1]; ++k) {
+    const std::uint16_t b = f.ids[k];
     const double dt = setup_.container.contact_time(b, kin_[i], setup_.radius, setup_.g);
     if (now_ + dt < pred_[i].wall_t) {
       pred_[i].wall_t = now_ + dt;
@@ -350,34 +341,73 @@ void Simulation::find_boundaries(std::uint32_t i, int axis) {
   }
 }
 
-// Files every boundary under the cell layers (along the axis of its contact range) from which a
-// sphere can touch it. The range is widened by a round-off margin, so a contact exactly on a cell
-// face is filed under both layers.
+// Files every boundary under the cell layers (along the axis of its contact range; along x and y
+// in every plane of the grid) from which a sphere can touch it. The range is widened by a
+// round-off margin, so a contact exactly on a cell face is filed under both layers.
 void Simulation::file_boundaries() {
-  std::array<std::vector<std::vector<std::uint16_t>>, 3> by_layer;
+  const std::size_t planes = grid_.planes();
+  // One plane's layers along x or y are given by a layer of that plane (layers of one plane cut x
+  // and y alike): the first layer using it.
+  std::vector<int> layer_of_plane(planes, -1);
+  for (int l = grid_.cells(2) - 1; l >= 0; --l) layer_of_plane[static_cast<std::size_t>(grid_.plane_of(l))] = l;
+  std::vector<std::vector<std::vector<std::uint16_t>>> by_layer(2 * planes + 1);  // [2 plane + axis], z last
   for (std::size_t bb = 0; bb < setup_.container.size(); ++bb) {
     const auto b = static_cast<std::uint16_t>(bb);
     const Container::ContactRange cr = setup_.container.contact_range(b, setup_.radius);
     const double margin = 1e-9 * std::max({1.0, std::abs(cr.lo), std::abs(cr.hi)});
-    const int from = grid_.coordinate(cr.axis, cr.lo - margin), to = grid_.coordinate(cr.axis, cr.hi + margin);
-    auto& layers = by_layer[cr.axis];
-    if (layers.size() <= static_cast<std::size_t>(to)) layers.resize(static_cast<std::size_t>(to) + 1);
-    for (int l = from; l <= to; ++l) layers[static_cast<std::size_t>(l)].push_back(b);
-  }
-  for (int a = 0; a < 3; ++a) {
-    boundary_layers_[a].assign(1, 0);
-    boundary_ids_[a].clear();
-    for (const auto& ids : by_layer[a]) {
-      boundary_ids_[a].insert(boundary_ids_[a].end(), ids.begin(), ids.end());
-      boundary_layers_[a].push_back(static_cast<std::uint32_t>(boundary_ids_[a].size()));
+    for (std::size_t p = 0; p < (cr.axis == 2 ? 1 : planes); ++p) {
+      int from = 0, to = 0;
+      std::vector<std::vector<std::uint16_t>>* layers = nullptr;
+      if (cr.axis == 2) {
+        from = grid_.layer_at(cr.lo - margin);
+        to = grid_.layer_at(cr.hi + margin);
+        layers = &by_layer.back();
+      } else {
+        const int l = layer_of_plane[p];
+        from = grid_.coordinate(cr.axis, cr.lo - margin, l);
+        to = grid_.coordinate(cr.axis, cr.hi + margin, l);
+        layers = &by_layer[2 * p + static_cast<std::size_t>(cr.axis)];
+      }
+      if (layers->size() <= static_cast<std::size_t>(to)) layers->resize(static_cast<std::size_t>(to) + 1);
+      for (int l = from; l <= to; ++l) (*layers)[static_cast<std::size_t>(l)].push_back(b);
     }
   }
+  const auto compress = [](const std::vector<std::vector<std::uint16_t>>& rows, BoundaryFiling& f) {
+    f.start.assign(1, 0);
+    f.ids.clear();
+    for (const auto& ids : rows) {
+      f.ids.insert(f.ids.end(), ids.begin(), ids.end());
+      f.start.push_back(static_cast<std::uint32_t>(f.ids.size()));
+    }
+  };
+  xy_filing_.assign(2 * planes, BoundaryFiling{});
+  for (std::size_t k = 0; k < 2 * planes; ++k) compress(by_layer[k], xy_filing_[k]);
+  compress(by_layer.back(), z_filing_);
+}
+
+// The grid for the spheres' current heights: on a non-periodic z with grading on, the layer plan
+// of GridPlan.hpp (a deterministic function of the state, so a run continued from a re-basing
+// gets the same grid); a uniform grid otherwise. Rebuilt only when the plan changes.
+void Simulation::plan_grid() {
+  if (!setup_.graded_grid || setup_.periodic[2]) return;
+  GridPlanShape shape;
+  shape.area = grid_.extent(0) * grid_.extent(1);
+  shape.base_height = grid_.base_height();
+  shape.base_layers = static_cast<int>(std::lround(grid_.extent(2) / shape.base_height));
+  shape.sigma = 2.0 * setup_.radius;
+  std::vector<double> heights(kin_.size());
+  for (std::size_t i = 0; i < kin_.size(); ++i) heights[i] = kin_[i].z;
+  std::vector<int> plan = plan_layers(heights, shape);
+  if (plan == grid_plan_) return;
+  grid_ = CellGrid(setup_.extent, setup_.periodic, std::max(2.0 * setup_.radius, setup_.min_cell), kin_.size(), plan);
+  grid_plan_ = std::move(plan);
+  file_boundaries();
 }
 
 // Pairs only, from scratch (the sphere's trajectory is unchanged; it is at now_).
 void Simulation::rescan_pairs(std::uint32_t i) {
   pred_[i].pair_t = kNever;
-  std::uint32_t cells[27];
+  std::uint32_t cells[CellGrid::kMaxCells];
   scan_cells(i, cells, grid_.neighbourhood(grid_.coord(i), cells));
   schedule(i);
 }
@@ -419,10 +449,11 @@ void Simulation::collide_pair(std::uint32_t i, std::uint32_t j) {
 
 void Simulation::transit(std::uint32_t i, int axis, int dir) {
   advance(i);
-  std::array<int, 3> c = grid_.coord(i);
+  const std::array<int, 3> from = grid_.coord(i);
+  std::array<int, 3> c = from;
   c[axis] += dir;
   if (grid_.periodic(axis)) {
-    const int n = grid_.cells(axis);
+    const int n = axis == 2 ? grid_.cells(2) : grid_.cells_in(axis, c[2]);
     const double L = grid_.extent(axis);
     if (c[axis] >= n) {
       c[axis] = 0;
@@ -432,13 +463,19 @@ void Simulation::transit(std::uint32_t i, int axis, int dir) {
       coord_ref(kin_[i], axis) += L;
     }
   }
+  // Into a layer of another plane (graded grid): x and y are cut differently there.
+  const bool new_plane = axis == 2 && grid_.plane_of(c[2]) != grid_.plane_of(from[2]);
+  if (new_plane) {
+    c[0] = grid_.coordinate(0, kin_[i].x, c[2]);
+    c[1] = grid_.coordinate(1, kin_[i].y, c[2]);
+  }
   grid_.remove(i);
   grid_.insert(i, c);
   ++stats_.events[static_cast<int>(EventKind::CellTransit)];
   find_boundaries(i, axis);
   // The trajectory is unchanged: events of others that name i stay valid, and so do i's wall and
-  // pair caches if its cached partner has not moved on. Then only the layer of cells that has just
-  // come into range needs scanning (9 cells instead of 27).
+  // pair caches if its cached partner has not moved on. Then only the cells that have just come
+  // into range need scanning (9 cells instead of 27 in a regular stretch of the grid).
   if (axis == 0) {
     find_face<0>(i);
   } else if (axis == 1) {
@@ -446,14 +483,19 @@ void Simulation::transit(std::uint32_t i, int axis, int dir) {
   } else {
     find_face<2>(i);
   }
+  if (new_plane) {
+    find_boundaries(i, 0);
+    find_boundaries(i, 1);
+    find_face<0>(i);
+    find_face<1>(i);
+  }
   const Prediction& pc = pred_[i];
   if (pc.pair_t != kNever && count_[pc.partner] != pc.partner_count) {
     rescan_pairs(i);
     return;
   }
-  std::uint32_t cells[9];
-  const int nc = grid_.entering_layer(c, axis, dir, cells);
-  scan_cells(i, cells, nc);
+  std::uint32_t cells[CellGrid::kMaxCells];
+  scan_cells(i, cells, grid_.entering(from, c, axis, dir, cells));
   schedule(i);
 }
 
@@ -655,17 +697,18 @@ std::string Simulation::check_invariants() const {
     }
     const auto& c = grid_.coord(i);
     for (int a = 0; a < 3; ++a) {
-      const double q = coord_of(s[i], a), size = grid_.cell_size(a);
-      const double lo = c[a] * size, hi = lo + size;
+      const double q = coord_of(s[i], a);
+      const double lo = grid_.cell_lo(a, c), hi = grid_.cell_hi(a, c);
       const bool bounded = a < 2 || grid_.periodic(a);
       const bool at_lo_edge = !grid_.periodic(a) && c[a] == 0;
-      const bool at_hi_edge = bounded && !grid_.periodic(a) && c[a] == grid_.cells(a) - 1;
+      const int nc = a == 2 ? grid_.cells(2) : grid_.cells_in(a, c[2]);
+      const bool at_hi_edge = bounded && !grid_.periodic(a) && c[a] == nc - 1;
       if ((q < lo - tol && !at_lo_edge) || (q > hi + tol && !at_hi_edge)) {
         return fmt::format("sphere {} at {} = {} is outside its cell [{}, {}] at t = {}", i, "xyz"[a], q, lo, hi,
                            time());
       }
     }
-    if (grid_.cell_of(i) != grid_.linear(c[0], c[1], c[2])) return fmt::format("sphere {}: stale cell index", i);
+    if (grid_.cell_of(i) != grid_.linear(c)) return fmt::format("sphere {}: stale cell index", i);
     const Prediction& p = pred_[i];
     const double t_next = std::min({p.face_t[0], p.face_t[1], p.face_t[2], p.wall_t, p.pair_t});
     if (queue_.time(i) < now_) return fmt::format("sphere {} has an event in the past", i);

@@ -28,6 +28,7 @@ struct SimulationSetup {
   std::int64_t check_every = 0;  // invariant checks every this many events (0: never)
   double rebase_interval = 64.0;
   double min_cell = 0.0;    // smallest cell side; 0 (or anything below sigma) means sigma
+  bool graded_grid = true;  // non-periodic z: cells coarsen where the gas is dilute (GridPlan.hpp)
   bool vector_scan = true;  // the AVX2 pair scan where the CPU has it (same results as the scalar one)
 };
 
@@ -141,7 +142,7 @@ class Simulation {
   void start();  // from the spheres' state: grid, renumbering, every prediction, the re-basing timer
   void drop_stop_events();
   void reorder_by_cell();
-  void scan_cells(std::uint32_t i, const std::uint32_t* cells, int nc);
+  void scan_cells(std::uint32_t i, const std::uint32_t* cells, CellGrid::CellSet set);
   template <int kImages>
   void scan_cells_impl(std::uint32_t i, const std::uint32_t* cells, int nc);
   void schedule(std::uint32_t i);
@@ -150,6 +151,7 @@ class Simulation {
   void rescan_pairs(std::uint32_t i);
   void find_boundaries(std::uint32_t i, int axis);
   void file_boundaries();
+  void plan_grid();
   void notify(const EventInfo& e) {
     if (observer_) observer_(e);
   }
@@ -191,10 +193,16 @@ class Simulation {
     std::uint8_t next_axis = 0;  // CellTransit: the axis
   };
   std::vector<Prediction> pred_;
-  // Per axis, the boundaries that can be touched from each cell layer (compressed rows: the ids
-  // of layer l are boundary_ids_[a][boundary_layers_[a][l] .. boundary_layers_[a][l + 1])).
-  std::array<std::vector<std::uint32_t>, 3> boundary_layers_;
-  std::array<std::vector<std::uint16_t>, 3> boundary_ids_;
+  // The boundaries that can be touched from each cell layer along an axis (compressed rows: the
+  // ids of layer l are ids[start[l] .. start[l + 1])): along x and y per plane of the grid (its
+  // cells differ), along z by layer.
+  struct BoundaryFiling {
+    std::vector<std::uint32_t> start;
+    std::vector<std::uint16_t> ids;
+  };
+  std::vector<BoundaryFiling> xy_filing_;  // [2 plane + axis]
+  BoundaryFiling z_filing_;
+  std::vector<int> grid_plan_;  // the layer factors of the current grid (empty: uniform)
   std::vector<std::uint32_t> scan_buffer_;  // the gathered candidates of one neighbour scan
   bool vector_scan_ = false;                // setup_.vector_scan and the CPU has AVX2
 };

@@ -3,6 +3,7 @@ granclock_add_test(md_kinematics_test SOURCES KinematicsTest.cpp LIBS granclock:
 granclock_add_test(md_event_tree_test SOURCES EventTreeTest.cpp LIBS granclock::md LABELS md)
 granclock_add_test(md_event_calendar_test SOURCES EventCalendarTest.cpp LIBS granclock::md LABELS md)
 granclock_add_test(md_cell_grid_test SOURCES CellGridTest.cpp LIBS granclock::md LABELS md)
+granclock_add_test(md_grid_plan_test SOURCES GridPlanTest.cpp LIBS granclock::md LABELS md)
 if(rapidcheck_FOUND)
   granclock_add_test(md_rules_test SOURCES RulesTest.cpp LIBS granclock::md rapidcheck rapidcheck_gtest LABELS md)
 else()

@@ -44,19 +44,22 @@ TEST(Engine, InvariantsHoldInADensePeriodicBox) {
 }
 
 TEST(Engine, InvariantsHoldInADrivenCellWithGravityAndPartitions) {
-  Config c = cell_config(3, 400);
-  c.md.check_every = 211;
-  c.md.grid_height = 16;  // small grid: many spheres live in wrapped layers
-  Simulation sim = make_simulation(c);
-  sim.run_until(30.0);
-  EXPECT_GT(sim.stats().checks, 100u);
-  const auto& s = sim.stats();
-  EXPECT_GT(s.boundary[static_cast<int>(BoundaryCategory::Floor)], 0u);
-  EXPECT_GT(s.boundary[static_cast<int>(BoundaryCategory::LateralWall)], 0u);
-  EXPECT_GT(s.boundary[static_cast<int>(BoundaryCategory::Partition)], 0u);
-  // Solid partitions: every sphere is still in compartment 1.
-  const BoxShape box = box_shape(c);
-  for (std::uint32_t i = 0; i < sim.size(); ++i) EXPECT_EQ(compartment_of(sim.state(i).x, box), 0);
+  for (const bool graded : {true, false}) {
+    Config c = cell_config(3, 400);
+    c.md.check_every = 97;
+    c.md.grid_height = 16;  // small grid: many spheres live in wrapped layers
+    c.md.cell_grading = graded ? CellGrading::Density : CellGrading::Uniform;
+    Simulation sim = make_simulation(c);
+    sim.run_until(30.0);
+    EXPECT_GT(sim.stats().checks, 100u) << graded;
+    const auto& s = sim.stats();
+    EXPECT_GT(s.boundary[static_cast<int>(BoundaryCategory::Floor)], 0u);
+    EXPECT_GT(s.boundary[static_cast<int>(BoundaryCategory::LateralWall)], 0u);
+    EXPECT_GT(s.boundary[static_cast<int>(BoundaryCategory::Partition)], 0u);
+    // Solid partitions: every sphere is still in compartment 1.
+    const BoxShape box = box_shape(c);
+    for (std::uint32_t i = 0; i < sim.size(); ++i) EXPECT_EQ(compartment_of(sim.state(i).x, box), 0);
+  }
 }
 
 std::vector<double> snapshot(const Simulation& sim) {
@@ -82,6 +85,42 @@ TEST(Engine, SameConfigAndSeedGiveBitIdenticalTrajectories) {
   Simulation d = make_simulation(other);
   d.run_until(40.0);
   EXPECT_NE(snapshot(d), sa);
+}
+
+// The graded grid (cells coarsened where the gas is dilute) only changes which cells are scanned
+// when: the collisions must be those of the uniform grid. The two runs differ in the last bits
+// (transit times are computed from other positions), and chaos amplifies that (here ~1e-15 at
+// collision 500, ~1e-12 at 900, ~1e-9 at 1050), so the comparison covers the first 800 collisions
+// (t < 8, while the gas rises from its slab through fine and coarse layers).
+TEST(Engine, GradedGridGivesTheCollisionsOfTheUniformGrid) {
+  Config c = cell_config(1, 400, 5);
+  c.drive.v_prime = 0.85;      // a hot gas rising from its starting slab
+  c.md.rebase_interval = 2.0;  // re-planned often
+  struct Hit {
+    std::uint32_t i, j;
+    double t;
+  };
+  std::vector<Hit> hits[2];
+  std::size_t planes_seen = 0;
+  for (int graded = 0; graded < 2; ++graded) {
+    c.md.cell_grading = graded != 0 ? CellGrading::Density : CellGrading::Uniform;
+    Simulation sim = make_simulation(c);  // a dense slab at the floor, empty above
+    if (graded != 0) planes_seen = sim.grid().planes();
+    auto& h = hits[graded];
+    sim.set_observer([&](const EventInfo& e) {
+      if (e.kind != EventKind::Pair || h.size() >= 800) return;
+      const std::uint32_t a = sim.original_index(e.i), b = sim.original_index(e.j);
+      h.push_back({std::min(a, b), std::max(a, b), e.t});
+    });
+    while (h.size() < 800) sim.run_until(sim.time() + 1.0);
+    EXPECT_EQ(sim.check_invariants(), "");
+  }
+  EXPECT_EQ(planes_seen, 2u) << "the graded run should have fine and coarse layers";
+  for (std::size_t k = 0; k < hits[0].size(); ++k) {
+    ASSERT_EQ(hits[0][k].i, hits[1][k].i) << "collision " << k;
+    ASSERT_EQ(hits[0][k].j, hits[1][k].j) << "collision " << k;
+    ASSERT_NEAR(hits[0][k].t, hits[1][k].t, 1e-9) << "collision " << k;
+  }
 }
 
 // The AVX2 pair scan (where the CPU has it) must give the scalar scan's results, so the two runs

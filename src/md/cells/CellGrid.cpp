@@ -2,52 +2,234 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 namespace granclock::md {
 
-CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, double min_cell, std::size_t particles)
+
+CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, double min_cell, std::size_t particles,
+                   const std::vector<int>& layer_factors)
     : L_(extent), periodic_(periodic) {
-  std::size_t total = 1;
+  std::array<int, 3> n{};
   for (int d = 0; d < 3; ++d) {
-    n_[d] = std::max(1, static_cast<int>(std::floor(extent[d] / min_cell)));
-    // Periodic axes and the wrapped z need three distinct layers so that the 27 neighbours of a
-    // cell are distinct and the minimum image is unique.
-    if ((periodic[d] || d == 2) && n_[d] < 3) {
+    n[d] = std::max(1, static_cast<int>(std::floor(extent[d] / min_cell)));
+    // Periodic axes and the wrapped z need three distinct layers so that the neighbours of a cell
+    // are distinct and the minimum image is unique.
+    if ((periodic[d] || d == 2) && n[d] < 3) {
       if (periodic[d]) throw std::invalid_argument("periodic box shorter than three sphere diameters");
-      n_[d] = 3;
+      n[d] = 3;
     }
-    a_[d] = periodic[d] || d < 2 ? extent[d] / n_[d] : min_cell;
-    if (d == 2 && !periodic[d]) a_[d] = std::max(min_cell, extent[d] / n_[d]);
-    inv_a_[d] = 1.0 / a_[d];
-    total *= static_cast<std::size_t>(n_[d]);
   }
-  cells_ = total;
-  blocks_.assign(total * stride_ + 4, 0);
+  base_n_ = {n[0], n[1]};
+  base_z_ = periodic[2] ? extent[2] / n[2] : std::max(min_cell, extent[2] / n[2]);
+  inv_base_z_ = 1.0 / base_z_;
+
+  std::vector<int> factors = periodic[2] || layer_factors.empty() ? std::vector<int>(static_cast<std::size_t>(n[2]), 1)
+                                                                   : layer_factors;
+  for (int f : factors)
+    if (f < 1 || f > 16) throw std::invalid_argument("cell grid: layer factors must lie in [1, 16]");
+  // The top block repeats above the grid; it needs three layers for distinct neighbourhoods.
+  while (true) {
+    const auto run = std::find_if(factors.rbegin(), factors.rend(), [&](int f) { return f != factors.back(); });
+    if (run - factors.rbegin() >= 3) break;
+    factors.push_back(factors.back());
+  }
+
+  const auto plane_for = [&](int k) {
+    std::array<int, 2> m{};
+    for (int a = 0; a < 2; ++a) m[a] = std::max(periodic[a] ? 3 : 1, base_n_[a] / k);
+    for (std::size_t p = 0; p < planes_.size(); ++p)
+      if (planes_[p].n == m) return static_cast<int>(p);
+    Plane pl;
+    pl.n = m;
+    for (int a = 0; a < 2; ++a) {
+      pl.a[a] = extent[a] / m[a];
+      pl.inv_a[a] = 1.0 / pl.a[a];
+    }
+    for (int a = 0; a < 2; ++a) pl.pad[a] = periodic[a] ? 0 : 1;
+    pl.row = m[0] + 2 * pl.pad[0];
+    pl.size = static_cast<std::uint32_t>(pl.row * (m[1] + 2 * pl.pad[1]));
+    const std::int32_t sx = 1, sy = pl.row, sz = static_cast<std::int32_t>(pl.size);
+    int k27 = 0;
+    for (int dz = -1; dz <= 1; ++dz) {
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) pl.offset27[static_cast<std::size_t>(k27++)] = dz * sz + dy * sy + dx * sx;
+    }
+    const std::array<std::int32_t, 3> stride{sx, sy, sz};
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int up = 0; up < 2; ++up) {
+        // Layer at +-1 along `axis` (relative to the new cell), the 3 x 3 cells of the other two
+        // axes in the order of the general path (z outer, x inner).
+        const int dir = up != 0 ? 1 : -1;
+        int k9 = 0;
+        for (int dz = -1; dz <= 1; ++dz) {
+          for (int dy = -1; dy <= 1; ++dy) {
+            for (int dx = -1; dx <= 1; ++dx) {
+              const std::array<int, 3> d{dx, dy, dz};
+              if (d[static_cast<std::size_t>(axis)] != dir) continue;
+              pl.offset9[static_cast<std::size_t>(2 * axis + up)][static_cast<std::size_t>(k9++)] =
+                  d[0] * stride[0] + d[1] * stride[1] + d[2] * stride[2];
+            }
+          }
+        }
+      }
+    }
+    for (int a = 0; a < 2; ++a)
+      if (periodic[a] && m[a] < 5) pl.images |= 1 << a;
+    planes_.push_back(pl);
+    return static_cast<int>(planes_.size()) - 1;
+  };
+
+  std::uint32_t base = 0;
+  int b = 0;
+  for (int f : factors) {
+    Layer s;
+    s.lo = b * base_z_;
+    s.base = base;
+    s.plane = plane_for(f);
+    s.factor = f;
+    s.n = planes_[static_cast<std::size_t>(s.plane)].n;
+    s.a = planes_[static_cast<std::size_t>(s.plane)].a;
+    layers_.push_back(s);
+    for (int k = 0; k < f; ++k) layer_of_base_.push_back(static_cast<int>(layers_.size()) - 1);
+    b += f;
+    base += planes_[static_cast<std::size_t>(s.plane)].size;
+  }
+  base_layers_ = b;
+  top_z_ = b * base_z_;
+  const int nl = static_cast<int>(layers_.size());
+  top_first_ = nl - 1;
+  while (top_first_ > 0 && layers_[static_cast<std::size_t>(top_first_ - 1)].factor == layers_.back().factor)
+    --top_first_;
+  if (periodic[2]) top_first_ = 0;
+  top_h_ = layers_.back().factor * base_z_;
+  inv_top_h_ = 1.0 / top_h_;
+  for (int l = 0; l < nl; ++l) {
+    auto& s = layers_[static_cast<std::size_t>(l)];
+    s.regular = l >= 1 && l + 1 < nl && layers_[static_cast<std::size_t>(l - 1)].plane == s.plane &&
+                layers_[static_cast<std::size_t>(l + 1)].plane == s.plane;
+  }
+  z_images_ = periodic[2] && nl < 5 ? 4 : 0;
+  regular_floor_ = !periodic[2] && nl >= 2 && layers_[0].plane == layers_[1].plane;
+
+  cells_ = base;
+  blocks_.assign(cells_ * stride_ + 4, 0);
   member_.assign(particles, Membership{{0, 0, 0}, 0, 0});
-  const std::int32_t sx = 1, sy = n_[0], sz = n_[0] * n_[1];
-  int k = 0;
-  for (int dz = -1; dz <= 1; ++dz) {
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) offset27_[k++] = dz * sz + dy * sy + dx * sx;
-  }
-  const std::array<std::int32_t, 3> stride{sx, sy, sz};
-  for (int axis = 0; axis < 3; ++axis) {
-    for (int up = 0; up < 2; ++up) {
-      // Layer at +-1 along `axis` (relative to the new cell), the 3 x 3 cells of the other two axes
-      // in the order of the general path (z outer, x inner).
-      const int dir = up != 0 ? 1 : -1;
-      int m = 0;
-      for (int dz = -1; dz <= 1; ++dz) {
-        for (int dy = -1; dy <= 1; ++dy) {
-          for (int dx = -1; dx <= 1; ++dx) {
-            const std::array<int, 3> d{dx, dy, dz};
-            if (d[axis] != dir) continue;
-            offset9_[2 * axis + up][m++] = d[0] * stride[0] + d[1] * stride[1] + d[2] * stride[2];
+  build_reach(min_cell);
+}
+
+void CellGrid::build_reach(double range) {
+  const auto np = planes_.size();
+  reach_.assign(2 * np * np, {});
+  const auto push = [](Reach& r, int w, bool image) {
+    for (int k = 0; k < r.n; ++k) {
+      if (r.v[static_cast<std::size_t>(k)] == w) {
+        r.images = static_cast<std::uint8_t>(r.images | (image ? 1 : 0));
+        return;
+      }
+    }
+    if (r.n == kMaxReach) throw std::invalid_argument("cell grid: layer factors too unequal (reach list overflow)");
+    r.v[r.n++] = static_cast<std::int16_t>(w);
+    r.images = static_cast<std::uint8_t>(r.images | (image ? 1 : 0));
+  };
+  for (int axis = 0; axis < 2; ++axis) {
+    const auto ax = static_cast<std::size_t>(axis);
+    const double L = L_[ax];
+    const bool per = periodic_[ax];
+    for (std::size_t p = 0; p < np; ++p) {
+      const int n = planes_[p].n[ax];
+      // Same plane: c - 1 .. c + 1, cut at the ends of a bounded axis, wrapped on a periodic one.
+      auto& same = reach_[(ax * np + p) * np + p];
+      same.assign(static_cast<std::size_t>(n), Reach{});
+      for (int c = 0; c < n; ++c) {
+        for (int x = c - 1; x <= c + 1; ++x) {
+          if (per) {
+            push(same[static_cast<std::size_t>(c)], x < 0 ? x + n : (x >= n ? x - n : x), x < 0 || x >= n || n < 5);
+          } else if (x >= 0 && x < n) {
+            push(same[static_cast<std::size_t>(c)], x, false);
+          }
+        }
+      }
+      for (std::size_t q = p + 1; q < np; ++q) {
+        const int nq = planes_[q].n[ax];
+        const double ap = planes_[p].a[ax], aq = planes_[q].a[ax];
+        auto& fwd = reach_[(ax * np + p) * np + q];
+        auto& rev = reach_[(ax * np + q) * np + p];
+        fwd.assign(static_cast<std::size_t>(n), Reach{});
+        rev.assign(static_cast<std::size_t>(nq), Reach{});
+        // The cells of q whose gap to cell c of p is below the range (images on a periodic axis);
+        // a cell exactly one range away is included (round-off margin).
+        for (int c = 0; c < n; ++c) {
+          const double lo = c * ap, hi = (c + 1) * ap;
+          const int from = static_cast<int>(std::floor((lo - range) / aq)) - 1;
+          const int to = static_cast<int>(std::floor((hi + range) / aq)) + 1;
+          for (int u = from; u <= to; ++u) {
+            int w = u, m = 0;
+            if (per) {
+              m = u < 0 ? -1 : (u >= nq ? 1 : 0);
+              w = u - m * nq;
+              if (w < 0 || w >= nq) continue;  // beyond one image: never within range
+            } else if (u < 0 || u >= nq) {
+              continue;
+            }
+            const double lo_q = w * aq + m * L, hi_q = (w + 1) * aq + m * L;
+            if (std::max(lo_q - hi, lo - hi_q) >= range * (1.0 + 1e-9)) continue;
+            const bool image = m != 0 || (per && (n < 5 || nq < 5));
+            push(fwd[static_cast<std::size_t>(c)], w, image);
+            push(rev[static_cast<std::size_t>(w)], c, image);  // the transpose: symmetric by construction
           }
         }
       }
     }
   }
+  // The gains of a step: what reach(c) has and reach(c - dir) has not (a step from outside a
+  // bounded axis does not happen; its entry is the whole list).
+  reach_gain_.assign(reach_.size(), {});
+  for (std::size_t t = 0; t < reach_.size(); ++t) {
+    const auto& lists = reach_[t];
+    const int n = static_cast<int>(lists.size());
+    const bool per = periodic_[t / (np * np)];
+    auto& gain = reach_gain_[t];
+    gain.assign(2 * lists.size(), Reach{});
+    for (int c = 0; c < n; ++c) {
+      for (int up = 0; up < 2; ++up) {
+        int prev = up != 0 ? c - 1 : c + 1;
+        if (per) prev = (prev + n) % n;
+        const Reach& now = lists[static_cast<std::size_t>(c)];
+        Reach& g = gain[2 * static_cast<std::size_t>(c) + static_cast<std::size_t>(up)];
+        g.images = now.images;
+        for (int k = 0; k < now.n; ++k) {
+          const std::int16_t v = now.v[static_cast<std::size_t>(k)];
+          const bool had = prev >= 0 && prev < n &&
+                           std::find(lists[static_cast<std::size_t>(prev)].v.begin(),
+                                     lists[static_cast<std::size_t>(prev)].v.begin() + lists[static_cast<std::size_t>(prev)].n,
+                                     v) != lists[static_cast<std::size_t>(prev)].v.begin() + lists[static_cast<std::size_t>(prev)].n;
+          if (!had) g.v[g.n++] = v;
+        }
+      }
+    }
+  }
+  // Every neighbourhood must fit the callers' buffers: bound each layer's part by the longest
+  // x list times the longest y list.
+  int worst = 0;
+  const int nl = static_cast<int>(layers_.size());
+  for (int l = 0; l <= nl; ++l) {
+    int ls[3];
+    bool wrapped = false;
+    const int nls = layers_around(l, ls, wrapped);
+    const Plane& P = plane(l);
+    int count = 0;
+    for (int k = 0; k < nls; ++k) {
+      std::array<int, 2> longest{0, 0};
+      for (std::size_t a = 0; a < 2; ++a)
+        for (int c = 0; c < P.n[a]; ++c) longest[a] = std::max<int>(longest[a], reach(static_cast<int>(a), l, c, ls[k]).n);
+      count += longest[0] * longest[1];
+    }
+    worst = std::max(worst, count);
+  }
+  if (worst > kMaxCells)
+    throw std::invalid_argument("cell grid: layer factors too unequal (a neighbourhood of " + std::to_string(worst) +
+                                " cells)");
 }
 
 void CellGrid::grow() {
@@ -60,98 +242,142 @@ void CellGrid::grow() {
   cap_ = stride - 1;
 }
 
-namespace {
-// Coordinates c-1, c, c+1 along one axis, wrapped (periodic or the unbounded, wrapped z) or cut at
-// the grid's ends. Returns how many.
-inline int axis_neighbours(int c, int n, bool periodic, bool wrap, int out[3]) {
+int CellGrid::layers_around(int l, int out[3], bool& wrapped) const {
+  const int nl = static_cast<int>(layers_.size());
   int k = 0;
-  for (int x = c - 1; x <= c + 1; ++x) {
-    if (periodic) {
-      out[k++] = x < 0 ? x + n : (x >= n ? x - n : x);
-    } else if (wrap) {
-      if (x >= 0) out[k++] = x % n;
-    } else if (x >= 0 && x < n) {
-      out[k++] = x;
+  for (int x = l - 1; x <= l + 1; ++x) {
+    if (periodic_[2]) {
+      if (x < 0 || x >= nl) wrapped = true;
+      out[k++] = x < 0 ? x + nl : (x >= nl ? x - nl : x);
+    } else if (x >= 0) {
+      out[k++] = x;  // unwrapped: above the grid the storage wraps, the positions do not
     }
   }
+  if (periodic_[2] && nl < 5) wrapped = true;
   return k;
 }
-}  // namespace
 
-int CellGrid::neighbourhood(const std::array<int, 3>& c, std::uint32_t out[27]) const {
-  if (interior(c)) {
-    const auto base = static_cast<std::int32_t>(linear_wrapped(c[0], c[1], c[2]));
-    for (int k = 0; k < 27; ++k) out[k] = static_cast<std::uint32_t>(base + offset27_[k]);
-    return 27;
-  }
-  if (interior_floor(c)) {  // the dz = 0, +1 part of the offsets, in the same order
-    const auto base = static_cast<std::int32_t>(linear_wrapped(c[0], c[1], 0));
-    for (int k = 0; k < 18; ++k) out[k] = static_cast<std::uint32_t>(base + offset27_[9 + k]);
-    return 18;
+CellGrid::CellSet CellGrid::neighbourhood(const std::array<int, 3>& c, std::uint32_t* out) const {
+  const int nl = static_cast<int>(layers_.size());
+  if (c[2] < nl) {
+    const Layer& s = layers_[static_cast<std::size_t>(c[2])];
+    const Plane& p = planes_[static_cast<std::size_t>(s.plane)];
+    if (interior_xy(p, c)) {
+      const auto base = static_cast<std::int32_t>(s.base + p.index(c[0], c[1]));
+      if (s.regular) {
+        for (int k = 0; k < 27; ++k) out[k] = static_cast<std::uint32_t>(base + p.offset27[static_cast<std::size_t>(k)]);
+        return {27, p.images | z_images_};
+      }
+      if (c[2] == 0 && regular_floor_) {  // the floor layer: the dz = 0, +1 part of the offsets, in the same order
+        for (int k = 0; k < 18; ++k)
+          out[k] = static_cast<std::uint32_t>(base + p.offset27[static_cast<std::size_t>(9 + k)]);
+        return {18, p.images};
+      }
+    }
   }
   return neighbourhood_general(c, out);
 }
 
-int CellGrid::neighbourhood_general(const std::array<int, 3>& c, std::uint32_t out[27]) const {
-  int xs[3], ys[3], zs[3];
-  const int nx = axis_neighbours(c[0], n_[0], periodic_[0], false, xs);
-  const int ny = axis_neighbours(c[1], n_[1], periodic_[1], false, ys);
-  const int nz = axis_neighbours(c[2], n_[2], periodic_[2], !periodic_[2], zs);
-  int k = 0;
-  for (int iz = 0; iz < nz; ++iz) {
-    for (int iy = 0; iy < ny; ++iy) {
-      const std::uint32_t row = linear_wrapped(0, ys[iy], zs[iz]);
-      for (int ix = 0; ix < nx; ++ix) out[k++] = row + static_cast<std::uint32_t>(xs[ix]);
+CellGrid::CellSet CellGrid::neighbourhood_general(const std::array<int, 3>& c, std::uint32_t* out) const {
+  int ls[3];
+  bool zw = false;
+  const int nls = layers_around(c[2], ls, zw);
+  CellSet set{0, zw ? 4 : 0};
+  for (int k = 0; k < nls; ++k) {
+    const Reach& xs = reach(0, c[2], c[0], ls[k]);
+    const Reach& ys = reach(1, c[2], c[1], ls[k]);
+    set.images |= xs.images | (ys.images << 1);
+    const Layer& s = layer(ls[k]);
+    const Plane& q = planes_[static_cast<std::size_t>(s.plane)];
+    for (int iy = 0; iy < ys.n; ++iy) {
+      const std::uint32_t r = s.base + q.index(0, ys.v[static_cast<std::size_t>(iy)]);
+      for (int ix = 0; ix < xs.n; ++ix) out[set.n++] = r + static_cast<std::uint32_t>(xs.v[static_cast<std::size_t>(ix)]);
     }
   }
-  return k;
+  return set;
 }
 
-int CellGrid::entering_layer(const std::array<int, 3>& c, int axis, int dir, std::uint32_t out[9]) const {
-  if (interior(c)) {
-    const auto base = static_cast<std::int32_t>(linear_wrapped(c[0], c[1], c[2]));
-    const auto& off = offset9_[2 * axis + (dir > 0 ? 1 : 0)];
-    for (int k = 0; k < 9; ++k) out[k] = static_cast<std::uint32_t>(base + off[k]);
-    return 9;
+CellGrid::CellSet CellGrid::entering(const std::array<int, 3>& from, const std::array<int, 3>& to, int axis, int dir,
+                                     std::uint32_t* out) const {
+  const int nl = static_cast<int>(layers_.size());
+  if (to[2] < nl) {
+    const Layer& s = layers_[static_cast<std::size_t>(to[2])];
+    const Plane& p = planes_[static_cast<std::size_t>(s.plane)];
+    const bool floor = to[2] == 0 && regular_floor_;
+    if (interior_xy(p, to) && (s.regular || floor)) {
+      const auto base = static_cast<std::int32_t>(s.base + p.index(to[0], to[1]));
+      const auto& off = p.offset9[static_cast<std::size_t>(2 * axis + (dir > 0 ? 1 : 0))];
+      if (s.regular) {
+        for (int k = 0; k < 9; ++k) out[k] = static_cast<std::uint32_t>(base + off[static_cast<std::size_t>(k)]);
+        return {9, p.images | z_images_};
+      }
+      // The floor layer: nothing below it; x, y transits see the dz = 0, +1 rows (6 cells), and
+      // arriving from above brings no new layer.
+      if (axis == 2) return {0, p.images};
+      for (int k = 0; k < 6; ++k) out[k] = static_cast<std::uint32_t>(base + off[static_cast<std::size_t>(3 + k)]);
+      return {6, p.images};
+    }
   }
-  if (interior_floor(c)) {    // the floor layer: nothing below it; x, y transits see 6 cells
-    if (axis == 2) return 0;  // arrived from above: the layer below the floor does not exist
-    const auto base = static_cast<std::int32_t>(linear_wrapped(c[0], c[1], 0));
-    const auto& off = offset9_[2 * axis + (dir > 0 ? 1 : 0)];
-    for (int k = 0; k < 6; ++k) out[k] = static_cast<std::uint32_t>(base + off[3 + k]);  // the dz = 0, +1 rows
-    return 6;
-  }
-  return entering_layer_general(c, axis, dir, out);
+  return entering_general(from, to, axis, dir, out);
 }
 
-int CellGrid::entering_layer_general(const std::array<int, 3>& c, int axis, int dir, std::uint32_t out[9]) const {
-  // Per axis the wrapped coordinates of the layer: {c + dir} along `axis`, {c - 1, c, c + 1} on the
-  // others (cut at the ends of bounded axes, wrapped on periodic ones and on the unbounded z).
-  int vals[3][3], count[3];
-  for (int a = 0; a < 3; ++a) {
-    const int n = n_[a];
-    const bool wrap = periodic_[a] || a == 2;
-    int k = 0;
-    const int from = a == axis ? c[a] + dir : c[a] - 1, to = a == axis ? c[a] + dir : c[a] + 1;
-    for (int x = from; x <= to; ++x) {
-      if (periodic_[a]) {
-        vals[a][k++] = x < 0 ? x + n : (x >= n ? x - n : x);
-      } else if (wrap) {  // unbounded z: layers below 0 do not exist, above the grid they wrap
-        if (x >= 0) vals[a][k++] = x < n ? x : x % n;
-      } else if (x >= 0 && x < n) {
-        vals[a][k++] = x;
+CellGrid::CellSet CellGrid::entering_general(const std::array<int, 3>& from, const std::array<int, 3>& to, int axis,
+                                             int dir, std::uint32_t* out) const {
+  // The new neighbourhood minus the old one, layer by layer. Layers are compared by their
+  // unwrapped label: above the grid two labels may share storage and still be different places.
+  int la[3], lb[3];
+  bool zw = false, unused = false;
+  const int na = layers_around(from[2], la, unused);
+  const int nb = layers_around(to[2], lb, zw);
+  CellSet set{0, zw ? 4 : 0};
+  const auto emit = [&](int l, const Reach& xs, const Reach& ys) {
+    set.images |= xs.images | (ys.images << 1);
+    const Layer& s = layer(l);
+    const Plane& q = planes_[static_cast<std::size_t>(s.plane)];
+    for (int iy = 0; iy < ys.n; ++iy) {
+      const std::uint32_t r = s.base + q.index(0, ys.v[static_cast<std::size_t>(iy)]);
+      for (int ix = 0; ix < xs.n; ++ix) out[set.n++] = r + static_cast<std::uint32_t>(xs.v[static_cast<std::size_t>(ix)]);
+    }
+  };
+  if (axis < 2) {  // the same layers, and the same list along the other axis: only the step's gain
+    for (int k = 0; k < nb; ++k) {
+      const Reach& gain = reach_gain(axis, to[2], to[axis], dir, lb[k]);
+      const Reach& other = reach(1 - axis, to[2], to[1 - axis], lb[k]);
+      if (axis == 0) {
+        emit(lb[k], gain, other);
+      } else {
+        emit(lb[k], other, gain);
       }
     }
-    count[a] = k;
+    return set;
   }
-  int k = 0;
-  for (int iz = 0; iz < count[2]; ++iz) {
-    for (int iy = 0; iy < count[1]; ++iy) {
-      const std::uint32_t row = linear_wrapped(0, vals[1][iy], vals[2][iz]);
-      for (int ix = 0; ix < count[0]; ++ix) out[k++] = row + static_cast<std::uint32_t>(vals[0][ix]);
+  const bool same_plane = plane_of(from[2]) == plane_of(to[2]);
+  for (int k = 0; k < nb; ++k) {
+    const bool was_near = std::find(la, la + na, lb[k]) != la + na;
+    const Reach& xs = reach(0, to[2], to[0], lb[k]);
+    const Reach& ys = reach(1, to[2], to[1], lb[k]);
+    if (!was_near) {
+      emit(lb[k], xs, ys);
+      continue;
+    }
+    if (same_plane) continue;  // the same cells as before
+    // Into another plane: the lists of both cells, compared.
+    const Reach& xa = reach(0, from[2], from[0], lb[k]);
+    const Reach& ya = reach(1, from[2], from[1], lb[k]);
+    set.images |= xs.images | (ys.images << 1);
+    const Layer& s = layer(lb[k]);
+    const Plane& q = planes_[static_cast<std::size_t>(s.plane)];
+    for (int iy = 0; iy < ys.n; ++iy) {
+      const std::int16_t y = ys.v[static_cast<std::size_t>(iy)];
+      const bool y_old = std::find(ya.v.begin(), ya.v.begin() + ya.n, y) != ya.v.begin() + ya.n;
+      for (int ix = 0; ix < xs.n; ++ix) {
+        const std::int16_t x = xs.v[static_cast<std::size_t>(ix)];
+        if (y_old && std::find(xa.v.begin(), xa.v.begin() + xa.n, x) != xa.v.begin() + xa.n) continue;
+        out[set.n++] = s.base + q.index(x, y);
+      }
     }
   }
-  return k;
+  return set;
 }
 
 bool CellGrid::lists_consistent(std::size_t particles) const {

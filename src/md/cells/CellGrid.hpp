@@ -1,14 +1,24 @@
 #pragma once
 // The cell grid of the neighbour search. Cells are at least one interaction range (sigma) wide, so
-// a sphere can only touch spheres in its own and the 26 adjacent cells; sizing them from the range
-// (not from the mean occupancy) keeps the dense layer at the floor cheap.
+// a sphere can only touch spheres in its own and the adjacent cells.
 //
-// z is unbounded when it is not periodic: the grid covers [0, height) and wraps beyond it (cell
-// layer iz is stored at iz mod nz), so a sphere may fly arbitrarily high and two spheres above the
-// grid still find each other in adjacent (wrapped) cells; they merely share cells with low ones.
-// Each sphere keeps its unwrapped integer cell coordinates, which define its transit planes.
+// Layers: the grid is a stack of z layers, each a whole number of base layers thick (the base
+// layer is the thinnest cell side >= sigma that divides the covered height), and each cut in x and
+// y by its *plane*: the base partition (cells >= sigma) or a coarser one whose cells are k base
+// cells wide and whose layers are k base layers thick. A driven gas is dense at the floor and
+// dilute above; a layer plan (GridPlan.hpp) gives the dense layers small cells and the dilute ones
+// large cells, so a sphere far above the floor crosses fewer cell faces per collision. Spheres in
+// adjacent layers of different planes are neighbours when their cells come within sigma of each
+// other (a symmetric relation, tabulated once per pair of planes).
 //
-// Storage: every cell owns one block of 4, 8, 16, ... words: its occupant count, then `capacity`
+// z is unbounded when it is not periodic: the layers cover [0, height) and beyond that the top
+// block (the trailing run of >= 3 layers of the same plane and thickness) repeats (unwrapped layer
+// u >= layers() is stored in the top block's layer (u - layers()) mod its length), so a sphere may
+// fly arbitrarily high and two spheres above the grid still find each other in adjacent (wrapped)
+// cells; they merely share cells with lower ones. Each sphere keeps its unwrapped integer cell
+// coordinates (x, y in its layer's plane), which define its transit planes.
+//
+// Storage: every cell (and an empty ghost cell beyond either end of a bounded x or y) owns one block of 4, 8, 16, ... words: its occupant count, then `capacity`
 // slots of sphere indices (no linked lists; count and first slots share a cache line, and the
 // three cells of a row of a neighbourhood are adjacent in memory). A neighbour scan first
 // *gathers* the occupants of its cells into one buffer by copying whole slot blocks, with no
@@ -26,49 +36,89 @@ namespace granclock::md {
 
 class CellGrid {
  public:
+  // The most cells one neighbourhood (or one set of entering cells) can name: the layer plan's
+  // largest coarsening (GridPlan.hpp) keeps it below this; the constructor checks.
+  static constexpr int kMaxCells = 192;
+  // Cells named by a neighbour query, and the axes along which minimum images are needed (bit a:
+  // a periodic axis along which the cells wrap, or with fewer than 5 cells).
+  struct CellSet {
+    int n = 0;
+    int images = 0;
+  };
+
   CellGrid() = default;
   // extent: box lengths (z: the periodic length, or the covered height when not periodic).
-  CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, double min_cell, std::size_t particles);
+  // layer_factors: the thickness of each layer in base layers (its plane's cells are as many base
+  // cells wide); empty = every layer one base layer (a uniform grid). Ignored on a periodic z.
+  CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, double min_cell, std::size_t particles,
+           const std::vector<int>& layer_factors = {});
 
-  [[nodiscard]] int cells(int axis) const { return n_[axis]; }
-  [[nodiscard]] double cell_size(int axis) const { return a_[axis]; }
+  // x, y: cells of the base plane; z: stored layers.
+  [[nodiscard]] int cells(int axis) const { return axis == 2 ? static_cast<int>(layers_.size()) : base_n_[axis]; }
+  // Cells along x or y (axis 0, 1) in the plane of (unwrapped) layer l.
+  [[nodiscard]] int cells_in(int axis, int l) const { return layer(l).n[axis]; }
+  [[nodiscard]] int base_cells(int axis) const { return base_n_[axis]; }
+  [[nodiscard]] double base_height() const { return base_z_; }  // thickness of a base layer
+  [[nodiscard]] std::size_t planes() const { return planes_.size(); }
+  [[nodiscard]] int plane_of(int l) const { return layer(l).plane; }
+  [[nodiscard]] int layer_factor(int l) const { return layer(l).factor; }
   [[nodiscard]] bool periodic(int axis) const { return periodic_[axis]; }
   [[nodiscard]] bool any_periodic() const { return periodic_[0] || periodic_[1] || periodic_[2]; }
   [[nodiscard]] double extent(int axis) const { return L_[axis]; }
   [[nodiscard]] std::size_t cell_count() const { return cells_; }
   [[nodiscard]] std::uint32_t capacity() const { return cap_; }
 
-  // Whether a sphere in (unwrapped) layer c may cross into layer c + dir: always on periodic axes
-  // and upwards on the unbounded z; not out of the outer cells of a bounded axis or below z = 0.
-  [[nodiscard]] bool can_leave(int axis, int c, int dir) const {
-    if (periodic_[axis]) return true;
-    if (dir < 0) return c > 0;
-    return axis == 2 || c < n_[axis] - 1;
-  }
-  // The (unwrapped) cell coordinate holding coordinate q along an axis; clamped into the grid on
-  // bounded axes and for z < 0.
-  [[nodiscard]] int coordinate(int axis, double q) const {
-    int c = static_cast<int>(std::floor(q * inv_a_[axis]));
-    if (axis < 2 || periodic_[axis]) {
-      if (c < 0) c = 0;
-      if (c >= n_[axis]) c = n_[axis] - 1;
-    } else if (c < 0) {
-      c = 0;
+  // The faces of cell c along an axis (unwrapped layer c[2]; above the stored layers the top
+  // block's thickness continues), and whether a sphere in it may cross each: always on periodic
+  // axes and upwards on the unbounded z; not out of the outer cells of a bounded axis or below z = 0.
+  struct Faces {
+    double lo, hi;
+    bool down, up;
+  };
+  [[nodiscard]] Faces faces(int axis, const std::array<int, 3>& c) const {
+    const int nl = static_cast<int>(layers_.size());
+    if (axis == 2) {
+      const bool per = periodic_[2];
+      if (c[2] < nl) {
+        const Layer& s = layers_[static_cast<std::size_t>(c[2])];
+        return {s.lo, s.lo + s.factor * base_z_, per || c[2] > 0, true};
+      }
+      const double lo = top_z_ + (c[2] - nl) * top_h_;
+      return {lo, lo + top_h_, true, true};
     }
-    return c;
+    const Layer& s = layer(c[2]);
+    const double lo = c[axis] * s.a[axis];
+    const bool per = periodic_[axis];
+    return {lo, lo + s.a[axis], per || c[axis] > 0, per || c[axis] < s.n[axis] - 1};
   }
-  [[nodiscard]] std::uint32_t linear(int cx, int cy, int cz) const {
-    int wz = cz < n_[2] ? cz : cz % n_[2];
-    if (wz < 0) wz += n_[2];
-    return linear_wrapped(cx, cy, wz);
+  [[nodiscard]] double cell_lo(int axis, const std::array<int, 3>& c) const { return faces(axis, c).lo; }
+  [[nodiscard]] double cell_hi(int axis, const std::array<int, 3>& c) const { return faces(axis, c).hi; }
+
+  // The (unwrapped) layer holding height z; clamped into the grid for z < 0 (and on a periodic z).
+  [[nodiscard]] int layer_at(double z) const {
+    if (periodic_[2]) return clamp(static_cast<int>(std::floor(z * inv_base_z_)), static_cast<int>(layers_.size()));
+    if (z < top_z_) {
+      const int b = static_cast<int>(std::floor(z * inv_base_z_));
+      return b <= 0 ? 0 : layer_of_base_[static_cast<std::size_t>(std::min(b, base_layers_ - 1))];
+    }
+    return static_cast<int>(layers_.size()) + static_cast<int>(std::floor((z - top_z_) * inv_top_h_));
   }
-  // Linear index of in-range (already wrapped) coordinates.
-  [[nodiscard]] std::uint32_t linear_wrapped(int cx, int cy, int wz) const {
-    return static_cast<std::uint32_t>((wz * n_[1] + cy) * n_[0] + cx);
+  // The cell coordinate holding q along x or y (axis 0, 1) in the plane of layer l; clamped.
+  [[nodiscard]] int coordinate(int axis, double q, int l) const {
+    const Plane& p = plane(l);
+    return clamp(static_cast<int>(std::floor(q * p.inv_a[axis])), p.n[axis]);
+  }
+  [[nodiscard]] std::array<int, 3> locate(double x, double y, double z) const {
+    const int l = layer_at(z);
+    return {coordinate(0, x, l), coordinate(1, y, l), l};
+  }
+  [[nodiscard]] std::uint32_t linear(const std::array<int, 3>& c) const {
+    const Layer& s = layers_[static_cast<std::size_t>(stored(c[2]))];
+    return s.base + planes_[static_cast<std::size_t>(s.plane)].index(c[0], c[1]);
   }
 
   void insert(std::uint32_t i, std::array<int, 3> c) {
-    const std::uint32_t cell = linear(c[0], c[1], c[2]);
+    const std::uint32_t cell = linear(c);
     if (block(cell)[0] == cap_) grow();
     std::uint32_t* b = block(cell);
     const std::uint32_t s = b[0]++;
@@ -111,35 +161,108 @@ class CellGrid {
   }
   [[nodiscard]] std::size_t gather_bound(int nc) const { return static_cast<std::size_t>(nc) * cap_ + 4; }
 
-  // The distinct cells adjacent to (and including) cell coordinate c; returns how many were written.
-  int neighbourhood(const std::array<int, 3>& c, std::uint32_t out[27]) const;
-  // After a transit along axis in direction dir into cell c: the (up to 9) cells that have just
-  // come into the neighbourhood, i.e. the layer c[axis] + dir. Returns how many were written.
-  int entering_layer(const std::array<int, 3>& c, int axis, int dir, std::uint32_t out[9]) const;
+  // The distinct cells adjacent to (and including) cell c. out holds kMaxCells.
+  CellSet neighbourhood(const std::array<int, 3>& c, std::uint32_t* out) const;
+  // After a transit from cell `from` to cell `to` (one step along `axis`; a z step into a layer of
+  // another plane re-locates x and y): the cells of the new neighbourhood that were not in the old
+  // one. out holds kMaxCells.
+  CellSet entering(const std::array<int, 3>& from, const std::array<int, 3>& to, int axis, int dir,
+                   std::uint32_t* out) const;
   // Whether the slot blocks agree with the per-sphere cells (checker).
   [[nodiscard]] bool lists_consistent(std::size_t particles) const;
 
  private:
-  // Cells whose 27 neighbours need no wrapping or cutting: their neighbourhoods are fixed offsets.
-  [[nodiscard]] bool interior(const std::array<int, 3>& c) const {
-    return c[0] >= 1 && c[0] <= n_[0] - 2 && c[1] >= 1 && c[1] <= n_[1] - 2 && c[2] >= 1 && c[2] <= n_[2] - 2;
+  struct Plane {
+    std::array<int, 2> n{1, 1};
+    std::array<double, 2> a{1, 1}, inv_a{1, 1};
+    std::array<std::int32_t, 27> offset27{};               // regular neighbourhood, in scan order
+    std::array<std::array<std::int32_t, 9>, 6> offset9{};  // regular entering layers, [2 axis + (dir > 0)]
+    int images = 0;  // bit a: periodic axis a with fewer than 5 cells (images even without wrapping)
+    // A bounded axis has an empty ghost cell at either end, so that its outer cells take the
+    // regular (fixed offset) path too; a layer stores row * rows cells.
+    std::array<int, 2> pad{0, 0};
+    int row = 1;
+    std::uint32_t size = 1;
+    [[nodiscard]] std::uint32_t index(int cx, int cy) const {
+      return static_cast<std::uint32_t>((cy + pad[1]) * row + cx + pad[0]);
+    }
+  };
+  struct Layer {
+    double lo = 0.0;
+    std::uint32_t base = 0;  // linear index of its first cell
+    int plane = 0;
+    int factor = 1;        // thickness in base layers
+    bool regular = false;  // the layers below and above exist, unwrapped, in the same plane
+    std::array<int, 2> n{1, 1};        // its plane's cells and cell sides along x and y (copied:
+    std::array<double, 2> a{1.0, 1.0};  // a transit reads them, not the plane)
+  };
+  // Cells along one axis of plane q within reach of cell c of plane p: c-1..c+1 in the same plane
+  // (cut or wrapped), else every cell whose gap to it is below the interaction range (built for
+  // p < q and transposed for q > p, so that the relation is symmetric whatever the round-off).
+  // `images`: one of them is a periodic image, or the axis is periodic with fewer than 5 cells.
+  static constexpr int kMaxReach = 10;
+  struct Reach {
+    std::array<std::int16_t, kMaxReach> v{};
+    std::uint8_t n = 0;
+    std::uint8_t images = 0;
+  };
+  static int clamp(int c, int n) { return c < 0 ? 0 : (c >= n ? n - 1 : c); }
+  [[nodiscard]] int stored(int l) const {
+    const int nl = static_cast<int>(layers_.size());
+    if (l < nl) return l;
+    return top_first_ + (l - nl) % (nl - top_first_);
   }
-  // Bottom layer of a non-periodic z (the floor of the cell, where a driven gas is densest): the
-  // 18 neighbours of layers 0 and 1 are fixed offsets too when x and y are interior.
-  [[nodiscard]] bool interior_floor(const std::array<int, 3>& c) const {
-    return c[2] == 0 && !periodic_[2] && n_[2] >= 2 && c[0] >= 1 && c[0] <= n_[0] - 2 && c[1] >= 1 && c[1] <= n_[1] - 2;
+  [[nodiscard]] const Reach& reach_gain(int axis, int l, int c, int dir, int lq) const {
+    const std::size_t np = planes_.size();
+    return reach_gain_[(static_cast<std::size_t>(axis) * np + static_cast<std::size_t>(plane_of(l))) * np +
+                       static_cast<std::size_t>(plane_of(lq))][2 * static_cast<std::size_t>(c) + (dir > 0 ? 1 : 0)];
   }
-  int neighbourhood_general(const std::array<int, 3>& c, std::uint32_t out[27]) const;
-  int entering_layer_general(const std::array<int, 3>& c, int axis, int dir, std::uint32_t out[9]) const;
+  [[nodiscard]] const Layer& layer(int l) const { return layers_[static_cast<std::size_t>(stored(l))]; }
+  [[nodiscard]] const Plane& plane(int l) const { return planes_[static_cast<std::size_t>(layer(l).plane)]; }
+  [[nodiscard]] double layer_lo(int l) const {
+    const int nl = static_cast<int>(layers_.size());
+    if (l < nl) return layers_[static_cast<std::size_t>(l)].lo;
+    return top_z_ + (l - nl) * top_h_;
+  }
+  [[nodiscard]] static bool interior_xy(const Plane& p, const std::array<int, 3>& c) {
+    return (p.pad[0] != 0 || (c[0] >= 1 && c[0] <= p.n[0] - 2)) && (p.pad[1] != 0 || (c[1] >= 1 && c[1] <= p.n[1] - 2));
+  }
+  // The layers around unwrapped layer l that exist: written as unwrapped labels (periodic z: in
+  // range); returns how many.
+  int layers_around(int l, int out[3], bool& wrapped) const;
+  // The cells along axis (0, 1) of the plane of layer lq within reach of coordinate c of the plane
+  // of layer lp.
+  [[nodiscard]] const Reach& reach(int axis, int lp, int c, int lq) const {
+    const std::size_t np = planes_.size();
+    return reach_[(static_cast<std::size_t>(axis) * np + static_cast<std::size_t>(plane_of(lp))) * np +
+                  static_cast<std::size_t>(plane_of(lq))][static_cast<std::size_t>(c)];
+  }
+  CellSet neighbourhood_general(const std::array<int, 3>& c, std::uint32_t* out) const;
+  CellSet entering_general(const std::array<int, 3>& from, const std::array<int, 3>& to, int axis, int dir,
+                           std::uint32_t* out) const;
+  void build_reach(double sigma);
   void grow();
   [[nodiscard]] std::uint32_t* block(std::uint32_t cell) { return &blocks_[static_cast<std::size_t>(cell) * stride_]; }
   [[nodiscard]] const std::uint32_t* block(std::uint32_t cell) const {
     return &blocks_[static_cast<std::size_t>(cell) * stride_];
   }
 
-  std::array<int, 3> n_{1, 1, 1};
-  std::array<double, 3> a_{1, 1, 1}, inv_a_{1, 1, 1}, L_{1, 1, 1};
+  std::array<double, 3> L_{1, 1, 1};
   std::array<bool, 3> periodic_{false, false, false};
+  std::array<int, 2> base_n_{1, 1};
+  double base_z_ = 1.0, inv_base_z_ = 1.0;
+  int base_layers_ = 1;             // base layers covered by the stored layers (below top_z_)
+  std::vector<int> layer_of_base_;  // stored layer of each base layer
+  double top_z_ = 0.0;              // top of the stored layers
+  double top_h_ = 1.0, inv_top_h_ = 1.0;
+  int top_first_ = 0;  // first stored layer of the repeating top block
+  std::vector<Plane> planes_;
+  std::vector<Layer> layers_;
+  std::vector<std::vector<Reach>> reach_;  // [(axis * planes + p) * planes + q][c]
+  // What a step along the axis adds: reach(c) minus reach(c - dir), [same index][2 c + (dir > 0)].
+  std::vector<std::vector<Reach>> reach_gain_;
+  bool regular_floor_ = false;
+  int z_images_ = 0;  // 4 on a periodic z of fewer than 5 layers
   std::size_t cells_ = 0;
   std::uint32_t stride_ = 4;           // words per cell block: a power of two, at least 4
   std::uint32_t cap_ = 3;              // slots per cell: stride_ - 1
@@ -149,9 +272,7 @@ class CellGrid {
     std::uint32_t cell;        // linear (wrapped) cell
     std::uint32_t slot;        // slot within the cell's block
   };
-  std::vector<Membership> member_;                        // per sphere
-  std::array<std::int32_t, 27> offset27_{};               // interior neighbourhood, in scan order
-  std::array<std::array<std::int32_t, 9>, 6> offset9_{};  // interior entering layers, [2 axis + (dir > 0)]
+  std::vector<Membership> member_;  // per sphere
 };
 
 }  // namespace granclock::md

@@ -1,0 +1,45 @@
+#include "md/cells/GridPlan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace granclock::md {
+
+double cell_cost(int k, double n, const GridPlanShape& s) {
+  const double a = k * s.base_height;
+  const double phi = std::min(0.55, n * std::numbers::pi * s.sigma * s.sigma * s.sigma / 6.0);
+  const double chi = (1.0 - 0.5 * phi) / ((1.0 - phi) * (1.0 - phi) * (1.0 - phi));  // Carnahan-Starling
+  const double inv_lambda = std::numbers::sqrt2 * std::numbers::pi * n * s.sigma * s.sigma * chi;
+  return 1.5 * s.rho / a + 13.5 * n * a * a + 54.0 * n * a * a * a * inv_lambda;
+}
+
+int best_factor(double n, const GridPlanShape& s) {
+  int best = 1;
+  for (int k = 2; k <= s.max_factor; ++k)
+    if (cell_cost(k, n, s) < cell_cost(best, n, s)) best = k;
+  return best;
+}
+
+std::vector<int> plan_layers(const std::vector<double>& heights, const GridPlanShape& s) {
+  std::vector<double> count(static_cast<std::size_t>(std::max(1, s.base_layers)), 0.0);
+  for (double z : heights) {
+    const double b = std::floor(z / s.base_height);
+    if (b >= 0.0 && b < static_cast<double>(count.size())) count[static_cast<std::size_t>(b)] += 1.0;
+  }
+  std::vector<int> factors;
+  const int nb = static_cast<int>(count.size());
+  for (int b = 0; b < nb;) {
+    int k = s.max_factor;  // the last layer may reach above the covered height
+    for (; k > 1; --k) {  // the thickest layer whose densest base layer still asks for cells that large
+      double c = 0.0;
+      for (int j = b; j < std::min(b + k, nb); ++j) c = std::max(c, count[static_cast<std::size_t>(j)]);
+      if (best_factor(c / (s.area * s.base_height), s) >= k) break;
+    }
+    factors.push_back(k);
+    b += k;
+  }
+  return factors;
+}
+
+}  // namespace granclock::md

@@ -1,0 +1,54 @@
+// The layer plan of the graded cell grid: the cost model's limits and the plan of a stratified gas.
+#include <gtest/gtest.h>
+
+#include <numeric>
+#include <vector>
+
+#include "md/cells/GridPlan.hpp"
+
+namespace granclock::md {
+namespace {
+
+GridPlanShape shape() {
+  GridPlanShape s;
+  s.area = 60.0 * 60.0;
+  s.base_height = 2.0;
+  s.base_layers = 64;
+  s.sigma = 2.0;
+  return s;
+}
+
+TEST(GridPlan, DenseGasKeepsCellsOfOneRangeDiluteGasGetsTheCoarsest) {
+  const GridPlanShape s = shape();
+  // Packing fraction 0.3 (n = 0.3 * 6 / (pi sigma^3)): collisions every fraction of a diameter;
+  // the 27-cell predictions dominate and must stay small.
+  EXPECT_EQ(best_factor(0.3 * 6.0 / (3.14159265 * 8.0), s), 1);
+  EXPECT_EQ(best_factor(0.0, s), s.max_factor);  // nobody to meet: fewest transits
+  EXPECT_EQ(best_factor(1e-4, s), s.max_factor);
+  // The cost of the coarse cells grows with density faster than that of the fine ones.
+  EXPECT_LT(cell_cost(2, 1e-3, s), cell_cost(1, 1e-3, s));
+  EXPECT_GT(cell_cost(2, 0.1, s), cell_cost(1, 0.1, s));
+}
+
+TEST(GridPlan, StratifiedGasHasFineLayersAtTheFloorAndCoarseOnesAbove) {
+  const GridPlanShape s = shape();
+  std::vector<double> z;
+  for (int i = 0; i < 1000; ++i) z.push_back(1.0 + 5.0 * i / 1000.0);  // packing fraction 0.23 in z in [1, 6)
+  for (int i = 0; i < 20; ++i) z.push_back(20.0 + i);                           // a few above
+  const std::vector<int> plan = plan_layers(z, s);
+  ASSERT_GE(plan.size(), 4u);
+  EXPECT_EQ(plan[0], 1);  // z in [0, 2)
+  EXPECT_EQ(plan[1], 1);
+  EXPECT_EQ(plan[2], 1);  // z in [4, 6)
+  EXPECT_EQ(plan.back(), s.max_factor);
+  EXPECT_GE(std::accumulate(plan.begin(), plan.end(), 0), s.base_layers);  // covers the grid height
+  for (int f : plan) {
+    EXPECT_GE(f, 1);
+    EXPECT_LE(f, s.max_factor);
+  }
+  // An empty box: the coarsest cells everywhere.
+  for (int f : plan_layers({}, s)) EXPECT_EQ(f, s.max_factor);
+}
+
+}  // namespace
+}  // namespace granclock::md
