@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
+#include <vector>
 
 #include "cli/Commands.hpp"
 #include "io/ConfigFile.hpp"
@@ -37,6 +38,8 @@ nlohmann::json md_stats_json(const md::Simulation& sim, double wall_seconds) {
   const auto pairs = static_cast<double>(s.pairs());
   const auto total = static_cast<double>(s.total());
   const auto& g = sim.grid();
+  std::vector<int> layer_factors;  // the grid's layers (as planned at the last re-basing)
+  for (int l = 0; l < g.cells(2); ++l) layer_factors.push_back(g.layer_factor(l));
   return {{"engine", "edmd part 1 (solid partitions, no windows)"},
           {"N", sim.size()},
           {"t_end", sim.time()},
@@ -52,7 +55,8 @@ nlohmann::json md_stats_json(const md::Simulation& sim, double wall_seconds) {
           {"events_per_s", wall_seconds > 0 ? total / wall_seconds : 0.0},
           {"collisions_per_s", wall_seconds > 0 ? pairs / wall_seconds : 0.0},
           {"final_energy", {{"kinetic", sim.kinetic_energy()}, {"potential", sim.potential_energy()}}},
-          {"grid", {g.cells(0), g.cells(1), g.cells(2)}}};
+          {"grid", {g.cells(0), g.cells(1), g.cells(2)}},
+          {"grid_layer_factors", layer_factors}};
 }
 
 }  // namespace

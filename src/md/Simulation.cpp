@@ -229,13 +229,8 @@ void Simulation::scan_cells_impl(std::uint32_t i, const std::uint32_t* cells, in
   if (scan_buffer_.size() < bound) scan_buffer_.resize(bound);
   std::uint32_t* const candidates = scan_buffer_.data();
   const std::size_t m = grid_.gather(cells, nc, candidates);
-  if (kImages == 0 && vector_scan_) {
-    if (m == 0) return;
-    // Padded to whole groups of four with i itself, which every lane rejects (at now_ it is at
-    // zero distance with zero relative velocity: b = 0 is not approaching), so no scalar tail.
-    const std::size_t m4 = (m + 3) & ~std::size_t{3};
-    for (std::size_t k = m; k < m4; ++k) candidates[k] = i;
-    const PairBest best = scan_pairs_avx2(scan, kin_.data(), candidates, m4, i);
+  if (kImages == 0 && vector_scan_ && m >= 4) {  // at least one group of four
+    const PairBest best = scan_pairs_avx2(scan, kin_.data(), candidates, m, i);
     scan.best_dt = best.dt, scan.inv_best = best.inv, scan.best_j = best.j;
   } else {
     scan_pairs_scalar<kImages>(scan, kin_.data(), candidates, m, i);
@@ -331,6 +326,7 @@ void Simulation::schedule(std::uint32_t i) {
 // prediction, as for pairs). A boundary can only be touched from the layers of its contact range,
 // so after a transit along an axis only the new layer of that axis needs examining.
 void Simulation::find_boundaries(std::uint32_t i, int axis) {
+  if (setup_.container.size() == 0) return;  // a periodic box
   const std::array<int, 3>& c = grid_.coord(i);
   const BoundaryFiling& f =
       axis == 2 ? z_filing_ : xy_filing_[2 * static_cast<std::size_t>(grid_.plane_of(c[2])) + static_cast<std::size_t>(axis)];

@@ -193,7 +193,9 @@ TEST(CellGrid, GradedNeighbourhoodsHoldEveryCellWithinReachAndAreSymmetric) {
           ASSERT_TRUE(in) << "missing neighbour of (" << c[0] << "," << c[1] << "," << c[2] << "): (" << d[0] << ","
                           << d[1] << "," << d[2] << ")";
         }
-        if (in && !same_plane) ASSERT_TRUE(may) << "a far cell named";
+        if (in && !same_plane) {
+          ASSERT_TRUE(may) << "a far cell named";
+        }
       }
       if (c[2] < nl - 1) near[g.linear(c)] = got;
     }

@@ -106,12 +106,16 @@ CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, d
   inv_top_h_ = 1.0 / top_h_;
   for (int l = 0; l < nl; ++l) {
     auto& s = layers_[static_cast<std::size_t>(l)];
-    s.regular = l >= 1 && l + 1 < nl && layers_[static_cast<std::size_t>(l - 1)].plane == s.plane &&
-                layers_[static_cast<std::size_t>(l + 1)].plane == s.plane;
+    const auto kind = [&](int m) -> std::uint8_t {
+      if (m < 0) return kAbsent;
+      if (m >= nl) return kOther;  // the wrapped top: stored elsewhere
+      return layers_[static_cast<std::size_t>(m)].plane == s.plane ? kSame : kOther;
+    };
+    s.around = {kind(l - 1), kSame, kind(l + 1)};
+    s.offsets = !periodic[2] || (l >= 1 && l + 1 < nl);
+    s.regular = s.offsets && s.around[0] == kSame && s.around[2] == kSame;
   }
   z_images_ = periodic[2] && nl < 5 ? 4 : 0;
-  regular_floor_ = !periodic[2] && nl >= 2 && layers_[0].plane == layers_[1].plane;
-
   cells_ = base;
   blocks_.assign(cells_ * stride_ + 4, 0);
   member_.assign(particles, Membership{{0, 0, 0}, 0, 0});
@@ -262,20 +266,51 @@ CellGrid::CellSet CellGrid::neighbourhood(const std::array<int, 3>& c, std::uint
   if (c[2] < nl) {
     const Layer& s = layers_[static_cast<std::size_t>(c[2])];
     const Plane& p = planes_[static_cast<std::size_t>(s.plane)];
-    if (interior_xy(p, c)) {
+    if (s.offsets && interior_xy(p, c)) {
       const auto base = static_cast<std::int32_t>(s.base + p.index(c[0], c[1]));
       if (s.regular) {
         for (int k = 0; k < 27; ++k) out[k] = static_cast<std::uint32_t>(base + p.offset27[static_cast<std::size_t>(k)]);
         return {27, p.images | z_images_};
       }
-      if (c[2] == 0 && regular_floor_) {  // the floor layer: the dz = 0, +1 part of the offsets, in the same order
+      if (s.around[0] == kAbsent && s.around[2] == kSame) {  // the floor: the dz = 0, +1 part
         for (int k = 0; k < 18; ++k)
           out[k] = static_cast<std::uint32_t>(base + p.offset27[static_cast<std::size_t>(9 + k)]);
         return {18, p.images};
       }
+      // Next to a layer of another plane (or the wrapped top): offsets for the layers of this
+      // plane, the reach tables for the other, in the same order (z outer).
+      CellSet set{0, p.images | z_images_};
+      for (int dz = -1; dz <= 1; ++dz) {
+        const std::uint8_t kind = s.around[static_cast<std::size_t>(dz + 1)];
+        if (kind == kSame) {
+          for (int k = 0; k < 9; ++k)
+            out[set.n++] = static_cast<std::uint32_t>(base + p.offset27[static_cast<std::size_t>(9 * (dz + 1) + k)]);
+        } else if (kind == kOther) {
+          emit_reach(c[2] + dz, reach(0, c[2], c[0], c[2] + dz), reach(1, c[2], c[1], c[2] + dz), out, set);
+        }
+      }
+      return set;
     }
   }
   return neighbourhood_general(c, out);
+}
+
+void CellGrid::emit_reach(int l, const Reach& xs, const Reach& ys, std::uint32_t* out, CellSet& set) const {
+  set.images |= xs.images | (ys.images << 1);
+  const Layer& s = layer(l);
+  const Plane& q = planes_[static_cast<std::size_t>(s.plane)];
+  std::uint32_t* o = out + set.n;  // a local cursor: stores through `out` could alias `set`
+  const int nx = xs.n, ny = ys.n;
+  for (int iy = 0; iy < ny; ++iy) {
+    const std::uint32_t r = s.base + q.index(0, ys.v[static_cast<std::size_t>(iy)]);
+    // Lists are a few entries long: the early exit keeps the compiler from vectorising the
+    // loop, whose set-up and remainder cost more than the copy itself.
+    for (std::size_t ix = 0; ix < kMaxReach; ++ix) {
+      if (static_cast<int>(ix) == nx) break;
+      *o++ = r + static_cast<std::uint32_t>(xs.v[ix]);
+    }
+  }
+  set.n += nx * ny;
 }
 
 CellGrid::CellSet CellGrid::neighbourhood_general(const std::array<int, 3>& c, std::uint32_t* out) const {
@@ -283,16 +318,31 @@ CellGrid::CellSet CellGrid::neighbourhood_general(const std::array<int, 3>& c, s
   bool zw = false;
   const int nls = layers_around(c[2], ls, zw);
   CellSet set{0, zw ? 4 : 0};
-  for (int k = 0; k < nls; ++k) {
-    const Reach& xs = reach(0, c[2], c[0], ls[k]);
-    const Reach& ys = reach(1, c[2], c[1], ls[k]);
+  const std::size_t np = planes_.size();
+  const auto p = static_cast<std::size_t>(plane_of(c[2]));
+  if (np == 1) {  // a uniform grid (the periodic box): every layer's lists are those of c
+    const Reach& xs = reach_[0][static_cast<std::size_t>(c[0])];
+    const Reach& ys = reach_[1][static_cast<std::size_t>(c[1])];
+    const Plane& q = planes_[0];
     set.images |= xs.images | (ys.images << 1);
-    const Layer& s = layer(ls[k]);
-    const Plane& q = planes_[static_cast<std::size_t>(s.plane)];
-    for (int iy = 0; iy < ys.n; ++iy) {
-      const std::uint32_t r = s.base + q.index(0, ys.v[static_cast<std::size_t>(iy)]);
-      for (int ix = 0; ix < xs.n; ++ix) out[set.n++] = r + static_cast<std::uint32_t>(xs.v[static_cast<std::size_t>(ix)]);
+    std::uint32_t* o = out;
+    for (int k = 0; k < nls; ++k) {
+      const std::uint32_t base = layer(ls[k]).base;
+      for (int iy = 0; iy < ys.n; ++iy) {
+        const std::uint32_t r = base + q.index(0, ys.v[static_cast<std::size_t>(iy)]);
+        for (int ix = 0; ix < 3; ++ix) {  // same-plane lists hold at most 3
+          if (ix == xs.n) break;
+          *o++ = r + static_cast<std::uint32_t>(xs.v[static_cast<std::size_t>(ix)]);
+        }
+      }
     }
+    set.n = static_cast<int>(o - out);
+    return set;
+  }
+  for (int k = 0; k < nls; ++k) {
+    const auto q = static_cast<std::size_t>(layer(ls[k]).plane);
+    emit_reach(ls[k], reach_[p * np + q][static_cast<std::size_t>(c[0])],
+               reach_[(np + p) * np + q][static_cast<std::size_t>(c[1])], out, set);
   }
   return set;
 }
@@ -303,19 +353,50 @@ CellGrid::CellSet CellGrid::entering(const std::array<int, 3>& from, const std::
   if (to[2] < nl) {
     const Layer& s = layers_[static_cast<std::size_t>(to[2])];
     const Plane& p = planes_[static_cast<std::size_t>(s.plane)];
-    const bool floor = to[2] == 0 && regular_floor_;
-    if (interior_xy(p, to) && (s.regular || floor)) {
+    // A z step from a layer of another plane re-locates x and y: the general path compares.
+    if (s.offsets && interior_xy(p, to) && (axis < 2 || s.around[static_cast<std::size_t>(1 - dir)] == kSame)) {
       const auto base = static_cast<std::int32_t>(s.base + p.index(to[0], to[1]));
       const auto& off = p.offset9[static_cast<std::size_t>(2 * axis + (dir > 0 ? 1 : 0))];
       if (s.regular) {
         for (int k = 0; k < 9; ++k) out[k] = static_cast<std::uint32_t>(base + off[static_cast<std::size_t>(k)]);
         return {9, p.images | z_images_};
       }
-      // The floor layer: nothing below it; x, y transits see the dz = 0, +1 rows (6 cells), and
-      // arriving from above brings no new layer.
-      if (axis == 2) return {0, p.images};
-      for (int k = 0; k < 6; ++k) out[k] = static_cast<std::uint32_t>(base + off[static_cast<std::size_t>(3 + k)]);
-      return {6, p.images};
+      if (s.around[0] == kAbsent && s.around[2] == kSame) {
+        // The floor layer: nothing below it; x, y transits see the dz = 0, +1 rows (6 cells), and
+        // arriving from above brings no new layer.
+        if (axis == 2) return {0, p.images};
+        for (int k = 0; k < 6; ++k) out[k] = static_cast<std::uint32_t>(base + off[static_cast<std::size_t>(3 + k)]);
+        return {6, p.images};
+      }
+      CellSet set{0, p.images | z_images_};
+      if (axis == 2) {  // only the layer beyond the new one comes into range
+        const std::uint8_t kind = s.around[static_cast<std::size_t>(1 + dir)];
+        if (kind == kSame) {
+          for (int k = 0; k < 9; ++k) out[set.n++] = static_cast<std::uint32_t>(base + off[static_cast<std::size_t>(k)]);
+        } else if (kind == kOther) {
+          emit_reach(to[2] + dir, reach(0, to[2], to[0], to[2] + dir), reach(1, to[2], to[1], to[2] + dir), out, set);
+        }
+        return set;
+      }
+      // Along x or y, per layer (z outer): the offsets' row of a layer of this plane, else the
+      // step's gain in the other plane times its list along the other axis.
+      for (int dz = -1; dz <= 1; ++dz) {
+        const std::uint8_t kind = s.around[static_cast<std::size_t>(dz + 1)];
+        if (kind == kSame) {
+          for (int k = 0; k < 3; ++k)
+            out[set.n++] = static_cast<std::uint32_t>(base + off[static_cast<std::size_t>(3 * (dz + 1) + k)]);
+        } else if (kind == kOther) {
+          const int l = to[2] + dz;
+          const Reach& gain = reach_gain(axis, to[2], to[axis], dir, l);
+          const Reach& other = reach(1 - axis, to[2], to[1 - axis], l);
+          if (axis == 0) {
+            emit_reach(l, gain, other, out, set);
+          } else {
+            emit_reach(l, other, gain, out, set);
+          }
+        }
+      }
+      return set;
     }
   }
   return entering_general(from, to, axis, dir, out);
@@ -330,15 +411,7 @@ CellGrid::CellSet CellGrid::entering_general(const std::array<int, 3>& from, con
   const int na = layers_around(from[2], la, unused);
   const int nb = layers_around(to[2], lb, zw);
   CellSet set{0, zw ? 4 : 0};
-  const auto emit = [&](int l, const Reach& xs, const Reach& ys) {
-    set.images |= xs.images | (ys.images << 1);
-    const Layer& s = layer(l);
-    const Plane& q = planes_[static_cast<std::size_t>(s.plane)];
-    for (int iy = 0; iy < ys.n; ++iy) {
-      const std::uint32_t r = s.base + q.index(0, ys.v[static_cast<std::size_t>(iy)]);
-      for (int ix = 0; ix < xs.n; ++ix) out[set.n++] = r + static_cast<std::uint32_t>(xs.v[static_cast<std::size_t>(ix)]);
-    }
-  };
+  const auto emit = [&](int l, const Reach& xs, const Reach& ys) { emit_reach(l, xs, ys, out, set); };
   if (axis < 2) {  // the same layers, and the same list along the other axis: only the step's gain
     for (int k = 0; k < nb; ++k) {
       const Reach& gain = reach_gain(axis, to[2], to[axis], dir, lb[k]);

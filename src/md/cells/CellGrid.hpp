@@ -187,12 +187,17 @@ class CellGrid {
       return static_cast<std::uint32_t>((cy + pad[1]) * row + cx + pad[0]);
     }
   };
+  static constexpr std::uint8_t kAbsent = 0, kSame = 1, kOther = 2;
   struct Layer {
     double lo = 0.0;
     std::uint32_t base = 0;  // linear index of its first cell
     int plane = 0;
     int factor = 1;        // thickness in base layers
-    bool regular = false;  // the layers below and above exist, unwrapped, in the same plane
+    // The layers below, itself, above: kAbsent (below the floor), kSame (stored next to it, same
+    // plane: fixed offsets) or kOther (another plane, or wrapped storage: the reach tables).
+    std::array<std::uint8_t, 3> around{kAbsent, kSame, kAbsent};
+    bool offsets = false;  // `around` applies (not a periodic z's wrapping layer)
+    bool regular = false;  // all three kSame
     std::array<int, 2> n{1, 1};        // its plane's cells and cell sides along x and y (copied:
     std::array<double, 2> a{1.0, 1.0};  // a transit reads them, not the plane)
   };
@@ -238,6 +243,8 @@ class CellGrid {
                   static_cast<std::size_t>(plane_of(lq))][static_cast<std::size_t>(c)];
   }
   CellSet neighbourhood_general(const std::array<int, 3>& c, std::uint32_t* out) const;
+  // Appends the cells xs x ys (y outer) of layer l.
+  void emit_reach(int l, const Reach& xs, const Reach& ys, std::uint32_t* out, CellSet& set) const;
   CellSet entering_general(const std::array<int, 3>& from, const std::array<int, 3>& to, int axis, int dir,
                            std::uint32_t* out) const;
   void build_reach(double sigma);
@@ -261,7 +268,6 @@ class CellGrid {
   std::vector<std::vector<Reach>> reach_;  // [(axis * planes + p) * planes + q][c]
   // What a step along the axis adds: reach(c) minus reach(c - dir), [same index][2 c + (dir > 0)].
   std::vector<std::vector<Reach>> reach_gain_;
-  bool regular_floor_ = false;
   int z_images_ = 0;  // 4 on a periodic z of fewer than 5 layers
   std::size_t cells_ = 0;
   std::uint32_t stride_ = 4;           // words per cell block: a power of two, at least 4
