@@ -326,7 +326,6 @@ void Simulation::schedule(std::uint32_t i) {
 // prediction, as for pairs). A boundary can only be touched from the layers of its contact range,
 // so after a transit along an axis only the new layer of that axis needs examining.
 void Simulation::find_boundaries(std::uint32_t i, int axis) {
-  if (setup_.container.size() == 0) return;  // a periodic box
   const std::array<int, 3>& c = grid_.coord(i);
   const BoundaryFiling& f =
       axis == 2 ? z_filing_ : xy_filing_[2 * static_cast<std::size_t>(grid_.plane_of(c[2])) + static_cast<std::size_t>(axis)];
