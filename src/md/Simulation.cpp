@@ -265,10 +265,9 @@ template <int axis>
 void Simulation::find_face(std::uint32_t i) {
   const Kinematics& k = kin_[i];
   const double g = setup_.g;
-  const std::array<int, 3>& c = grid_.coord(i);
   const double q = axis == 0 ? k.x : axis == 1 ? k.y : k.z;
   const double u = axis == 0 ? k.vx : axis == 1 ? k.vy : k.vz;
-  const CellGrid::Faces f = grid_.faces(axis, c);
+  const CellGrid::Faces f = grid_.faces_of(axis, i);
   const double lo = f.lo, hi = f.hi;
   double dt = kNever;
   int dir = 0;
@@ -328,7 +327,7 @@ void Simulation::schedule(std::uint32_t i) {
 void Simulation::find_boundaries(std::uint32_t i, int axis) {
   const std::array<int, 3>& c = grid_.coord(i);
   const BoundaryFiling& f =
-      axis == 2 ? z_filing_ : xy_filing_[2 * static_cast<std::size_t>(grid_.plane_of(c[2])) + static_cast<std::size_t>(axis)];
+      axis == 2 ? z_filing_ : xy_filing_[2 * static_cast<std::size_t>(grid_.plane_of_sphere(i)) + static_cast<std::size_t>(axis)];
   const auto layer = static_cast<std::size_t>(c[axis]);
   if (layer + 1 >= f.start.size()) return;  // above every filed layer (the unbounded z)
   for (std::uint32_t k = f.start[layer]; k < f.start[layer + 1]; ++k) {
@@ -464,7 +463,7 @@ void Simulation::transit(std::uint32_t i, int axis, int dir) {
     }
   }
   // Into a layer of another plane (graded grid): x and y are cut differently there.
-  const bool new_plane = axis == 2 && grid_.plane_of(c[2]) != grid_.plane_of(from[2]);
+  const bool new_plane = axis == 2 && grid_.plane_of(c[2]) != grid_.plane_of_sphere(i);
   if (new_plane) {
     c[0] = grid_.coordinate(0, kin_[i].x, c[2]);
     c[1] = grid_.coordinate(1, kin_[i].y, c[2]);

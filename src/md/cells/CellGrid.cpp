@@ -118,7 +118,8 @@ CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, d
   z_images_ = periodic[2] && nl < 5 ? 4 : 0;
   cells_ = base;
   blocks_.assign(cells_ * stride_ + 4, 0);
-  member_.assign(particles, Membership{{0, 0, 0}, 0, 0});
+  if (layers_.size() > 65535 || planes_.size() > 65535) throw std::invalid_argument("cell grid: too many layers");
+  member_.assign(particles, Membership{{0, 0, 0}, 0, 0, 0, 0});
   build_reach(min_cell);
 }
 

@@ -118,12 +118,14 @@ class CellGrid {
   }
 
   void insert(std::uint32_t i, std::array<int, 3> c) {
-    const std::uint32_t cell = linear(c);
+    const int st = stored(c[2]);
+    const Layer& layer = layers_[static_cast<std::size_t>(st)];
+    const std::uint32_t cell = layer.base + planes_[static_cast<std::size_t>(layer.plane)].index(c[0], c[1]);
     if (block(cell)[0] == cap_) grow();
     std::uint32_t* b = block(cell);
     const std::uint32_t s = b[0]++;
     b[1 + s] = i;
-    member_[i] = Membership{c, cell, s};
+    member_[i] = Membership{c, cell, s, static_cast<std::uint16_t>(st), static_cast<std::uint16_t>(layer.plane)};
   }
   void remove(std::uint32_t i) {
     const Membership& m = member_[i];
@@ -138,6 +140,22 @@ class CellGrid {
   }
 
   [[nodiscard]] const std::array<int, 3>& coord(std::uint32_t i) const { return member_[i].coord; }
+  [[nodiscard]] int plane_of_sphere(std::uint32_t i) const { return member_[i].plane; }
+  // faces(axis, coord(i)), from what sphere i's membership already holds (a transit's hot path).
+  [[nodiscard]] Faces faces_of(int axis, std::uint32_t i) const {
+    const Membership& m = member_[i];
+    if (axis == 2) {
+      if (m.coord[2] < static_cast<int>(layers_.size())) {
+        const Layer& s = layers_[m.stored];
+        return {s.lo, s.lo + s.factor * base_z_, periodic_[2] || m.coord[2] > 0, true};
+      }
+      return faces(2, m.coord);
+    }
+    const Plane& p = planes_[m.plane];
+    const double lo = m.coord[axis] * p.a[axis];
+    const bool per = periodic_[axis];
+    return {lo, lo + p.a[axis], per || m.coord[axis] > 0, per || m.coord[axis] < p.n[axis] - 1};
+  }
   [[nodiscard]] std::uint32_t cell_of(std::uint32_t i) const { return member_[i].cell; }
   [[nodiscard]] std::uint32_t occupancy(std::uint32_t cell) const { return block(cell)[0]; }
   [[nodiscard]] const std::uint32_t* occupants(std::uint32_t cell) const { return block(cell) + 1; }
@@ -277,6 +295,8 @@ class CellGrid {
     std::array<int, 3> coord;  // unwrapped cell coordinates (they define the transit planes)
     std::uint32_t cell;        // linear (wrapped) cell
     std::uint32_t slot;        // slot within the cell's block
+    std::uint16_t stored;      // stored layer
+    std::uint16_t plane;       // its plane
   };
   std::vector<Membership> member_;  // per sphere
 };

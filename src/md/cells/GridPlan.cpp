@@ -17,7 +17,7 @@ double cell_cost(int k, double n, const GridPlanShape& s) {
 int best_factor(double n, const GridPlanShape& s) {
   int best = 1;
   for (int k = 2; k <= s.max_factor; ++k)
-    if (cell_cost(k, n, s) < cell_cost(best, n, s)) best = k;
+    if (cell_cost(k, n, s) < s.coarsen_below * cell_cost(best, n, s)) best = k;
   return best;
 }
 

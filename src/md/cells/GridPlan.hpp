@@ -12,8 +12,9 @@
 //
 // (face crossings at rho candidates' worth of fixed cost, each scanning the 9 entering cells; two
 // full 27-cell predictions per collision), in units of one candidate examined. rho = the fixed
-// cost of a transit over that of a candidate, measured for this engine (docs/PERFORMANCE.md). The
-// plan only changes speed: any plan gives the same physics (the grid is exact for every plan).
+// cost of a transit over that of a candidate, and the other constants below, were measured for
+// this engine (docs/PERFORMANCE.md). The plan only changes speed: any plan gives the same physics
+// (the grid is exact for every plan).
 #include <vector>
 
 namespace granclock::md {
@@ -25,11 +26,15 @@ struct GridPlanShape {
   double sigma = 2.0;      // sphere diameter
   double rho = 100.0;      // fixed cost of a cell transit in units of one candidate examined
   int max_factor = 2;      // coarsest cells: this many base cells wide
+  // Coarser cells are taken where the model makes them cheaper by this factor at least: a change
+  // of plane costs the layers next to it (their neighbourhoods take the slower cross-plane path).
+  double coarsen_below = 0.8;
 };
 
 // Cost per unit path (units of one candidate) of cells k base layers wide at number density n.
 [[nodiscard]] double cell_cost(int k, double n, const GridPlanShape& s);
-// The factor in [1, max_factor] that minimises cell_cost at number density n.
+// The factor in [1, max_factor] that minimises cell_cost at number density n (a coarser one only
+// where it costs less than coarsen_below times the finer one).
 [[nodiscard]] int best_factor(double n, const GridPlanShape& s);
 // Layer factors from the sphere heights (their sum covers s.base_layers): from the floor up, each
 // layer as thick as the best factor for the densest base layer inside it allows.
