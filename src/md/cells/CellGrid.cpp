@@ -85,6 +85,7 @@ CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, d
   for (int f : factors) {
     Layer s;
     s.lo = b * base_z_;
+    s.h = f * base_z_;
     s.base = base;
     s.plane = plane_for(f);
     s.factor = f;

@@ -81,7 +81,7 @@ class CellGrid {
       const bool per = periodic_[2];
       if (c[2] < nl) {
         const Layer& s = layers_[static_cast<std::size_t>(c[2])];
-        return {s.lo, s.lo + s.factor * base_z_, per || c[2] > 0, true};
+        return {s.lo, s.lo + s.h, per || c[2] > 0, true};
       }
       const double lo = top_z_ + (c[2] - nl) * top_h_;
       return {lo, lo + top_h_, true, true};
@@ -147,7 +147,7 @@ class CellGrid {
     if (axis == 2) {
       if (m.coord[2] < static_cast<int>(layers_.size())) {
         const Layer& s = layers_[m.stored];
-        return {s.lo, s.lo + s.factor * base_z_, periodic_[2] || m.coord[2] > 0, true};
+        return {s.lo, s.lo + s.h, periodic_[2] || m.coord[2] > 0, true};
       }
       return faces(2, m.coord);
     }
@@ -208,6 +208,7 @@ class CellGrid {
   static constexpr std::uint8_t kAbsent = 0, kSame = 1, kOther = 2;
   struct Layer {
     double lo = 0.0;
+    double h = 1.0;          // thickness (factor base layers)
     std::uint32_t base = 0;  // linear index of its first cell
     int plane = 0;
     int factor = 1;        // thickness in base layers
