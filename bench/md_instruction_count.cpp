@@ -56,8 +56,8 @@ int main(int argc, char** argv) {
   measured(sim, pairs);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("pairs %llu events %llu (%.3g collisions/s of wall time)\n",
-              static_cast<unsigned long long>(sim.stats().pairs()), static_cast<unsigned long long>(sim.stats().total()),
-              static_cast<double>(sim.stats().pairs()) / seconds);
+              static_cast<unsigned long long>(sim.stats().pairs()),
+              static_cast<unsigned long long>(sim.stats().total()), static_cast<double>(sim.stats().pairs()) / seconds);
   const auto& ev = sim.stats().events;
   std::printf("by kind: boundary %llu transit %llu stale %llu\n",
               static_cast<unsigned long long>(ev[static_cast<int>(md::EventKind::Boundary)]),

@@ -39,6 +39,7 @@ nlohmann::json md_stats_json(const md::Simulation& sim, double wall_seconds) {
   const auto total = static_cast<double>(s.total());
   const auto& g = sim.grid();
   std::vector<int> layer_factors;  // the grid's layers (as planned at the last re-basing)
+  layer_factors.reserve(static_cast<std::size_t>(g.cells(2)));
   for (int l = 0; l < g.cells(2); ++l) layer_factors.push_back(g.layer_factor(l));
   return {{"engine", "edmd part 1 (solid partitions, no windows)"},
           {"N", sim.size()},

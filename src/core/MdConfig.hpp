@@ -19,12 +19,12 @@ struct MdConfig {
   double T0 = 1.0;    // initial granular temperature (Maxwellian velocities)
   MdGeometry geometry = MdGeometry::Cell;
   FloorKind floor = FloorKind::Sawtooth;
-  double g = 1.0;                       // gravity (MODEL.md §1 sets g = 1; 0 for validations)
-  double Lz = 60.0;                     // periodic box: extent along z
-  double phi = 0.0;                     // periodic box: > 0 makes it a cube of this packing fraction
-  double init_phi = 0.2;                // cell: packing fraction of the slab the spheres start in
-  double grid_height = 128.0;           // cell: height covered by the cell grid before it wraps in z
-  double cell_size = 2.0;               // smallest side of a grid cell; at least sigma = 2 (the interaction range)
+  double g = 1.0;              // gravity (MODEL.md §1 sets g = 1; 0 for validations)
+  double Lz = 60.0;            // periodic box: extent along z
+  double phi = 0.0;            // periodic box: > 0 makes it a cube of this packing fraction
+  double init_phi = 0.2;       // cell: packing fraction of the slab the spheres start in
+  double grid_height = 128.0;  // cell: height covered by the cell grid before it wraps in z
+  double cell_size = 2.0;      // smallest side of a grid cell; at least sigma = 2 (the interaction range)
   CellGrading cell_grading = CellGrading::Density;
   std::int64_t check_every = 0;         // check all invariants every this many events (0: never)
   double rebase_interval = 64.0;        // re-base the time origin this often (time resolution)

@@ -327,7 +327,8 @@ void Simulation::schedule(std::uint32_t i) {
 void Simulation::find_boundaries(std::uint32_t i, int axis) {
   const std::array<int, 3>& c = grid_.coord(i);
   const BoundaryFiling& f =
-      axis == 2 ? z_filing_ : xy_filing_[2 * static_cast<std::size_t>(grid_.plane_of_sphere(i)) + static_cast<std::size_t>(axis)];
+      axis == 2 ? z_filing_
+                : xy_filing_[2 * static_cast<std::size_t>(grid_.plane_of_sphere(i)) + static_cast<std::size_t>(axis)];
   const auto layer = static_cast<std::size_t>(c[axis]);
   if (layer + 1 >= f.start.size()) return;  // above every filed layer (the unbounded z)
   for (std::uint32_t k = f.start[layer]; k < f.start[layer + 1]; ++k) {

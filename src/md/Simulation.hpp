@@ -202,7 +202,7 @@ class Simulation {
   };
   std::vector<BoundaryFiling> xy_filing_;  // [2 plane + axis]
   BoundaryFiling z_filing_;
-  std::vector<int> grid_plan_;  // the layer factors of the current grid (empty: uniform)
+  std::vector<int> grid_plan_;              // the layer factors of the current grid (empty: uniform)
   std::vector<std::uint32_t> scan_buffer_;  // the gathered candidates of one neighbour scan
   bool vector_scan_ = false;                // setup_.vector_scan and the CPU has AVX2
 };

@@ -15,9 +15,10 @@ namespace {
 // Ids of the real cells of a grid (its ghost cells, beyond the ends of bounded axes, hold nothing).
 std::set<std::uint32_t> real_cells(const CellGrid& g) {
   std::set<std::uint32_t> ids;
-  for (int l = 0; l < g.cells(2); ++l)
+  for (int l = 0; l < g.cells(2); ++l) {
     for (int y = 0; y < g.cells_in(1, l); ++y)
       for (int x = 0; x < g.cells_in(0, l); ++x) ids.insert(g.linear({x, y, l}));
+  }
   return ids;
 }
 
@@ -160,9 +161,10 @@ double gap(const CellGrid& g, int axis, const std::array<int, 3>& c, const std::
 
 std::vector<std::array<int, 3>> cells_of(const CellGrid& g, int layers) {
   std::vector<std::array<int, 3>> all;
-  for (int l = 0; l < layers; ++l)
+  for (int l = 0; l < layers; ++l) {
     for (int y = 0; y < g.cells_in(1, l); ++y)
       for (int x = 0; x < g.cells_in(0, l); ++x) all.push_back({x, y, l});
+  }
   return all;
 }
 

@@ -33,8 +33,9 @@ TEST(GridPlan, DenseGasKeepsCellsOfOneRangeDiluteGasGetsTheCoarsest) {
 TEST(GridPlan, StratifiedGasHasFineLayersAtTheFloorAndCoarseOnesAbove) {
   const GridPlanShape s = shape();
   std::vector<double> z;
+  z.reserve(1020);
   for (int i = 0; i < 1000; ++i) z.push_back(1.0 + 5.0 * i / 1000.0);  // packing fraction 0.23 in z in [1, 6)
-  for (int i = 0; i < 20; ++i) z.push_back(20.0 + i);                           // a few above
+  for (int i = 0; i < 20; ++i) z.push_back(20.0 + i);                  // a few above
   const std::vector<int> plan = plan_layers(z, s);
   ASSERT_GE(plan.size(), 4u);
   EXPECT_EQ(plan[0], 1);  // z in [0, 2)

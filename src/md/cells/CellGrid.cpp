@@ -6,7 +6,6 @@
 
 namespace granclock::md {
 
-
 CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, double min_cell, std::size_t particles,
                    const std::vector<int>& layer_factors)
     : L_(extent), periodic_(periodic) {
@@ -24,8 +23,8 @@ CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, d
   base_z_ = periodic[2] ? extent[2] / n[2] : std::max(min_cell, extent[2] / n[2]);
   inv_base_z_ = 1.0 / base_z_;
 
-  std::vector<int> factors = periodic[2] || layer_factors.empty() ? std::vector<int>(static_cast<std::size_t>(n[2]), 1)
-                                                                   : layer_factors;
+  std::vector<int> factors =
+      periodic[2] || layer_factors.empty() ? std::vector<int>(static_cast<std::size_t>(n[2]), 1) : layer_factors;
   for (int f : factors)
     if (f < 1 || f > 16) throw std::invalid_argument("cell grid: layer factors must lie in [1, 16]");
   // The top block repeats above the grid; it needs three layers for distinct neighbourhoods.
@@ -67,8 +66,8 @@ CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, d
             for (int dx = -1; dx <= 1; ++dx) {
               const std::array<int, 3> d{dx, dy, dz};
               if (d[static_cast<std::size_t>(axis)] != dir) continue;
-              pl.offset9[static_cast<std::size_t>(2 * axis + up)][static_cast<std::size_t>(k9++)] =
-                  d[0] * stride[0] + d[1] * stride[1] + d[2] * stride[2];
+              pl.offset9[2 * static_cast<std::size_t>(axis) + static_cast<std::size_t>(up)]
+                        [static_cast<std::size_t>(k9++)] = d[0] * stride[0] + d[1] * stride[1] + d[2] * stride[2];
             }
           }
         }
@@ -126,6 +125,7 @@ CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, d
 
 void CellGrid::build_reach(double range) {
   const auto np = planes_.size();
+  if (np == 0) return;
   reach_.assign(2 * np * np, {});
   const auto push = [](Reach& r, int w, bool image) {
     for (int k = 0; k < r.n; ++k) {
@@ -206,10 +206,11 @@ void CellGrid::build_reach(double range) {
         g.images = now.images;
         for (int k = 0; k < now.n; ++k) {
           const std::int16_t v = now.v[static_cast<std::size_t>(k)];
-          const bool had = prev >= 0 && prev < n &&
-                           std::find(lists[static_cast<std::size_t>(prev)].v.begin(),
-                                     lists[static_cast<std::size_t>(prev)].v.begin() + lists[static_cast<std::size_t>(prev)].n,
-                                     v) != lists[static_cast<std::size_t>(prev)].v.begin() + lists[static_cast<std::size_t>(prev)].n;
+          const bool had =
+              prev >= 0 && prev < n &&
+              std::find(lists[static_cast<std::size_t>(prev)].v.begin(),
+                        lists[static_cast<std::size_t>(prev)].v.begin() + lists[static_cast<std::size_t>(prev)].n,
+                        v) != lists[static_cast<std::size_t>(prev)].v.begin() + lists[static_cast<std::size_t>(prev)].n;
           if (!had) g.v[g.n++] = v;
         }
       }
@@ -227,15 +228,18 @@ void CellGrid::build_reach(double range) {
     int count = 0;
     for (int k = 0; k < nls; ++k) {
       std::array<int, 2> longest{0, 0};
-      for (std::size_t a = 0; a < 2; ++a)
-        for (int c = 0; c < P.n[a]; ++c) longest[a] = std::max<int>(longest[a], reach(static_cast<int>(a), l, c, ls[k]).n);
+      for (std::size_t a = 0; a < 2; ++a) {
+        for (int c = 0; c < P.n[a]; ++c)
+          longest[a] = std::max<int>(longest[a], reach(static_cast<int>(a), l, c, ls[k]).n);
+      }
       count += longest[0] * longest[1];
     }
     worst = std::max(worst, count);
   }
-  if (worst > kMaxCells)
+  if (worst > kMaxCells) {
     throw std::invalid_argument("cell grid: layer factors too unequal (a neighbourhood of " + std::to_string(worst) +
                                 " cells)");
+  }
 }
 
 void CellGrid::grow() {
@@ -271,22 +275,25 @@ CellGrid::CellSet CellGrid::neighbourhood(const std::array<int, 3>& c, std::uint
     if (s.offsets && interior_xy(p, c)) {
       const auto base = static_cast<std::int32_t>(s.base + p.index(c[0], c[1]));
       if (s.regular) {
-        for (int k = 0; k < 27; ++k) out[k] = static_cast<std::uint32_t>(base + p.offset27[static_cast<std::size_t>(k)]);
+        for (int k = 0; k < 27; ++k)
+          out[k] = static_cast<std::uint32_t>(base + p.offset27[static_cast<std::size_t>(k)]);
         return {27, p.images | z_images_};
       }
       if (s.around[0] == kAbsent && s.around[2] == kSame) {  // the floor: the dz = 0, +1 part
         for (int k = 0; k < 18; ++k)
-          out[k] = static_cast<std::uint32_t>(base + p.offset27[static_cast<std::size_t>(9 + k)]);
+          out[k] = static_cast<std::uint32_t>(base + p.offset27[9 + static_cast<std::size_t>(k)]);
         return {18, p.images};
       }
       // Next to a layer of another plane (or the wrapped top): offsets for the layers of this
       // plane, the reach tables for the other, in the same order (z outer).
       CellSet set{0, p.images | z_images_};
       for (int dz = -1; dz <= 1; ++dz) {
-        const std::uint8_t kind = s.around[static_cast<std::size_t>(dz + 1)];
+        const int at = dz + 1;
+        const std::uint8_t kind = s.around[static_cast<std::size_t>(at)];
         if (kind == kSame) {
           for (int k = 0; k < 9; ++k)
-            out[set.n++] = static_cast<std::uint32_t>(base + p.offset27[static_cast<std::size_t>(9 * (dz + 1) + k)]);
+            out[set.n++] = static_cast<std::uint32_t>(
+                base + p.offset27[9 * static_cast<std::size_t>(dz + 1) + static_cast<std::size_t>(k)]);
         } else if (kind == kOther) {
           emit_reach(c[2] + dz, reach(0, c[2], c[0], c[2] + dz), reach(1, c[2], c[1], c[2] + dz), out, set);
         }
@@ -358,7 +365,7 @@ CellGrid::CellSet CellGrid::entering(const std::array<int, 3>& from, const std::
     // A z step from a layer of another plane re-locates x and y: the general path compares.
     if (s.offsets && interior_xy(p, to) && (axis < 2 || s.around[static_cast<std::size_t>(1 - dir)] == kSame)) {
       const auto base = static_cast<std::int32_t>(s.base + p.index(to[0], to[1]));
-      const auto& off = p.offset9[static_cast<std::size_t>(2 * axis + (dir > 0 ? 1 : 0))];
+      const auto& off = p.offset9[2 * static_cast<std::size_t>(axis) + (dir > 0 ? 1U : 0U)];
       if (s.regular) {
         for (int k = 0; k < 9; ++k) out[k] = static_cast<std::uint32_t>(base + off[static_cast<std::size_t>(k)]);
         return {9, p.images | z_images_};
@@ -367,14 +374,16 @@ CellGrid::CellSet CellGrid::entering(const std::array<int, 3>& from, const std::
         // The floor layer: nothing below it; x, y transits see the dz = 0, +1 rows (6 cells), and
         // arriving from above brings no new layer.
         if (axis == 2) return {0, p.images};
-        for (int k = 0; k < 6; ++k) out[k] = static_cast<std::uint32_t>(base + off[static_cast<std::size_t>(3 + k)]);
+        for (int k = 0; k < 6; ++k) out[k] = static_cast<std::uint32_t>(base + off[3 + static_cast<std::size_t>(k)]);
         return {6, p.images};
       }
       CellSet set{0, p.images | z_images_};
-      if (axis == 2) {  // only the layer beyond the new one comes into range
-        const std::uint8_t kind = s.around[static_cast<std::size_t>(1 + dir)];
+      if (axis == 2) {               // only the layer beyond the new one comes into range
+        const int beyond = 1 + dir;  // index of the layer beyond the new one
+        const std::uint8_t kind = s.around[static_cast<std::size_t>(beyond)];
         if (kind == kSame) {
-          for (int k = 0; k < 9; ++k) out[set.n++] = static_cast<std::uint32_t>(base + off[static_cast<std::size_t>(k)]);
+          for (int k = 0; k < 9; ++k)
+            out[set.n++] = static_cast<std::uint32_t>(base + off[static_cast<std::size_t>(k)]);
         } else if (kind == kOther) {
           emit_reach(to[2] + dir, reach(0, to[2], to[0], to[2] + dir), reach(1, to[2], to[1], to[2] + dir), out, set);
         }
@@ -383,10 +392,12 @@ CellGrid::CellSet CellGrid::entering(const std::array<int, 3>& from, const std::
       // Along x or y, per layer (z outer): the offsets' row of a layer of this plane, else the
       // step's gain in the other plane times its list along the other axis.
       for (int dz = -1; dz <= 1; ++dz) {
-        const std::uint8_t kind = s.around[static_cast<std::size_t>(dz + 1)];
+        const int at = dz + 1;
+        const std::uint8_t kind = s.around[static_cast<std::size_t>(at)];
         if (kind == kSame) {
           for (int k = 0; k < 3; ++k)
-            out[set.n++] = static_cast<std::uint32_t>(base + off[static_cast<std::size_t>(3 * (dz + 1) + k)]);
+            out[set.n++] = static_cast<std::uint32_t>(
+                base + off[3 * static_cast<std::size_t>(dz + 1) + static_cast<std::size_t>(k)]);
         } else if (kind == kOther) {
           const int l = to[2] + dz;
           const Reach& gain = reach_gain(axis, to[2], to[axis], dir, l);

@@ -18,13 +18,12 @@
 // cells; they merely share cells with lower ones. Each sphere keeps its unwrapped integer cell
 // coordinates (x, y in its layer's plane), which define its transit planes.
 //
-// Storage: every cell (and an empty ghost cell beyond either end of a bounded x or y) owns one block of 4, 8, 16, ... words: its occupant count, then `capacity`
-// slots of sphere indices (no linked lists; count and first slots share a cache line, and the
-// three cells of a row of a neighbourhood are adjacent in memory). A neighbour scan first
-// *gathers* the occupants of its cells into one buffer by copying whole slot blocks, with no
-// branch per cell (most cells of a dilute gas are empty, and a loop per cell would mispredict its
-// exit on every one of them), then loops once over the buffer. A cell that overflows doubles the
-// block size of all (rare: a deterministic function of the state).
+// Storage: every cell (and an empty ghost cell beyond either end of a bounded x or y) owns one block of 4, 8, 16, ...
+// words: its occupant count, then `capacity` slots of sphere indices (no linked lists; count and first slots share a
+// cache line, and the three cells of a row of a neighbourhood are adjacent in memory). A neighbour scan first *gathers*
+// the occupants of its cells into one buffer by copying whole slot blocks, with no branch per cell (most cells of a
+// dilute gas are empty, and a loop per cell would mispredict its exit on every one of them), then loops once over the
+// buffer. A cell that overflows doubles the block size of all (rare: a deterministic function of the state).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -211,13 +210,13 @@ class CellGrid {
     double h = 1.0;          // thickness (factor base layers)
     std::uint32_t base = 0;  // linear index of its first cell
     int plane = 0;
-    int factor = 1;        // thickness in base layers
+    int factor = 1;  // thickness in base layers
     // The layers below, itself, above: kAbsent (below the floor), kSame (stored next to it, same
     // plane: fixed offsets) or kOther (another plane, or wrapped storage: the reach tables).
     std::array<std::uint8_t, 3> around{kAbsent, kSame, kAbsent};
-    bool offsets = false;  // `around` applies (not a periodic z's wrapping layer)
-    bool regular = false;  // all three kSame
-    std::array<int, 2> n{1, 1};        // its plane's cells and cell sides along x and y (copied:
+    bool offsets = false;               // `around` applies (not a periodic z's wrapping layer)
+    bool regular = false;               // all three kSame
+    std::array<int, 2> n{1, 1};         // its plane's cells and cell sides along x and y (copied:
     std::array<double, 2> a{1.0, 1.0};  // a transit reads them, not the plane)
   };
   // Cells along one axis of plane q within reach of cell c of plane p: c-1..c+1 in the same plane

@@ -31,7 +31,7 @@ std::vector<int> plan_layers(const std::vector<double>& heights, const GridPlanS
   const int nb = static_cast<int>(count.size());
   for (int b = 0; b < nb;) {
     int k = s.max_factor;  // the last layer may reach above the covered height
-    for (; k > 1; --k) {  // the thickest layer whose densest base layer still asks for cells that large
+    for (; k > 1; --k) {   // the thickest layer whose densest base layer still asks for cells that large
       double c = 0.0;
       for (int j = b; j < std::min(b + k, nb); ++j) c = std::max(c, count[static_cast<std::size_t>(j)]);
       if (best_factor(c / (s.area * s.base_height), s) >= k) break;
