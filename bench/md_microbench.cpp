@@ -81,10 +81,10 @@ struct CandidateLists {
   }
 };
 
-template <bool kVector>
+template <ScanKernel kKernel>
 void BM_PairScan(benchmark::State& state) {
-  if (kVector && !cpu_has_avx2()) {
-    state.SkipWithError("no AVX2 on this CPU");
+  if (kKernel > widest_scan_kernel()) {
+    state.SkipWithError("this CPU lacks the instructions");
     return;
   }
   const auto per_list = static_cast<std::size_t>(state.range(0));
@@ -95,7 +95,9 @@ void BM_PairScan(benchmark::State& state) {
       const std::size_t first = l * (per_list + 1);
       const auto self = static_cast<std::uint32_t>(first + per_list);  // the last of each list scans the others
       PairScan s{c.kin[self], 1.0, 1.0, 4.0};
-      if constexpr (kVector) {
+      if constexpr (kKernel == ScanKernel::Avx512) {
+        s.best_j = scan_pairs_avx512(s, c.kin.data(), &c.cand[first], per_list, self).j;
+      } else if constexpr (kKernel == ScanKernel::Avx2) {
         s.best_j = scan_pairs_avx2(s, c.kin.data(), &c.cand[first], per_list, self).j;
       } else {
         scan_pairs_scalar<0>(s, c.kin.data(), &c.cand[first], per_list, self);
@@ -106,8 +108,9 @@ void BM_PairScan(benchmark::State& state) {
   benchmark::DoNotOptimize(found);
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * c.lists * per_list));
 }
-BENCHMARK(BM_PairScan<false>)->Arg(4)->Arg(20)->Arg(60);
-BENCHMARK(BM_PairScan<true>)->Arg(4)->Arg(20)->Arg(60);
+BENCHMARK(BM_PairScan<ScanKernel::Scalar>)->Arg(4)->Arg(20)->Arg(60);
+BENCHMARK(BM_PairScan<ScanKernel::Avx2>)->Arg(4)->Arg(20)->Arg(60);
+BENCHMARK(BM_PairScan<ScanKernel::Avx512>)->Arg(4)->Arg(20)->Arg(60);
 
 void BM_GapClosingTimeUnderGravity(benchmark::State& state) {
   const std::size_t n = 4096;

@@ -73,6 +73,106 @@ __attribute__((target("avx2"))) PairBest scan_pairs_avx2(const PairScan& scan, c
   return {s.best_dt, s.inv_best, s.best_j};
 }
 
+bool cpu_has_avx512() {
+  return __builtin_cpu_supports("avx512f") != 0 && __builtin_cpu_supports("avx512vl") != 0;
+}
+
+namespace {
+
+// GCC 12 reports the _mm512_undefined_pd() inside its own unpack intrinsics as maybe uninitialised
+// (a false positive: every lane of the result is defined by the operands).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+// One group of eight candidates o[0..8) (all valid records; `valid` marks those that are real
+// candidates): the lanes that may beat the current best, as a bit mask. The AVX2 loop's
+// operations, eight lanes wide, in the same order (no FMA): a lane it rejects, the scalar step
+// rejects.
+struct Avx512Lanes {
+  __m512d now, g, half_g, kx, ky, kz, kvx, kvy, kvz, sigma2, zero;
+  [[nodiscard]] __attribute__((target("avx512f,avx512vl"))) __mmask8 keep(const Kinematics* const o[8],
+                                                                          __m512d inv_best, __mmask8 valid) const {
+    // Records {x, y, z, t, vx, vy, vz, pad}: one load each, transposed to lanes in three stages.
+    const __m512d r0 = _mm512_load_pd(&o[0]->x), r1 = _mm512_load_pd(&o[1]->x);
+    const __m512d r2 = _mm512_load_pd(&o[2]->x), r3 = _mm512_load_pd(&o[3]->x);
+    const __m512d r4 = _mm512_load_pd(&o[4]->x), r5 = _mm512_load_pd(&o[5]->x);
+    const __m512d r6 = _mm512_load_pd(&o[6]->x), r7 = _mm512_load_pd(&o[7]->x);
+    // Per 128-bit lane k, records a, b: lo = (a[2k], b[2k]), hi = (a[2k+1], b[2k+1]).
+    const __m512d l01 = _mm512_unpacklo_pd(r0, r1), h01 = _mm512_unpackhi_pd(r0, r1);  // {x z vx vz}, {y t vy -}
+    const __m512d l23 = _mm512_unpacklo_pd(r2, r3), h23 = _mm512_unpackhi_pd(r2, r3);
+    const __m512d l45 = _mm512_unpacklo_pd(r4, r5), h45 = _mm512_unpackhi_pd(r4, r5);
+    const __m512d l67 = _mm512_unpacklo_pd(r6, r7), h67 = _mm512_unpackhi_pd(r6, r7);
+    constexpr int kEven = _MM_SHUFFLE(2, 0, 2, 0), kOdd = _MM_SHUFFLE(3, 1, 3, 1);
+    const __m512d xv03 = _mm512_shuffle_f64x2(l01, l23, kEven), zw03 = _mm512_shuffle_f64x2(l01, l23, kOdd);
+    const __m512d xv47 = _mm512_shuffle_f64x2(l45, l67, kEven), zw47 = _mm512_shuffle_f64x2(l45, l67, kOdd);
+    const __m512d yv03 = _mm512_shuffle_f64x2(h01, h23, kEven), tp03 = _mm512_shuffle_f64x2(h01, h23, kOdd);
+    const __m512d yv47 = _mm512_shuffle_f64x2(h45, h67, kEven), tp47 = _mm512_shuffle_f64x2(h45, h67, kOdd);
+    const __m512d X = _mm512_shuffle_f64x2(xv03, xv47, kEven), VX = _mm512_shuffle_f64x2(xv03, xv47, kOdd);
+    const __m512d Z = _mm512_shuffle_f64x2(zw03, zw47, kEven), VZ = _mm512_shuffle_f64x2(zw03, zw47, kOdd);
+    const __m512d Y = _mm512_shuffle_f64x2(yv03, yv47, kEven), VY = _mm512_shuffle_f64x2(yv03, yv47, kOdd);
+    const __m512d T = _mm512_shuffle_f64x2(tp03, tp47, kEven);
+
+    const __m512d dtj = _mm512_sub_pd(now, T);
+    const __m512d rx = _mm512_sub_pd(_mm512_add_pd(X, _mm512_mul_pd(VX, dtj)), kx);
+    const __m512d ry = _mm512_sub_pd(_mm512_add_pd(Y, _mm512_mul_pd(VY, dtj)), ky);
+    const __m512d rz =
+        _mm512_sub_pd(_mm512_add_pd(Z, _mm512_mul_pd(_mm512_sub_pd(VZ, _mm512_mul_pd(half_g, dtj)), dtj)), kz);
+    const __m512d vx = _mm512_sub_pd(VX, kvx), vy = _mm512_sub_pd(VY, kvy);
+    const __m512d vz = _mm512_sub_pd(_mm512_sub_pd(VZ, _mm512_mul_pd(g, dtj)), kvz);
+    const __m512d b = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(rx, vx), _mm512_mul_pd(ry, vy)), _mm512_mul_pd(rz, vz));
+    const __m512d cc = _mm512_sub_pd(
+        _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(rx, rx), _mm512_mul_pd(ry, ry)), _mm512_mul_pd(rz, rz)), sigma2);
+    const __m512d v2 =
+        _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(vx, vx), _mm512_mul_pd(vy, vy)), _mm512_mul_pd(vz, vz));
+    const __m512d disc = _mm512_sub_pd(_mm512_mul_pd(b, b), _mm512_mul_pd(v2, cc));
+    const __m512d q = _mm512_add_pd(_mm512_mul_pd(cc, inv_best), b);
+    // Masked compares: each narrows the lanes still in question.
+    __mmask8 k = _mm512_mask_cmp_pd_mask(valid, b, zero, _CMP_LT_OQ);
+    k = _mm512_mask_cmp_pd_mask(k, disc, zero, _CMP_GE_OQ);
+    return _mm512_mask_cmp_pd_mask(k, q, zero, _CMP_LT_OQ) |
+           _mm512_mask_cmp_pd_mask(k, _mm512_mul_pd(q, q), disc, _CMP_LT_OQ);
+  }
+};
+#pragma GCC diagnostic pop
+
+}  // namespace
+
+// As scan_pairs_avx2, eight candidates at a time, and the last (partial) group too: its missing
+// lanes read the scanning sphere's own record and are masked off, so no candidate goes to the
+// scalar loop unexamined.
+__attribute__((target("avx512f,avx512vl"))) PairBest scan_pairs_avx512(const PairScan& scan, const Kinematics* kin,
+                                                                       const std::uint32_t* cand, std::size_t m,
+                                                                       std::uint32_t self) {
+  PairScan s = scan;  // a copy of its own, which the compiler can keep in registers
+  const Avx512Lanes lanes{_mm512_set1_pd(s.now),    _mm512_set1_pd(s.g),    _mm512_set1_pd(0.5 * s.g),
+                          _mm512_set1_pd(s.k.x),    _mm512_set1_pd(s.k.y),  _mm512_set1_pd(s.k.z),
+                          _mm512_set1_pd(s.k.vx),   _mm512_set1_pd(s.k.vy), _mm512_set1_pd(s.k.vz),
+                          _mm512_set1_pd(s.sigma2), _mm512_setzero_pd()};
+  const auto redecide = [&](unsigned keep, const Kinematics* const o[8], const std::uint32_t* j) {
+    while (keep != 0) {  // rare: candidates that may beat the current best, in order
+      const int l = __builtin_ctz(keep);
+      keep &= keep - 1;
+      if (j[l] != self) s.consider<0>(*o[l], j[l]);
+    }
+  };
+  std::size_t jj = 0;
+  for (; jj + 8 <= m; jj += 8) {
+    const std::uint32_t* j = cand + jj;
+    const Kinematics* const o[8] = {&kin[j[0]], &kin[j[1]], &kin[j[2]], &kin[j[3]],
+                                    &kin[j[4]], &kin[j[5]], &kin[j[6]], &kin[j[7]]};
+    redecide(lanes.keep(o, _mm512_set1_pd(s.inv_best), 0xFF), o, j);
+  }
+  if (jj < m) {
+    const auto valid = static_cast<__mmask8>((1U << (m - jj)) - 1U);
+    alignas(32) std::uint32_t j[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(j),
+                       _mm256_mask_loadu_epi32(_mm256_set1_epi32(static_cast<int>(self)), valid, cand + jj));
+    const Kinematics* const o[8] = {&kin[j[0]], &kin[j[1]], &kin[j[2]], &kin[j[3]],
+                                    &kin[j[4]], &kin[j[5]], &kin[j[6]], &kin[j[7]]};
+    redecide(lanes.keep(o, _mm512_set1_pd(s.inv_best), valid), o, j);
+  }
+  return {s.best_dt, s.inv_best, s.best_j};
+}
+
 #else
 
 bool cpu_has_avx2() {
@@ -83,6 +183,13 @@ PairBest scan_pairs_avx2(const PairScan& scan, const Kinematics* kin, const std:
   PairScan s = scan;
   scan_pairs_scalar<0>(s, kin, cand, m, self);
   return {s.best_dt, s.inv_best, s.best_j};
+}
+bool cpu_has_avx512() {
+  return false;
+}
+PairBest scan_pairs_avx512(const PairScan& scan, const Kinematics* kin, const std::uint32_t* cand, std::size_t m,
+                           std::uint32_t self) {
+  return scan_pairs_avx2(scan, kin, cand, m, self);
 }
 
 #endif

@@ -3,7 +3,8 @@
 // candidate spheres, before the best contact found so far. A scalar loop (the reference, with the
 // minimum-image corrections a periodic axis needs) and an AVX2 loop for the common case without
 // images, which tests four candidates at a time and re-decides every candidate it cannot reject
-// with the scalar step, in order: its result is the scalar result, bit for bit.
+// with the scalar step, in order: its result is the scalar result, bit for bit. An AVX-512 loop
+// does the same eight at a time.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -87,5 +88,17 @@ struct PairBest {
 [[nodiscard]] PairBest scan_pairs_avx2(const PairScan& s, const Kinematics* kin, const std::uint32_t* cand,
                                        std::size_t m, std::uint32_t self);
 [[nodiscard]] bool cpu_has_avx2();
+// The same, eight candidates at a time and the last partial group too (masked lanes). Call only
+// where cpu_has_avx512() says so (AVX-512 F and VL).
+[[nodiscard]] PairBest scan_pairs_avx512(const PairScan& s, const Kinematics* kin, const std::uint32_t* cand,
+                                         std::size_t m, std::uint32_t self);
+[[nodiscard]] bool cpu_has_avx512();
+
+// Which of the loops above a scan uses; all give the same result, bit for bit.
+enum class ScanKernel : std::uint8_t { Scalar, Avx2, Avx512 };
+// The widest kernel this CPU runs.
+[[nodiscard]] inline ScanKernel widest_scan_kernel() {
+  return cpu_has_avx512() ? ScanKernel::Avx512 : cpu_has_avx2() ? ScanKernel::Avx2 : ScanKernel::Scalar;
+}
 
 }  // namespace granclock::md

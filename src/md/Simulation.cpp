@@ -106,7 +106,7 @@ void Simulation::allocate(const std::vector<SphereInit>& spheres) {
   last_contact_.assign(n, -kNever);
   pred_.assign(n, Prediction{});
   file_boundaries();
-  vector_scan_ = setup_.vector_scan && cpu_has_avx2();
+  scan_kernel_ = std::min(setup_.scan_kernel, widest_scan_kernel());
   for (std::size_t i = 0; i < n; ++i) {
     const auto& s = spheres[i];
     kin_[i] = Kinematics{s.x, s.y, s.z, 0.0, s.vx, s.vy, s.vz, 0.0};
@@ -229,7 +229,10 @@ void Simulation::scan_cells_impl(std::uint32_t i, const std::uint32_t* cells, in
   if (scan_buffer_.size() < bound) scan_buffer_.resize(bound);
   std::uint32_t* const candidates = scan_buffer_.data();
   const std::size_t m = grid_.gather(cells, nc, candidates);
-  if (kImages == 0 && vector_scan_ && m >= 4) {  // at least one group of four
+  if (kImages == 0 && scan_kernel_ == ScanKernel::Avx512 && m > 0) {
+    const PairBest best = scan_pairs_avx512(scan, kin_.data(), candidates, m, i);
+    scan.best_dt = best.dt, scan.inv_best = best.inv, scan.best_j = best.j;
+  } else if (kImages == 0 && scan_kernel_ == ScanKernel::Avx2 && m >= 4) {  // at least one group of four
     const PairBest best = scan_pairs_avx2(scan, kin_.data(), candidates, m, i);
     scan.best_dt = best.dt, scan.inv_best = best.inv, scan.best_j = best.j;
   } else {

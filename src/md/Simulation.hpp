@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "md/Kinematics.hpp"
+#include "md/PairScan.hpp"
 #include "md/cells/CellGrid.hpp"
 #include "md/events/Event.hpp"
 #include "md/events/EventCalendar.hpp"
@@ -29,7 +30,8 @@ struct SimulationSetup {
   double rebase_interval = 64.0;
   double min_cell = 0.0;    // smallest cell side; 0 (or anything below sigma) means sigma
   bool graded_grid = true;  // non-periodic z: cells coarsen where the gas is dilute (GridPlan.hpp)
-  bool vector_scan = true;  // the AVX2 pair scan where the CPU has it (same results as the scalar one)
+  // The widest pair-scan loop to use, where the CPU has it (all give the same results, bit for bit).
+  ScanKernel scan_kernel = ScanKernel::Avx512;
 };
 
 struct SphereInit {
@@ -202,9 +204,9 @@ class Simulation {
   };
   std::vector<BoundaryFiling> xy_filing_;  // [2 plane + axis]
   BoundaryFiling z_filing_;
-  std::vector<int> grid_plan_;              // the layer factors of the current grid (empty: uniform)
-  std::vector<std::uint32_t> scan_buffer_;  // the gathered candidates of one neighbour scan
-  bool vector_scan_ = false;                // setup_.vector_scan and the CPU has AVX2
+  std::vector<int> grid_plan_;                   // the layer factors of the current grid (empty: uniform)
+  std::vector<std::uint32_t> scan_buffer_;       // the gathered candidates of one neighbour scan
+  ScanKernel scan_kernel_ = ScanKernel::Scalar;  // setup_.scan_kernel, or narrower where the CPU lacks it
 };
 
 }  // namespace granclock::md

@@ -123,25 +123,33 @@ TEST(Engine, GradedGridGivesTheCollisionsOfTheUniformGrid) {
   }
 }
 
-// The AVX2 pair scan (where the CPU has it) must give the scalar scan's results, so the two runs
-// are the same bit for bit: a dense periodic box (many candidates per scan) and a driven cell.
-TEST(Engine, VectorPairScanGivesTheScalarTrajectoryBitForBit) {
-  if (!cpu_has_avx2()) GTEST_SKIP() << "no AVX2 on this CPU: only the scalar scan runs";
+// The vector pair scans (AVX2, AVX-512, where the CPU has them) must give the scalar scan's
+// results, so the runs are the same bit for bit: a dense periodic box (many candidates per scan)
+// and a driven cell.
+TEST(Engine, VectorPairScansGiveTheScalarTrajectoryBitForBit) {
+  if (widest_scan_kernel() == ScanKernel::Scalar) GTEST_SKIP() << "no AVX2 on this CPU: only the scalar scan runs";
   const std::pair<Config, double> cases[] = {{periodic_config(600, 0.35, 1.0, 3), 10.0},
                                              {cell_config(2, 500, 9), 120.0}};
   for (const auto& [c, t_end] : cases) {
-    SimulationSetup scalar = make_setup(c), vector = make_setup(c);
-    scalar.vector_scan = false;
-    vector.vector_scan = true;
-    Simulation a(scalar, initial_state(c)), b(vector, initial_state(c));
+    SimulationSetup scalar = make_setup(c);
+    scalar.scan_kernel = ScanKernel::Scalar;
+    Simulation a(scalar, initial_state(c));
     a.run_until(t_end);
-    b.run_until(t_end);
     EXPECT_GT(a.stats().pairs(), 10000u);
-    EXPECT_EQ(a.stats().pairs(), b.stats().pairs());
-    EXPECT_EQ(a.events_processed(), b.events_processed());
-    const auto sa = snapshot(a), sb = snapshot(b);
-    ASSERT_EQ(sa.size(), sb.size());
-    EXPECT_EQ(std::memcmp(sa.data(), sb.data(), sa.size() * sizeof(double)), 0);
+    const auto sa = snapshot(a);
+    for (const ScanKernel kernel : {ScanKernel::Avx2, ScanKernel::Avx512}) {
+      if (kernel > widest_scan_kernel()) continue;
+      SimulationSetup vector = make_setup(c);
+      vector.scan_kernel = kernel;
+      Simulation b(vector, initial_state(c));
+      b.run_until(t_end);
+      EXPECT_EQ(a.stats().pairs(), b.stats().pairs());
+      EXPECT_EQ(a.events_processed(), b.events_processed());
+      const auto sb = snapshot(b);
+      ASSERT_EQ(sa.size(), sb.size());
+      EXPECT_EQ(std::memcmp(sa.data(), sb.data(), sa.size() * sizeof(double)), 0)
+          << "kernel " << static_cast<int>(kernel);
+    }
   }
 }
 

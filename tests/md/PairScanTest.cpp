@@ -1,8 +1,9 @@
-// The pair scan kernel: the AVX2 loop gives the scalar loop's result (earliest contact and partner)
-// on random candidate lists, with ties, overlaps, receding pairs, a best already set and lists of
-// every length modulo four.
+// The pair scan kernel: the AVX2 and AVX-512 loops give the scalar loop's result (earliest contact
+// and partner) on random candidate lists, with ties, overlaps, receding pairs, a best already set
+// and lists of every length modulo eight.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -12,8 +13,7 @@
 namespace granclock::md {
 namespace {
 
-TEST(PairScan, VectorLoopGivesTheScalarResult) {
-  if (!cpu_has_avx2()) GTEST_SKIP() << "no AVX2 on this CPU";
+void expect_scalar_results(ScanKernel kernel) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> pos(-4.0, 4.0), vel(-2.0, 2.0), age(0.0, 0.3);
   int contacts = 0, ties = 0;
@@ -25,7 +25,8 @@ TEST(PairScan, VectorLoopGivesTheScalarResult) {
     if (trial % 5 == 0 && n >= 3) kin[2] = kin[1];  // an exact duplicate: equal contact times, the first must win
     kin[n] = Kinematics{0.0, 0.0, 0.0, now, 0.3, -0.2, 0.1, 0.0};  // the scanning sphere
     std::vector<std::uint32_t> cand;
-    for (std::uint32_t j = 0; j <= n; ++j) cand.push_back(j);  // includes itself (must be skipped)
+    for (std::uint32_t j = 0; j <= n; ++j) cand.push_back(j);  // includes itself (must be skipped) ...
+    std::rotate(cand.begin(), cand.begin() + trial % static_cast<int>(n + 1), cand.end());  // ... anywhere
     PairScan s{kin[n], now, trial % 2 == 0 ? 1.0 : 0.0, 4.0};
     if (trial % 3 == 0) {  // a contact already known
       s.best_dt = 0.5;
@@ -33,7 +34,9 @@ TEST(PairScan, VectorLoopGivesTheScalarResult) {
     }
     PairScan a = s;
     scan_pairs_scalar<0>(a, kin.data(), cand.data(), cand.size(), static_cast<std::uint32_t>(n));
-    const PairBest b = scan_pairs_avx2(s, kin.data(), cand.data(), cand.size(), static_cast<std::uint32_t>(n));
+    const auto self = static_cast<std::uint32_t>(n);
+    const PairBest b = kernel == ScanKernel::Avx512 ? scan_pairs_avx512(s, kin.data(), cand.data(), cand.size(), self)
+                                                    : scan_pairs_avx2(s, kin.data(), cand.data(), cand.size(), self);
     ASSERT_EQ(a.best_j, b.j) << "trial " << trial;
     ASSERT_EQ(a.best_dt, b.dt) << "trial " << trial;
     ASSERT_EQ(a.inv_best, b.inv) << "trial " << trial;
@@ -42,6 +45,16 @@ TEST(PairScan, VectorLoopGivesTheScalarResult) {
   }
   EXPECT_GT(contacts, 1000);  // the lists do hold contacts to find
   EXPECT_GT(ties, 10);        // and duplicates that tie
+}
+
+TEST(PairScan, Avx2LoopGivesTheScalarResult) {
+  if (!cpu_has_avx2()) GTEST_SKIP() << "no AVX2 on this CPU";
+  expect_scalar_results(ScanKernel::Avx2);
+}
+
+TEST(PairScan, Avx512LoopGivesTheScalarResult) {
+  if (!cpu_has_avx512()) GTEST_SKIP() << "no AVX-512 on this CPU";
+  expect_scalar_results(ScanKernel::Avx512);
 }
 
 }  // namespace
