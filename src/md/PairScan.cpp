@@ -83,19 +83,23 @@ namespace {
 // (a false positive: every lane of the result is defined by the operands).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-// One group of eight candidates o[0..8) (all valid records; `valid` marks those that are real
-// candidates): the lanes that may beat the current best, as a bit mask. The AVX2 loop's
-// operations, eight lanes wide, in the same order (no FMA): a lane it rejects, the scalar step
-// rejects.
+// One group of eight candidates kin[j[0..8)] (all valid records; `valid` marks the real
+// candidates): the AVX2 loop's operations, eight lanes wide, in the same order (no FMA), so every
+// lane's b, cc and disc are the scalar step's values; `keep` marks the lanes that may beat the
+// best contact as it was at the start of the group (a lane it rejects, the scalar step rejects).
+struct Avx512Group {
+  __m512d b, cc, disc;
+  __mmask8 keep;
+};
 struct Avx512Lanes {
   __m512d now, g, half_g, kx, ky, kz, kvx, kvy, kvz, sigma2, zero;
-  [[nodiscard]] __attribute__((target("avx512f,avx512vl"))) __mmask8 keep(const Kinematics* const o[8],
-                                                                          __m512d inv_best, __mmask8 valid) const {
+  [[nodiscard]] __attribute__((target("avx512f,avx512vl"))) Avx512Group
+  group(const Kinematics* kin, const std::uint32_t* j, __m512d inv_best, __mmask8 valid) const {
     // Records {x, y, z, t, vx, vy, vz, pad}: one load each, transposed to lanes in three stages.
-    const __m512d r0 = _mm512_load_pd(&o[0]->x), r1 = _mm512_load_pd(&o[1]->x);
-    const __m512d r2 = _mm512_load_pd(&o[2]->x), r3 = _mm512_load_pd(&o[3]->x);
-    const __m512d r4 = _mm512_load_pd(&o[4]->x), r5 = _mm512_load_pd(&o[5]->x);
-    const __m512d r6 = _mm512_load_pd(&o[6]->x), r7 = _mm512_load_pd(&o[7]->x);
+    const __m512d r0 = _mm512_load_pd(&kin[j[0]].x), r1 = _mm512_load_pd(&kin[j[1]].x);
+    const __m512d r2 = _mm512_load_pd(&kin[j[2]].x), r3 = _mm512_load_pd(&kin[j[3]].x);
+    const __m512d r4 = _mm512_load_pd(&kin[j[4]].x), r5 = _mm512_load_pd(&kin[j[5]].x);
+    const __m512d r6 = _mm512_load_pd(&kin[j[6]].x), r7 = _mm512_load_pd(&kin[j[7]].x);
     // Per 128-bit lane k, records a, b: lo = (a[2k], b[2k]), hi = (a[2k+1], b[2k+1]).
     const __m512d l01 = _mm512_unpacklo_pd(r0, r1), h01 = _mm512_unpackhi_pd(r0, r1);  // {x z vx vz}, {y t vy -}
     const __m512d l23 = _mm512_unpacklo_pd(r2, r3), h23 = _mm512_unpackhi_pd(r2, r3);
@@ -128,10 +132,28 @@ struct Avx512Lanes {
     // Masked compares: each narrows the lanes still in question.
     __mmask8 k = _mm512_mask_cmp_pd_mask(valid, b, zero, _CMP_LT_OQ);
     k = _mm512_mask_cmp_pd_mask(k, disc, zero, _CMP_GE_OQ);
-    return _mm512_mask_cmp_pd_mask(k, q, zero, _CMP_LT_OQ) |
-           _mm512_mask_cmp_pd_mask(k, _mm512_mul_pd(q, q), disc, _CMP_LT_OQ);
+    k = _mm512_mask_cmp_pd_mask(k, q, zero, _CMP_LT_OQ) | _mm512_mask_cmp_pd_mask(k, _mm512_mul_pd(q, q), disc, _CMP_LT_OQ);
+    return {b, cc, disc, k};
   }
 };
+
+// The lanes kept, in order, as the scalar step decides them (passes() with the best as it is now);
+// their contact times come from one vector square root and division, which round as the scalar
+// ones do.
+__attribute__((target("avx512f,avx512vl"))) void redecide(PairScan& s, const Avx512Group& gr, const std::uint32_t* j,
+                                                          std::uint32_t self) {
+  const __mmask8 ahead = _mm512_mask_cmp_pd_mask(gr.keep, gr.cc, _mm512_setzero_pd(), _CMP_GT_OQ);
+  const __m512d root = _mm512_maskz_sqrt_pd(ahead, gr.disc);
+  alignas(64) double b[8], cc[8], disc[8], dt[8];
+  _mm512_store_pd(dt, _mm512_maskz_div_pd(ahead, gr.cc, _mm512_sub_pd(root, gr.b)));  // 0 where cc <= 0
+  _mm512_store_pd(b, gr.b);
+  _mm512_store_pd(cc, gr.cc);
+  _mm512_store_pd(disc, gr.disc);
+  for (unsigned keep = gr.keep; keep != 0; keep &= keep - 1) {
+    const int l = __builtin_ctz(keep);
+    if (j[l] != self && s.passes(b[l], cc[l], disc[l])) s.take(dt[l], j[l]);
+  }
+}
 #pragma GCC diagnostic pop
 
 }  // namespace
@@ -147,28 +169,18 @@ __attribute__((target("avx512f,avx512vl"))) PairBest scan_pairs_avx512(const Pai
                           _mm512_set1_pd(s.k.x),    _mm512_set1_pd(s.k.y),  _mm512_set1_pd(s.k.z),
                           _mm512_set1_pd(s.k.vx),   _mm512_set1_pd(s.k.vy), _mm512_set1_pd(s.k.vz),
                           _mm512_set1_pd(s.sigma2), _mm512_setzero_pd()};
-  const auto redecide = [&](unsigned keep, const Kinematics* const o[8], const std::uint32_t* j) {
-    while (keep != 0) {  // rare: candidates that may beat the current best, in order
-      const int l = __builtin_ctz(keep);
-      keep &= keep - 1;
-      if (j[l] != self) s.consider<0>(*o[l], j[l]);
-    }
-  };
   std::size_t jj = 0;
   for (; jj + 8 <= m; jj += 8) {
-    const std::uint32_t* j = cand + jj;
-    const Kinematics* const o[8] = {&kin[j[0]], &kin[j[1]], &kin[j[2]], &kin[j[3]],
-                                    &kin[j[4]], &kin[j[5]], &kin[j[6]], &kin[j[7]]};
-    redecide(lanes.keep(o, _mm512_set1_pd(s.inv_best), 0xFF), o, j);
+    const Avx512Group gr = lanes.group(kin, cand + jj, _mm512_set1_pd(s.inv_best), 0xFF);
+    if (gr.keep != 0) redecide(s, gr, cand + jj, self);  // rare: candidates that may beat the current best
   }
   if (jj < m) {
     const auto valid = static_cast<__mmask8>((1U << (m - jj)) - 1U);
     alignas(32) std::uint32_t j[8];
     _mm256_store_si256(reinterpret_cast<__m256i*>(j),
                        _mm256_mask_loadu_epi32(_mm256_set1_epi32(static_cast<int>(self)), valid, cand + jj));
-    const Kinematics* const o[8] = {&kin[j[0]], &kin[j[1]], &kin[j[2]], &kin[j[3]],
-                                    &kin[j[4]], &kin[j[5]], &kin[j[6]], &kin[j[7]]};
-    redecide(lanes.keep(o, _mm512_set1_pd(s.inv_best), valid), o, j);
+    const Avx512Group gr = lanes.group(kin, j, _mm512_set1_pd(s.inv_best), valid);
+    if (gr.keep != 0) redecide(s, gr, j, self);
   }
   return {s.best_dt, s.inv_best, s.best_j};
 }

@@ -43,21 +43,29 @@ struct PairScan {
       rz -= rz > hz ? Lz : 0.0;
     }
     const double vx = o.vx - k.vx, vy = o.vy - k.vy, vz = o.vz - g * dtj - k.vz;
-    // pair_contact_time(), reorganised so that the common case (no contact before the current
-    // best) is decided without sqrt or division and with one well-predicted branch:
-    // t = c / (sqrt(disc) - b) < best  <=>  sqrt(disc) > c / best + b = q.
     const double b = rx * vx + ry * vy + rz * vz;
     const double cc = rx * rx + ry * ry + rz * rz - sigma2;
     const double disc = b * b - (vx * vx + vy * vy + vz * vz) * cc;
+    if (passes(b, cc, disc)) take(contact_dt(b, cc, disc), j);
+  }
+
+  // The steps of consider() from b = r.v, cc = r.r - sigma^2 and the discriminant on (the vector
+  // loops compute those, and contact_dt, for many candidates at once). passes() is
+  // pair_contact_time() reorganised so that the common case (no contact before the current best)
+  // is decided without sqrt or division and with one well-predicted branch:
+  // t = c / (sqrt(disc) - b) < best  <=>  sqrt(disc) > c / best + b = q.
+  [[nodiscard, gnu::always_inline]] bool passes(double b, double cc, double disc) const {
     const double q = cc * inv_best + b;
-    const bool candidate = (b < 0.0) & (disc >= 0.0) & ((q < 0.0) | (q * q < disc));
-    if (candidate) {
-      const double dt = cc <= 0.0 ? 0.0 : cc / (std::sqrt(disc) - b);
-      if (dt < best_dt) {
-        best_dt = dt;
-        inv_best = 1.0 / dt;
-        best_j = j;
-      }
+    return (b < 0.0) & (disc >= 0.0) & ((q < 0.0) | (q * q < disc));
+  }
+  [[nodiscard, gnu::always_inline]] static double contact_dt(double b, double cc, double disc) {
+    return cc <= 0.0 ? 0.0 : cc / (std::sqrt(disc) - b);
+  }
+  [[gnu::always_inline]] void take(double dt, std::uint32_t j) {
+    if (dt < best_dt) {
+      best_dt = dt;
+      inv_best = 1.0 / dt;
+      best_j = j;
     }
   }
 };

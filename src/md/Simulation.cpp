@@ -174,49 +174,54 @@ Kinematics Simulation::state(std::uint32_t i) const {
   return k;
 }
 
-// Earliest contact of sphere i (at now_) with the spheres of the given cells, folded into its pair
-// cache. Contacts are computed without any time limit, so the cache is the minimum over every
-// pair examined since i's last full prediction (what transit() relies on).
-void Simulation::scan_cells(std::uint32_t i, const std::uint32_t* cells, CellGrid::CellSet set) {
-  // Minimum images are needed only along a periodic axis on which the cells named wrap (or which
-  // has so few cells that any two are close, CellGrid::CellSet): otherwise the neighbours lie
-  // within a few cells, less than half the box. Each combination gets its own instantiation, so
-  // most scans pay for no correction at all.
-  const int nc = set.n;
-  const int mask = set.images;
+namespace {
+// Calls f.template operator()<kImages>() with the mask as a constant: each combination of
+// minimum-image axes gets its own instantiation of the scan, so most scans pay for no correction.
+template <typename F>
+void with_images(int mask, F&& f) {
   switch (mask) {
     case 0:
-      scan_cells_impl<0>(i, cells, nc);
-      return;
+      return f.template operator()<0>();
     case 1:
-      scan_cells_impl<1>(i, cells, nc);
-      return;
+      return f.template operator()<1>();
     case 2:
-      scan_cells_impl<2>(i, cells, nc);
-      return;
+      return f.template operator()<2>();
     case 3:
-      scan_cells_impl<3>(i, cells, nc);
-      return;
+      return f.template operator()<3>();
     case 4:
-      scan_cells_impl<4>(i, cells, nc);
-      return;
+      return f.template operator()<4>();
     case 5:
-      scan_cells_impl<5>(i, cells, nc);
-      return;
+      return f.template operator()<5>();
     case 6:
-      scan_cells_impl<6>(i, cells, nc);
-      return;
+      return f.template operator()<6>();
     default:
-      scan_cells_impl<7>(i, cells, nc);
-      return;
+      return f.template operator()<7>();
   }
+}
+}  // namespace
+
+// Earliest contact of sphere i (at now_) with the spheres of the given cells, folded into its pair
+// cache. Contacts are computed without any time limit, so the cache is the minimum over every
+// pair examined since i's last full prediction (what transit() relies on). Minimum images are
+// needed only along a periodic axis on which the cells named wrap (or which has so few cells that
+// any two are close, CellGrid::CellSet): otherwise the neighbours lie within a few cells, less
+// than half the box.
+void Simulation::scan_cells(std::uint32_t i, const std::uint32_t* cells, CellGrid::CellSet set) {
+  const std::size_t m = gather_candidates(cells, set.n);
+  with_images(set.images, [&]<int kImages>() { scan_candidates<kImages>(i, m); });
+}
+
+std::size_t Simulation::gather_candidates(const std::uint32_t* cells, int nc) {
+  const std::size_t bound = grid_.gather_bound(nc);
+  if (scan_buffer_.size() < bound) scan_buffer_.resize(bound);
+  return grid_.gather(cells, nc, scan_buffer_.data());
 }
 
 // kImages: bit a set = minimum-image correction along axis a (periodic axes); the corrections
-// of the other axes are left out (on a bounded axis they add 0). Without images the AVX2 loop
-// runs where the CPU has it: the same result as the scalar loop, bit for bit (PairScan.hpp).
+// of the other axes are left out (on a bounded axis they add 0). Without images the vector loops
+// run where the CPU has them: the same result as the scalar loop, bit for bit (PairScan.hpp).
 template <int kImages>
-void Simulation::scan_cells_impl(std::uint32_t i, const std::uint32_t* cells, int nc) {
+void Simulation::scan_candidates(std::uint32_t i, std::size_t m) {
   PairScan scan{kin_[i], now_, setup_.g, sigma2_};
   if constexpr (kImages != 0) {
     scan.Lx = grid_.extent(0), scan.Ly = grid_.extent(1), scan.Lz = grid_.extent(2);
@@ -225,10 +230,7 @@ void Simulation::scan_cells_impl(std::uint32_t i, const std::uint32_t* cells, in
   Prediction& pc = pred_[i];
   scan.best_dt = pc.pair_t - now_;
   scan.inv_best = 1.0 / scan.best_dt;  // 0 when there is no contact yet
-  const std::size_t bound = grid_.gather_bound(nc);
-  if (scan_buffer_.size() < bound) scan_buffer_.resize(bound);
-  std::uint32_t* const candidates = scan_buffer_.data();
-  const std::size_t m = grid_.gather(cells, nc, candidates);
+  const std::uint32_t* const candidates = scan_buffer_.data();
   if (kImages == 0 && scan_kernel_ == ScanKernel::Avx512 && m > 0) {
     const PairBest best = scan_pairs_avx512(scan, kin_.data(), candidates, m, i);
     scan.best_dt = best.dt, scan.inv_best = best.inv, scan.best_j = best.j;
@@ -246,6 +248,14 @@ void Simulation::scan_cells_impl(std::uint32_t i, const std::uint32_t* cells, in
 }
 
 void Simulation::predict(std::uint32_t i) {
+  predict_alone(i);
+  std::uint32_t cells[CellGrid::kMaxCells];
+  scan_cells(i, cells, grid_.neighbourhood(grid_.coord(i), cells));
+  schedule(i);
+}
+
+// Everything of predict() but the pair scan (and the scheduling).
+void Simulation::predict_alone(std::uint32_t i) {
   advance(i);
   pred_[i].wall_t = kNever;
   find_boundaries(i, 0);
@@ -255,9 +265,28 @@ void Simulation::predict(std::uint32_t i) {
   find_face<1>(i);
   find_face<2>(i);
   pred_[i].pair_t = kNever;
+}
+
+// predict(i), then predict(j). Two spheres that have just collided mostly share a cell, and then
+// their neighbourhoods are the same cells: one gather serves both scans (the same candidates in
+// the same order, so the same predictions).
+void Simulation::predict_pair(std::uint32_t i, std::uint32_t j) {
+  if (grid_.cell_of(i) != grid_.cell_of(j)) {
+    predict(i);
+    predict(j);
+    return;
+  }
+  predict_alone(i);
+  predict_alone(j);
   std::uint32_t cells[CellGrid::kMaxCells];
-  scan_cells(i, cells, grid_.neighbourhood(grid_.coord(i), cells));
+  const CellGrid::CellSet set = grid_.neighbourhood(grid_.coord(i), cells);
+  const std::size_t m = gather_candidates(cells, set.n);
+  with_images(set.images, [&]<int kImages>() {
+    scan_candidates<kImages>(i, m);
+    scan_candidates<kImages>(j, m);
+  });
   schedule(i);
+  schedule(j);
 }
 
 // The next crossing of a face of sphere i's cell along one axis, from its state now, into its
@@ -445,8 +474,7 @@ void Simulation::collide_pair(std::uint32_t i, std::uint32_t j) {
   if (tc) ++stats_.tc_fired;
   stats_.virial += -p.impulse * dist;
   stats_.pair_energy_loss += p.energy_loss;
-  predict(i);
-  predict(j);
+  predict_pair(i, j);
   notify({EventKind::Pair, time(), i, j, BoundaryCategory::Floor, tc});
 }
 
