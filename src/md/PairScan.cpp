@@ -93,8 +93,9 @@ struct Avx512Group {
 };
 struct Avx512Lanes {
   __m512d now, g, half_g, kx, ky, kz, kvx, kvy, kvz, sigma2, zero;
-  [[nodiscard]] __attribute__((target("avx512f,avx512vl"))) Avx512Group
-  group(const Kinematics* kin, const std::uint32_t* j, __m512d inv_best, __mmask8 valid) const {
+  [[nodiscard]] __attribute__((target("avx512f,avx512vl"))) Avx512Group group(const Kinematics* kin,
+                                                                              const std::uint32_t* j, __m512d inv_best,
+                                                                              __mmask8 valid) const {
     // Records {x, y, z, t, vx, vy, vz, pad}: one load each, transposed to lanes in three stages.
     const __m512d r0 = _mm512_load_pd(&kin[j[0]].x), r1 = _mm512_load_pd(&kin[j[1]].x);
     const __m512d r2 = _mm512_load_pd(&kin[j[2]].x), r3 = _mm512_load_pd(&kin[j[3]].x);
@@ -132,7 +133,8 @@ struct Avx512Lanes {
     // Masked compares: each narrows the lanes still in question.
     __mmask8 k = _mm512_mask_cmp_pd_mask(valid, b, zero, _CMP_LT_OQ);
     k = _mm512_mask_cmp_pd_mask(k, disc, zero, _CMP_GE_OQ);
-    k = _mm512_mask_cmp_pd_mask(k, q, zero, _CMP_LT_OQ) | _mm512_mask_cmp_pd_mask(k, _mm512_mul_pd(q, q), disc, _CMP_LT_OQ);
+    k = _mm512_mask_cmp_pd_mask(k, q, zero, _CMP_LT_OQ) |
+        _mm512_mask_cmp_pd_mask(k, _mm512_mul_pd(q, q), disc, _CMP_LT_OQ);
     return {b, cc, disc, k};
   }
 };

@@ -6,23 +6,22 @@
 namespace granclock::md {
 
 void EventCalendar::reset(std::size_t leaves) {
-  nodes_.assign(leaves, Node{});
+  leaves_ = leaves;
   nb_ = 16;
-  while (nb_ < 2 * leaves) nb_ <<= 1;
-  ring_.assign(nb_, kNone);
+  while (nb_ < leaves) nb_ <<= 1;
+  nodes_.assign(leaves + kRing + nb_, Node{});
+  for (std::size_t l = 0; l < kRing + nb_; ++l) {  // every list empty: its sentinel points at itself
+    const auto h = static_cast<std::int32_t>(leaves + l);
+    nodes_[leaves + l].prev = nodes_[leaves + l].next = h;
+    nodes_[leaves + l].where = static_cast<std::int32_t>(l);
+  }
   ring_count_ = 0;
-  overflow_ = kNone;
   cur_ = 0;
   window_end_ = static_cast<std::int64_t>(nb_);
-  // All keys infinite, linked in index order (the list is scanned only when nothing is finite).
-  infinite_ = kNone;
-  for (std::size_t i = leaves; i-- > 0;) {
-    nodes_[i].next = infinite_;
-    if (infinite_ != kNone) nodes_[static_cast<std::size_t>(infinite_)].prev = static_cast<std::int32_t>(i);
-    infinite_ = static_cast<std::int32_t>(i);
-  }
   min_valid_ = false;
   min_leaf_ = 0;
+  // All keys infinite, linked in index order (the list is scanned only when nothing is finite).
+  for (std::size_t i = leaves; i-- > 0;) link(static_cast<std::uint32_t>(i));
 }
 
 void EventCalendar::tune(double events_per_time) {
@@ -35,8 +34,8 @@ void EventCalendar::tune(double events_per_time) {
 void EventCalendar::tune_from_keys(double now) {
   double sum = 0.0;
   std::size_t finite = 0;
-  for (const Node& node : nodes_) {
-    const double t = node.t;
+  for (std::size_t i = 0; i < leaves_; ++i) {
+    const double t = nodes_[i].t;
     if (t != kNever) {
       sum += std::max(t - now, 0.0);
       ++finite;
@@ -46,12 +45,12 @@ void EventCalendar::tune_from_keys(double now) {
 }
 
 void EventCalendar::shift(double dt) {
-  for (Node& node : nodes_) node.t -= dt;
+  for (std::size_t i = 0; i < leaves_; ++i) nodes_[i].t -= dt;
   rebuild();
 }
 
 void EventCalendar::rebuild() {
-  std::vector<double> keys(nodes_.size());
+  std::vector<double> keys(leaves_);
   for (std::size_t i = 0; i < keys.size(); ++i) keys[i] = nodes_[i].t;
   reset(keys.size());
   double lo = kNever;
@@ -65,9 +64,10 @@ void EventCalendar::rebuild() {
 void EventCalendar::start_window(std::int64_t first) {
   cur_ = first;
   window_end_ = first + static_cast<std::int64_t>(nb_);
-  for (std::int32_t k = overflow_; k != kNone;) {
-    const auto leaf = static_cast<std::uint32_t>(k);
-    k = nodes_[leaf].next;
+  const std::uint32_t end = sentinel(kOverflow);
+  for (auto k = static_cast<std::uint32_t>(nodes_[end].next); k != end;) {
+    const std::uint32_t leaf = k;
+    k = static_cast<std::uint32_t>(nodes_[leaf].next);
     if (virtual_bucket(nodes_[leaf].t) < window_end_) {
       unlink(leaf);
       link(leaf);
@@ -78,12 +78,15 @@ void EventCalendar::start_window(std::int64_t first) {
 void EventCalendar::find_min() {
   for (;;) {
     if (ring_count_ == 0) {
-      if (overflow_ == kNone) {  // nothing finite: the lowest-index infinite key (or leaf 0)
+      const std::uint32_t overflow = sentinel(kOverflow), infinite = sentinel(kInfinite);
+      if (static_cast<std::uint32_t>(nodes_[overflow].next) == overflow) {
+        // Nothing finite: the lowest-index infinite key (or leaf 0).
         std::uint32_t best = 0;
         bool any = false;
-        for (std::int32_t k = infinite_; k != kNone; k = nodes_[static_cast<std::uint32_t>(k)].next) {
-          if (!any || static_cast<std::uint32_t>(k) < best) {
-            best = static_cast<std::uint32_t>(k);
+        for (auto k = static_cast<std::uint32_t>(nodes_[infinite].next); k != infinite;
+             k = static_cast<std::uint32_t>(nodes_[k].next)) {
+          if (!any || k < best) {
+            best = k;
             any = true;
           }
         }
@@ -93,17 +96,19 @@ void EventCalendar::find_min() {
       }
       // Jump the window to the earliest overflow key.
       std::int64_t lo = kFarBucket;
-      for (std::int32_t k = overflow_; k != kNone; k = nodes_[static_cast<std::uint32_t>(k)].next)
-        lo = std::min(lo, virtual_bucket(nodes_[static_cast<std::uint32_t>(k)].t));
+      for (auto k = static_cast<std::uint32_t>(nodes_[overflow].next); k != overflow;
+           k = static_cast<std::uint32_t>(nodes_[k].next))
+        lo = std::min(lo, virtual_bucket(nodes_[k].t));
       start_window(lo);
       continue;
     }
-    const std::int32_t head = ring_[static_cast<std::size_t>(static_cast<std::uint64_t>(cur_) & (nb_ - 1))];
-    if (head != kNone) {
-      auto best = static_cast<std::uint32_t>(head);
-      for (std::int32_t k = nodes_[best].next; k != kNone; k = nodes_[static_cast<std::uint32_t>(k)].next) {
-        const auto leaf = static_cast<std::uint32_t>(k);
-        if (nodes_[leaf].t < nodes_[best].t || (nodes_[leaf].t == nodes_[best].t && leaf < best)) best = leaf;
+    const std::uint32_t head =
+        sentinel(kRing + static_cast<std::int32_t>(static_cast<std::uint64_t>(cur_) & (nb_ - 1)));
+    auto best = static_cast<std::uint32_t>(nodes_[head].next);
+    if (best != head) {
+      for (auto k = static_cast<std::uint32_t>(nodes_[best].next); k != head;
+           k = static_cast<std::uint32_t>(nodes_[k].next)) {
+        if (nodes_[k].t < nodes_[best].t || (nodes_[k].t == nodes_[best].t && k < best)) best = k;
       }
       min_leaf_ = best;
       min_valid_ = true;
@@ -115,30 +120,33 @@ void EventCalendar::find_min() {
 }
 
 bool EventCalendar::consistent() const {
-  const std::size_t n = nodes_.size();
+  const std::size_t n = leaves_;
   std::vector<char> seen(n, 0);
-  auto walk = [&](std::int32_t head, std::int32_t where) {
-    std::int32_t prev = kNone;
-    for (std::int32_t k = head; k != kNone; k = nodes_[static_cast<std::uint32_t>(k)].next) {
-      const auto leaf = static_cast<std::uint32_t>(k);
-      if (leaf >= n || seen[leaf] || nodes_[leaf].where != where || nodes_[leaf].prev != prev) return false;
+  auto walk = [&](std::int32_t list) {
+    const std::uint32_t head = sentinel(list);
+    std::uint32_t prev = head;
+    for (auto k = static_cast<std::uint32_t>(nodes_[head].next); k != head;
+         k = static_cast<std::uint32_t>(nodes_[k].next)) {
+      const std::uint32_t leaf = k;
+      if (leaf >= n || seen[leaf] || nodes_[leaf].where != list ||
+          static_cast<std::uint32_t>(nodes_[leaf].prev) != prev)
+        return false;
       seen[leaf] = 1;
-      if (where == kInfinite ? nodes_[leaf].t != kNever : nodes_[leaf].t == kNever) return false;
-      if (where == kOverflow &&
+      if (list == kInfinite ? nodes_[leaf].t != kNever : nodes_[leaf].t == kNever) return false;
+      if (list == kOverflow &&
           std::max(cur_, static_cast<std::int64_t>(std::min(nodes_[leaf].t * inv_width_, 4.0e18))) < window_end_)
         return false;  // an overflow key the window has reached
-      if (where >= 0) {
+      if (list >= kRing) {
         const std::int64_t v = std::max(cur_, static_cast<std::int64_t>(nodes_[leaf].t * inv_width_));
-        if (v >= window_end_ || static_cast<std::int32_t>(static_cast<std::uint64_t>(v) & (nb_ - 1)) != where)
+        if (v >= window_end_ || kRing + static_cast<std::int32_t>(static_cast<std::uint64_t>(v) & (nb_ - 1)) != list)
           return false;
       }
       prev = k;
     }
-    return true;
+    return static_cast<std::uint32_t>(nodes_[head].prev) == prev;  // the circle closes
   };
-  for (std::size_t s = 0; s < ring_.size(); ++s)
-    if (!walk(ring_[s], static_cast<std::int32_t>(s))) return false;
-  if (!walk(overflow_, kOverflow) || !walk(infinite_, kInfinite)) return false;
+  for (std::size_t list = 0; list < kRing + nb_; ++list)
+    if (!walk(static_cast<std::int32_t>(list))) return false;
   if (!std::all_of(seen.begin(), seen.end(), [](char c) { return c != 0; })) return false;
   if (min_valid_) {
     std::uint32_t best = 0;

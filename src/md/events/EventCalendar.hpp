@@ -46,7 +46,7 @@ class EventCalendar {
   }
   [[nodiscard]] double top_time() { return nodes_[top()].t; }
   [[nodiscard]] double time(std::size_t leaf) const { return nodes_[leaf].t; }
-  [[nodiscard]] std::size_t leaves() const { return nodes_.size(); }
+  [[nodiscard]] std::size_t leaves() const { return leaves_; }
   [[nodiscard]] double bucket_width() const { return width_; }
   // Subtracts dt from every key (time re-basing) and rebuilds.
   void shift(double dt);
@@ -54,10 +54,13 @@ class EventCalendar {
   [[nodiscard]] bool consistent() const;
 
  private:
-  static constexpr std::int32_t kNone = -1;
-  // Where a leaf is linked: a ring slot (>= 0), the overflow list, or the list of infinite keys.
-  static constexpr std::int32_t kOverflow = -2;
-  static constexpr std::int32_t kInfinite = -3;
+  // Lists are circular and doubly linked through nodes_, each with a sentinel node of its own
+  // after the leaves' nodes (list w: node leaves_ + w), so that linking and unlinking touch no
+  // branch (whether a list is empty, or a leaf first or last in it, are coin flips for a branch
+  // predictor). Lists: the infinite keys, the overflow list, then ring slot s as list kRing + s.
+  static constexpr std::int32_t kInfinite = 0;
+  static constexpr std::int32_t kOverflow = 1;
+  static constexpr std::int32_t kRing = 2;
 
   [[nodiscard]] std::int64_t virtual_bucket(double t) const {
     const double v = t * inv_width_;
@@ -65,44 +68,35 @@ class EventCalendar {
     const auto b = static_cast<std::int64_t>(v);  // t >= 0 in the engine; floor == truncation
     return b < cur_ ? cur_ : b;                   // a key before the current bucket belongs to it (it is the minimum)
   }
+  [[nodiscard]] std::uint32_t sentinel(std::int32_t list) const {
+    return static_cast<std::uint32_t>(leaves_) + static_cast<std::uint32_t>(list);
+  }
   void link(std::uint32_t leaf) {
-    const double t = nodes_[leaf].t;
-    std::int32_t where;
-    if (t == kNever) {
-      where = kInfinite;
-    } else {
-      const std::int64_t v = virtual_bucket(t);
-      if (v < window_end_) {
-        where = static_cast<std::int32_t>(static_cast<std::uint64_t>(v) & (nb_ - 1));
-        ++ring_count_;
-        // A key entering the current bucket may be the new minimum.
-        if (v == cur_ && min_valid_ && (t < nodes_[min_leaf_].t || (t == nodes_[min_leaf_].t && leaf < min_leaf_)))
-          min_leaf_ = leaf;
-      } else {
-        where = kOverflow;
-      }
-    }
-    nodes_[leaf].where = where;
-    std::int32_t& head = head_of(where);
-    nodes_[leaf].prev = kNone;
-    nodes_[leaf].next = head;
-    if (head != kNone) nodes_[static_cast<std::uint32_t>(head)].prev = static_cast<std::int32_t>(leaf);
-    head = static_cast<std::int32_t>(leaf);
+    Node& node = nodes_[leaf];
+    const double t = node.t;
+    const std::int64_t v = virtual_bucket(t);  // kFarBucket (beyond any window) for t = kNever
+    const bool in_ring = v < window_end_;
+    const auto slot = static_cast<std::int32_t>(static_cast<std::uint64_t>(v) & (nb_ - 1));
+    const std::int32_t list = in_ring ? kRing + slot : (t == kNever ? kInfinite : kOverflow);
+    ring_count_ += in_ring ? 1U : 0U;
+    // A key entering the current bucket may be the new minimum.
+    const Node& min = nodes_[min_leaf_];
+    const bool new_min = in_ring & (v == cur_) & min_valid_ & ((t < min.t) | ((t == min.t) & (leaf < min_leaf_)));
+    min_leaf_ = new_min ? leaf : min_leaf_;
+    const std::uint32_t head = sentinel(list);
+    const auto next = static_cast<std::uint32_t>(nodes_[head].next);
+    node.where = list;
+    node.prev = static_cast<std::int32_t>(head);
+    node.next = static_cast<std::int32_t>(next);
+    nodes_[next].prev = static_cast<std::int32_t>(leaf);
+    nodes_[head].next = static_cast<std::int32_t>(leaf);
   }
   void unlink(std::uint32_t leaf) {
-    const std::int32_t where = nodes_[leaf].where;
-    const std::int32_t p = nodes_[leaf].prev, n = nodes_[leaf].next;
-    if (p != kNone) {
-      nodes_[static_cast<std::uint32_t>(p)].next = n;
-    } else {
-      head_of(where) = n;
-    }
-    if (n != kNone) nodes_[static_cast<std::uint32_t>(n)].prev = p;
-    if (where >= 0) --ring_count_;
-    if (leaf == min_leaf_) min_valid_ = false;  // removing any other key leaves the minimum
-  }
-  std::int32_t& head_of(std::int32_t where) {
-    return where >= 0 ? ring_[static_cast<std::size_t>(where)] : (where == kOverflow ? overflow_ : infinite_);
+    const Node& node = nodes_[leaf];
+    nodes_[static_cast<std::uint32_t>(node.prev)].next = node.next;
+    nodes_[static_cast<std::uint32_t>(node.next)].prev = node.prev;
+    ring_count_ -= node.where >= kRing ? 1U : 0U;
+    min_valid_ = min_valid_ & (leaf != min_leaf_);  // removing any other key leaves the minimum
   }
   void find_min();  // advances the current bucket over empty slots, then scans it
   void rebuild();
@@ -114,12 +108,11 @@ class EventCalendar {
   // Per leaf, everything an update touches in one record (one cache line access, not four).
   struct Node {
     double t = kNever;
-    std::int32_t prev = kNone, next = kNone;
-    std::int32_t where = kInfinite;
+    std::int32_t prev = 0, next = 0;
+    std::int32_t where = kInfinite;  // its list
   };
-  std::vector<Node> nodes_;
-  std::vector<std::int32_t> ring_;
-  std::int32_t overflow_ = kNone, infinite_ = kNone;
+  std::size_t leaves_ = 0;
+  std::vector<Node> nodes_;     // the leaves', then the lists' sentinels
   std::uint64_t nb_ = 1;        // ring size, a power of two
   std::size_t ring_count_ = 0;  // keys linked into the ring
   double width_ = 1.0, inv_width_ = 1.0;
