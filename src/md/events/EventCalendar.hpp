@@ -36,7 +36,7 @@ class EventCalendar {
 
   void set(std::size_t leaf, double t) {
     unlink(static_cast<std::uint32_t>(leaf));
-    nodes_[leaf].t = t;
+    times_[leaf] = t;
     link(static_cast<std::uint32_t>(leaf));
   }
   // The leaf with the earliest key (not const: it advances the current bucket and caches).
@@ -44,8 +44,8 @@ class EventCalendar {
     if (!min_valid_) find_min();
     return min_leaf_;
   }
-  [[nodiscard]] double top_time() { return nodes_[top()].t; }
-  [[nodiscard]] double time(std::size_t leaf) const { return nodes_[leaf].t; }
+  [[nodiscard]] double top_time() { return times_[top()]; }
+  [[nodiscard]] double time(std::size_t leaf) const { return times_[leaf]; }
   [[nodiscard]] std::size_t leaves() const { return leaves_; }
   [[nodiscard]] double bucket_width() const { return width_; }
   // Subtracts dt from every key (time re-basing) and rebuilds.
@@ -54,7 +54,7 @@ class EventCalendar {
   [[nodiscard]] bool consistent() const;
 
  private:
-  // Lists are circular and doubly linked through nodes_, each with a sentinel node of its own
+  // Lists are circular and doubly linked through links_, each with a sentinel link of its own
   // after the leaves' nodes (list w: node leaves_ + w), so that linking and unlinking touch no
   // branch (whether a list is empty, or a leaf first or last in it, are coin flips for a branch
   // predictor). Lists: the infinite keys, the overflow list, then ring slot s as list kRing + s.
@@ -72,31 +72,33 @@ class EventCalendar {
     return static_cast<std::uint32_t>(leaves_) + static_cast<std::uint32_t>(list);
   }
   void link(std::uint32_t leaf) {
-    Node& node = nodes_[leaf];
-    const double t = node.t;
+    const double t = times_[leaf];
     const std::int64_t v = virtual_bucket(t);  // kFarBucket (beyond any window) for t = kNever
     const bool in_ring = v < window_end_;
     const auto slot = static_cast<std::int32_t>(static_cast<std::uint64_t>(v) & (nb_ - 1));
     const std::int32_t list = in_ring ? kRing + slot : (t == kNever ? kInfinite : kOverflow);
     ring_count_ += in_ring ? 1U : 0U;
     // A key entering the current bucket may be the new minimum.
-    const Node& min = nodes_[min_leaf_];
-    const bool new_min = in_ring & (v == cur_) & min_valid_ & ((t < min.t) | ((t == min.t) & (leaf < min_leaf_)));
+    const double t_min = times_[min_leaf_];
+    const bool new_min = in_ring & (v == cur_) & min_valid_ & ((t < t_min) | ((t == t_min) & (leaf < min_leaf_)));
     min_leaf_ = new_min ? leaf : min_leaf_;
     const std::uint32_t head = sentinel(list);
-    const auto next = static_cast<std::uint32_t>(nodes_[head].next);
-    node.where = list;
-    node.prev = static_cast<std::int32_t>(head);
-    node.next = static_cast<std::int32_t>(next);
-    nodes_[next].prev = static_cast<std::int32_t>(leaf);
-    nodes_[head].next = static_cast<std::int32_t>(leaf);
+    const auto next = static_cast<std::uint32_t>(links_[head].next);
+    links_[leaf] = Link{static_cast<std::int32_t>(head), static_cast<std::int32_t>(next)};
+    links_[next].prev = static_cast<std::int32_t>(leaf);
+    links_[head].next = static_cast<std::int32_t>(leaf);
   }
   void unlink(std::uint32_t leaf) {
-    const Node& node = nodes_[leaf];
-    nodes_[static_cast<std::uint32_t>(node.prev)].next = node.next;
-    nodes_[static_cast<std::uint32_t>(node.next)].prev = node.prev;
-    ring_count_ -= node.where >= kRing ? 1U : 0U;
+    detach(leaf);
+    // Whether the key is in the ring follows from its time: a ring key's bucket stays below the
+    // window's end, an overflow key's at or above it until start_window() moves it.
+    ring_count_ -= virtual_bucket(times_[leaf]) < window_end_ ? 1U : 0U;
     min_valid_ = min_valid_ & (leaf != min_leaf_);  // removing any other key leaves the minimum
+  }
+  void detach(std::uint32_t leaf) {  // from its list only
+    const Link l = links_[leaf];
+    links_[static_cast<std::uint32_t>(l.prev)].next = l.next;
+    links_[static_cast<std::uint32_t>(l.next)].prev = l.prev;
   }
   void find_min();  // advances the current bucket over empty slots, then scans it
   void rebuild();
@@ -105,14 +107,14 @@ class EventCalendar {
   static constexpr double kFar = 4.0e18;
   static constexpr std::int64_t kFarBucket = INT64_MAX / 4;
 
-  // Per leaf, everything an update touches in one record (one cache line access, not four).
-  struct Node {
-    double t = kNever;
+  // The keys, and the list links in an array of their own (8 bytes each: the sentinels of a
+  // large ring stay compact): the leaves' links, then the lists' sentinels.
+  struct Link {
     std::int32_t prev = 0, next = 0;
-    std::int32_t where = kInfinite;  // its list
   };
   std::size_t leaves_ = 0;
-  std::vector<Node> nodes_;     // the leaves', then the lists' sentinels
+  std::vector<double> times_;
+  std::vector<Link> links_;
   std::uint64_t nb_ = 1;        // ring size, a power of two
   std::size_t ring_count_ = 0;  // keys linked into the ring
   double width_ = 1.0, inv_width_ = 1.0;
