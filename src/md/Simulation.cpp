@@ -248,14 +248,15 @@ void Simulation::scan_candidates(std::uint32_t i, std::size_t m) {
 }
 
 void Simulation::predict(std::uint32_t i) {
-  predict_alone(i);
+  predict_boundaries_and_faces(i);
   std::uint32_t cells[CellGrid::kMaxCells];
   scan_cells(i, cells, grid_.neighbourhood(grid_.coord(i), cells));
   schedule(i);
 }
 
-// Everything of predict() but the pair scan (and the scheduling).
-void Simulation::predict_alone(std::uint32_t i) {
+// predict() up to its pair scan: the state at now_, the boundary cache and the face crossings;
+// the pair cache emptied.
+void Simulation::predict_boundaries_and_faces(std::uint32_t i) {
   advance(i);
   pred_[i].wall_t = kNever;
   find_boundaries(i, 0);
@@ -276,8 +277,8 @@ void Simulation::predict_pair(std::uint32_t i, std::uint32_t j) {
     predict(j);
     return;
   }
-  predict_alone(i);
-  predict_alone(j);
+  predict_boundaries_and_faces(i);
+  predict_boundaries_and_faces(j);
   std::uint32_t cells[CellGrid::kMaxCells];
   const CellGrid::CellSet set = grid_.neighbourhood(grid_.coord(i), cells);
   const std::size_t m = gather_candidates(cells, set.n);

@@ -144,7 +144,7 @@ class Simulation {
   void start();  // from the spheres' state: grid, renumbering, every prediction, the re-basing timer
   void drop_stop_events();
   void reorder_by_cell();
-  void predict_alone(std::uint32_t i);
+  void predict_boundaries_and_faces(std::uint32_t i);
   void predict_pair(std::uint32_t i, std::uint32_t j);
   void scan_cells(std::uint32_t i, const std::uint32_t* cells, CellGrid::CellSet set);
   std::size_t gather_candidates(const std::uint32_t* cells, int nc);  // into scan_buffer_; how many

@@ -55,7 +55,7 @@ class EventCalendar {
 
  private:
   // Lists are circular and doubly linked through links_, each with a sentinel link of its own
-  // after the leaves' nodes (list w: node leaves_ + w), so that linking and unlinking touch no
+  // after the leaves' links (list w: link leaves_ + w), so that linking and unlinking take no
   // branch (whether a list is empty, or a leaf first or last in it, are coin flips for a branch
   // predictor). Lists: the infinite keys, the overflow list, then ring slot s as list kRing + s.
   static constexpr std::int32_t kInfinite = 0;
