@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <random>
 #include <set>
 #include <vector>
 
@@ -96,6 +97,57 @@ TEST(CellGrid, OverfullCellGrowsAndGatherListsEveryOccupantOnce) {
   EXPECT_EQ(found.size(), 39u);
   EXPECT_EQ(found.count(29), 0u);
   EXPECT_EQ(found.count(7), 1u);
+}
+
+// Slots are 16-bit up to 65535 spheres and 32-bit beyond; both must gather the same occupants in
+// the same order (the engine's trajectories depend on the order), and wide slots keep indices
+// that do not fit 16 bits.
+TEST(CellGrid, NarrowAndWideSlotsGatherTheSameOccupantsInTheSameOrder) {
+  const std::array<double, 3> box{12.0, 12.0, 12.0};
+  const std::array<bool, 3> periodic{true, true, true};
+  CellGrid narrow(box, periodic, 2.0, 0xFFFF), wide(box, periodic, 2.0, 0x10000 + 100);
+  EXPECT_TRUE(narrow.narrow_slots());
+  EXPECT_FALSE(wide.narrow_slots());
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> cell(0, 5);
+  std::vector<bool> in(500, false);
+  for (int step = 0; step < 4000; ++step) {  // random inserts and removes, some cells overfull
+    const auto i = static_cast<std::uint32_t>(rng() % in.size());
+    if (in[i]) {
+      narrow.remove(i);
+      wide.remove(i);
+    } else {
+      const std::array<int, 3> c{cell(rng) / 3, cell(rng) / 3, cell(rng) / 3};  // crowd a few cells
+      narrow.insert(i, c);
+      wide.insert(i, c);
+    }
+    in[i] = !in[i];
+  }
+  for (std::uint32_t i = 0; i < in.size(); ++i) {
+    if (!in[i]) {
+      narrow.insert(i, {static_cast<int>(i % 6), 0, 1});
+      wide.insert(i, {static_cast<int>(i % 6), 0, 1});
+    }
+  }
+  EXPECT_GT(narrow.capacity(), 3u);
+  ASSERT_TRUE(narrow.lists_consistent(in.size()));
+  ASSERT_TRUE(wide.lists_consistent(in.size()));
+  std::uint32_t cells[CellGrid::kMaxCells];
+  for (int x = 0; x < 6; ++x) {
+    const int nc = narrow.neighbourhood({x, x, x}, cells).n;
+    std::vector<std::uint32_t> a(narrow.gather_bound(nc)), b(wide.gather_bound(nc));
+    const std::size_t ma = narrow.gather(cells, nc, a.data()), mb = wide.gather(cells, nc, b.data());
+    ASSERT_EQ(ma, mb);
+    EXPECT_TRUE(std::equal(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(ma), b.begin()));
+  }
+  // Indices beyond 16 bits in the wide grid.
+  const std::uint32_t big = 0x10000 + 50;
+  wide.insert(big, {5, 5, 5});
+  const int nc = wide.neighbourhood({5, 5, 5}, cells).n;
+  std::vector<std::uint32_t> out(wide.gather_bound(nc));
+  const std::size_t m = wide.gather(cells, nc, out.data());
+  EXPECT_NE(std::find(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(m), big),
+            out.begin() + static_cast<std::ptrdiff_t>(m));
 }
 
 TEST(CellGrid, InteriorFastPathAgreesWithGeneralNeighbourhood) {

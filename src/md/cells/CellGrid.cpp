@@ -117,7 +117,12 @@ CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, d
   }
   z_images_ = periodic[2] && nl < 5 ? 4 : 0;
   cells_ = base;
-  blocks_.assign(cells_ * stride_ + 4, 0);
+  narrow_ = particles <= 0xFFFF;
+  if (narrow_) {
+    narrow_blocks_.assign(cells_ * stride_ + 4, 0);
+  } else {
+    wide_blocks_.assign(cells_ * stride_ + 4, 0);
+  }
   if (layers_.size() > 65535 || planes_.size() > 65535) throw std::invalid_argument("cell grid: too many layers");
   member_.assign(particles, Membership{{0, 0, 0}, 0, 0, 0, 0});
   build_reach(min_cell);
@@ -242,15 +247,18 @@ void CellGrid::build_reach(double range) {
   }
 }
 
-void CellGrid::grow() {
+template <class Word>
+void CellGrid::grow(std::vector<Word>& blocks) {
   const std::uint32_t stride = 2 * stride_;
-  std::vector<std::uint32_t> blocks(cells_ * stride + 4, 0);
+  std::vector<Word> grown(cells_ * stride + 4, 0);
   for (std::size_t c = 0; c < cells_; ++c)
-    std::copy_n(&blocks_[c * stride_], 1 + blocks_[c * stride_], &blocks[c * stride]);
-  blocks_.swap(blocks);
+    std::copy_n(&blocks[c * stride_], 1 + blocks[c * stride_], &grown[c * stride]);
+  blocks.swap(grown);
   stride_ = stride;
   cap_ = stride - 1;
 }
+template void CellGrid::grow(std::vector<std::uint16_t>&);
+template void CellGrid::grow(std::vector<std::uint32_t>&);
 
 int CellGrid::layers_around(int l, int out[3], bool& wrapped) const {
   const int nl = static_cast<int>(layers_.size());
@@ -471,7 +479,7 @@ bool CellGrid::lists_consistent(std::size_t particles) const {
   for (std::uint32_t cell = 0; cell < cells_; ++cell) {
     if (occupancy(cell) > cap_) return false;
     for (std::uint32_t s = 0; s < occupancy(cell); ++s) {
-      const std::uint32_t i = occupants(cell)[s];
+      const std::uint32_t i = occupant(cell, s);
       if (i >= particles || seen[i] || member_[i].cell != cell || member_[i].slot != s) return false;
       seen[i] = 1;
     }

@@ -24,6 +24,9 @@
 // the occupants of its cells into one buffer by copying whole slot blocks, with no branch per cell (most cells of a
 // dilute gas are empty, and a loop per cell would mispredict its exit on every one of them), then loops once over the
 // buffer. A cell that overflows doubles the block size of all (rare: a deterministic function of the state).
+// The words are 16-bit when the sphere indices fit (up to 65535 spheres), else 32-bit: the blocks are read on every
+// scan, at random, and half the bytes is about a third fewer L1 misses in the gathers of a driven layer.
+#include <emmintrin.h>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -120,22 +123,22 @@ class CellGrid {
     const int st = stored(c[2]);
     const Layer& layer = layers_[static_cast<std::size_t>(st)];
     const std::uint32_t cell = layer.base + planes_[static_cast<std::size_t>(layer.plane)].index(c[0], c[1]);
-    if (block(cell)[0] == cap_) grow();
-    std::uint32_t* b = block(cell);
-    const std::uint32_t s = b[0]++;
-    b[1 + s] = i;
+    const std::uint32_t s = narrow_ ? push(narrow_blocks_, cell, i) : push(wide_blocks_, cell, i);
     member_[i] = Membership{c, cell, s, static_cast<std::uint16_t>(st), static_cast<std::uint16_t>(layer.plane)};
   }
   void remove(std::uint32_t i) {
     const Membership& m = member_[i];
-    std::uint32_t* b = block(m.cell);
-    const std::uint32_t last = --b[0];
-    const std::uint32_t moved = b[1 + last];
-    b[1 + m.slot] = moved;  // the last occupant fills the hole (moved == i when i was last)
+    const std::uint32_t moved = narrow_ ? pop(narrow_blocks_, m.cell, m.slot) : pop(wide_blocks_, m.cell, m.slot);
     member_[moved].slot = m.slot;
   }
   void clear() {
-    for (std::size_t c = 0; c < cells_; ++c) blocks_[c * stride_] = 0;
+    for (std::size_t c = 0; c < cells_; ++c) {
+      if (narrow_) {
+        narrow_blocks_[c * stride_] = 0;
+      } else {
+        wide_blocks_[c * stride_] = 0;
+      }
+    }
   }
 
   [[nodiscard]] const std::array<int, 3>& coord(std::uint32_t i) const { return member_[i].coord; }
@@ -156,25 +159,22 @@ class CellGrid {
     return {lo, lo + p.a[axis], per || m.coord[axis] > 0, per || m.coord[axis] < p.n[axis] - 1};
   }
   [[nodiscard]] std::uint32_t cell_of(std::uint32_t i) const { return member_[i].cell; }
-  [[nodiscard]] std::uint32_t occupancy(std::uint32_t cell) const { return block(cell)[0]; }
-  [[nodiscard]] const std::uint32_t* occupants(std::uint32_t cell) const { return block(cell) + 1; }
+  [[nodiscard]] std::uint32_t occupancy(std::uint32_t cell) const {
+    return narrow_ ? narrow_blocks_[at(cell)] : wide_blocks_[at(cell)];
+  }
+  // Occupant s (< occupancy) of a cell.
+  [[nodiscard]] std::uint32_t occupant(std::uint32_t cell, std::uint32_t s) const {
+    return narrow_ ? narrow_blocks_[at(cell) + 1 + s] : wide_blocks_[at(cell) + 1 + s];
+  }
+  // Whether the slots are 16-bit (at most 65535 spheres).
+  [[nodiscard]] bool narrow_slots() const { return narrow_; }
 
   // The occupants of the given cells, concatenated into out; returns how many. out must hold
   // gather_bound(nc) entries: slots are copied four at a time (reading into the next block or the
   // padding at the end) and may write up to three entries past the returned count.
   std::size_t gather(const std::uint32_t* cells, int nc, std::uint32_t* out) const {
-    // Locals: stores through `out` could alias the members, which would be reloaded per cell.
-    const std::uint32_t* const blocks = blocks_.data();
-    const std::size_t stride = stride_;
-    std::size_t w = 0;
-    for (int k = 0; k < nc; ++k) {
-      const std::uint32_t* b = blocks + cells[k] * stride;
-      const std::uint32_t m = b[0];
-      std::memcpy(out + w, b + 1, 4 * sizeof(std::uint32_t));  // the common case: at most 3 occupants
-      for (std::uint32_t s = 4; s < m; s += 4) std::memcpy(out + w + s, b + 1 + s, 4 * sizeof(std::uint32_t));
-      w += m;
-    }
-    return w;
+    return narrow_ ? gather_from(narrow_blocks_.data(), stride_, cells, nc, out)
+                   : gather_from(wide_blocks_.data(), stride_, cells, nc, out);
   }
   [[nodiscard]] std::size_t gather_bound(int nc) const { return static_cast<std::size_t>(nc) * cap_ + 4; }
 
@@ -266,10 +266,45 @@ class CellGrid {
   CellSet entering_general(const std::array<int, 3>& from, const std::array<int, 3>& to, int axis, int dir,
                            std::uint32_t* out) const;
   void build_reach(double sigma);
-  void grow();
-  [[nodiscard]] std::uint32_t* block(std::uint32_t cell) { return &blocks_[static_cast<std::size_t>(cell) * stride_]; }
-  [[nodiscard]] const std::uint32_t* block(std::uint32_t cell) const {
-    return &blocks_[static_cast<std::size_t>(cell) * stride_];
+  // Slot blocks of either width: add sphere i to a cell (returns its slot), take the occupant of a
+  // slot out (the last occupant fills the hole; returns it, i itself when it was last).
+  template <class Word>
+  std::uint32_t push(std::vector<Word>& blocks, std::uint32_t cell, std::uint32_t i) {
+    if (blocks[at(cell)] == cap_) grow(blocks);
+    Word* b = &blocks[at(cell)];
+    const std::uint32_t s = b[0]++;
+    b[1 + s] = static_cast<Word>(i);
+    return s;
+  }
+  template <class Word>
+  std::uint32_t pop(std::vector<Word>& blocks, std::uint32_t cell, std::uint32_t slot) {
+    Word* b = &blocks[at(cell)];
+    const std::uint32_t last = --b[0];
+    const Word moved = b[1 + last];
+    b[1 + slot] = moved;
+    return moved;
+  }
+  template <class Word>
+  void grow(std::vector<Word>& blocks);
+  [[nodiscard]] std::size_t at(std::uint32_t cell) const { return static_cast<std::size_t>(cell) * stride_; }
+  // Four slots into four indices (the 16-bit ones widened).
+  static void copy4(const std::uint32_t* from, std::uint32_t* to) { std::memcpy(to, from, 4 * sizeof(std::uint32_t)); }
+  static void copy4(const std::uint16_t* from, std::uint32_t* to) {
+    const __m128i v = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(from));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(to), _mm_unpacklo_epi16(v, _mm_setzero_si128()));
+  }
+  template <class Word>
+  static std::size_t gather_from(const Word* blocks, std::size_t stride, const std::uint32_t* cells, int nc,
+                                 std::uint32_t* out) {
+    std::size_t w = 0;
+    for (int k = 0; k < nc; ++k) {
+      const Word* b = blocks + cells[k] * stride;
+      const std::uint32_t m = b[0];
+      copy4(b + 1, out + w);  // the common case: at most 3 occupants
+      for (std::uint32_t s = 4; s < m; s += 4) copy4(b + 1 + s, out + w + s);
+      w += m;
+    }
+    return w;
   }
 
   std::array<double, 3> L_{1, 1, 1};
@@ -288,9 +323,12 @@ class CellGrid {
   std::vector<std::vector<Reach>> reach_gain_;
   int z_images_ = 0;  // 4 on a periodic z of fewer than 5 layers
   std::size_t cells_ = 0;
-  std::uint32_t stride_ = 4;           // words per cell block: a power of two, at least 4
-  std::uint32_t cap_ = 3;              // slots per cell: stride_ - 1
-  std::vector<std::uint32_t> blocks_;  // [cell * stride_]: count, then cap_ slots; padded by 4 words
+  std::uint32_t stride_ = 4;  // words per cell block: a power of two, at least 4
+  std::uint32_t cap_ = 3;     // slots per cell: stride_ - 1
+  // [cell * stride_]: count, then cap_ slots; padded by 4 words. One of the two is used.
+  bool narrow_ = true;
+  std::vector<std::uint16_t> narrow_blocks_;
+  std::vector<std::uint32_t> wide_blocks_;
   struct Membership {
     std::array<int, 3> coord;  // unwrapped cell coordinates (they define the transit planes)
     std::uint32_t cell;        // linear (wrapped) cell
