@@ -14,3 +14,7 @@ target_link_libraries(granclock_md PUBLIC granclock::core random123 PRIVATE gran
 # No contraction into FMA (which -march=native would allow): the AVX2 pair scan must round as the
 # scalar one does, and results must not depend on the target machine's instruction set.
 target_compile_options(granclock_md PRIVATE -fno-math-errno -ffp-contract=off)
+# No link-time optimisation for the engine, even in the release preset: GCC 12's LTO inlines the
+# grid's neighbour queries into the event loop, and case (b) of granclock bench loses 3 % with it
+# (paired runs; docs/PERFORMANCE.md). The rest of the program keeps LTO.
+set_target_properties(granclock_md PROPERTIES INTERPROCEDURAL_OPTIMIZATION OFF)
