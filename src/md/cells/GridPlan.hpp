@@ -12,8 +12,8 @@
 //
 // (face crossings at rho candidates' worth of fixed cost, each scanning the 9 entering cells; two
 // full 27-cell predictions per collision), in units of one candidate examined. rho = the fixed
-// cost of a transit over that of a candidate, and the other constants below, were measured for
-// this engine (docs/PERFORMANCE.md). The plan only changes speed: any plan gives the same physics
+// cost of a transit over that of a candidate, and the other constants below, were tuned for this
+// engine by paired timing runs (docs/PERFORMANCE.md). The plan only changes speed: any plan gives the same physics
 // (the grid is exact for every plan).
 #include <vector>
 
@@ -24,7 +24,7 @@ struct GridPlanShape {
   double base_height = 2;  // thickness of a base layer
   int base_layers = 1;     // base layers covered (the grid height)
   double sigma = 2.0;      // sphere diameter
-  double rho = 100.0;      // fixed cost of a cell transit in units of one candidate examined
+  double rho = 200.0;      // fixed cost of a cell transit in units of one candidate examined
   int max_factor = 2;      // coarsest cells: this many base cells wide
   // Coarser cells are taken where the model makes them cheaper by this factor at least: a change
   // of plane costs the layers next to it (their neighbourhoods take the slower cross-plane path).
