@@ -299,9 +299,10 @@ CellGrid::CellSet CellGrid::neighbourhood(const std::array<int, 3>& c, std::uint
         const int at = dz + 1;
         const std::uint8_t kind = s.around[static_cast<std::size_t>(at)];
         if (kind == kSame) {
-          for (int k = 0; k < 9; ++k)
+          for (int k = 0; k < 9; ++k) {
             out[set.n++] = static_cast<std::uint32_t>(
                 base + p.offset27[9 * static_cast<std::size_t>(dz + 1) + static_cast<std::size_t>(k)]);
+          }
         } else if (kind == kOther) {
           emit_reach(c[2] + dz, reach(0, c[2], c[0], c[2] + dz), reach(1, c[2], c[1], c[2] + dz), out, set);
         }
@@ -403,9 +404,10 @@ CellGrid::CellSet CellGrid::entering(const std::array<int, 3>& from, const std::
         const int at = dz + 1;
         const std::uint8_t kind = s.around[static_cast<std::size_t>(at)];
         if (kind == kSame) {
-          for (int k = 0; k < 3; ++k)
+          for (int k = 0; k < 3; ++k) {
             out[set.n++] = static_cast<std::uint32_t>(
                 base + off[3 * static_cast<std::size_t>(dz + 1) + static_cast<std::size_t>(k)]);
+          }
         } else if (kind == kOther) {
           const int l = to[2] + dz;
           const Reach& gain = reach_gain(axis, to[2], to[axis], dir, l);
