@@ -26,13 +26,15 @@
 // buffer. A cell that overflows doubles the block size of all (rare: a deterministic function of the state).
 // The words are 16-bit when the sphere indices fit (up to 65535 spheres), else 32-bit: the blocks are read on every
 // scan, at random, and half the bytes is about a third fewer L1 misses in the gathers of a driven layer.
-#include <emmintrin.h>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <vector>
+#if defined(__x86_64__)
+#include <emmintrin.h>
+#endif
 
 namespace granclock::md {
 
@@ -290,8 +292,12 @@ class CellGrid {
   // Four slots into four indices (the 16-bit ones widened).
   static void copy4(const std::uint32_t* from, std::uint32_t* to) { std::memcpy(to, from, 4 * sizeof(std::uint32_t)); }
   static void copy4(const std::uint16_t* from, std::uint32_t* to) {
+#if defined(__x86_64__)
     const __m128i v = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(from));
     _mm_storeu_si128(reinterpret_cast<__m128i*>(to), _mm_unpacklo_epi16(v, _mm_setzero_si128()));
+#else
+    for (int k = 0; k < 4; ++k) to[k] = from[k];
+#endif
   }
   template <class Word>
   static std::size_t gather_from(const Word* blocks, std::size_t stride, const std::uint32_t* cells, int nc,
