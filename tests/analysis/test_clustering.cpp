@@ -14,12 +14,13 @@ CountSeries series(const std::vector<int>& where, int dwell = 10) {
   CountSeries c;
   c.K = 3;
   int t = 0;
-  for (int w : where)
+  for (int w : where) {
     for (int i = 0; i < dwell; ++i, ++t) {
       std::vector<double> nl(3, w ? 10.0 : 100.0 / 3), nh(3, 0.0), T(3, 1.0);
       if (w) nl[w - 1] = 80;
       c.push(t, nl, nh, T);
     }
+  }
   return c;
 }
 

@@ -31,7 +31,7 @@ Result run(const std::string& args) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const auto d = test::fresh_scratch_dir("cli_" + name);
+  auto d = test::fresh_scratch_dir("cli_" + name);
   fs::remove_all(d);  // the command under test creates it
   return d;
 }

@@ -92,7 +92,8 @@ TEST(ConfigKeys, EveryKeyIsDocumentedInConfigMd) {
   std::ifstream in(std::string(GRANCLOCK_SOURCE_DIR) + "/docs/CONFIG.md");
   ASSERT_TRUE(in) << "docs/CONFIG.md missing";
   const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  for (const auto& k : config_keys())
+  for (const auto& k : config_keys()) {
     EXPECT_NE(doc.find("`" + k.name + "`"), std::string::npos)
         << k.name << " is not in docs/CONFIG.md (regenerate the table: granclock config --keys)";
+  }
 }

@@ -67,7 +67,8 @@ TEST(EnergyBalanceCoefficients, FloorInputMatchesQuadrature) {
   const auto eb = paper_balance();
   const double Nl = 700, Nh = 150, T = 37.0, V = eb.V, ew = eb.e_wall;
   double input = 0;
-  for (auto [N, m] : {std::pair{Nl, eb.m.m_l}, std::pair{Nh, eb.m.m_h}}) {
+  for (const auto& species : {std::pair{Nl, eb.m.m_l}, std::pair{Nh, eb.m.m_h}}) {
+    const double N = species.first, m = species.second;
     const double n0 = N * m * eb.g / (eb.geom.area * T);  // barometric density at the floor
     // Impacts per area and time n0 u f(u) du, each gaining m e_w (1 + e_w) V u to first order in V.
     input +=
@@ -82,7 +83,8 @@ TEST(EnergyBalanceCoefficients, FloorAndWallLossMatchQuadrature) {
   const double Nl = 700, Nh = 150, T = 37.0, ew = eb.e_wall;
   const auto k = eb.coefficients(Nl, Nh);
   double floor_loss = 0, wall_loss = 0;
-  for (auto [N, m] : {std::pair{Nl, eb.m.m_l}, std::pair{Nh, eb.m.m_h}}) {
+  for (const auto& species : {std::pair{Nl, eb.m.m_l}, std::pair{Nh, eb.m.m_h}}) {
+    const double N = species.first, m = species.second;
     auto n = [&](double z) { return N * m * eb.g / (eb.geom.area * T) * std::exp(-m * eb.g * z / T); };
     const double loss_per_flux = simpson(
         [&](double u) { return u * maxwell1d(u, m, T) * (1 - ew * ew) * 0.5 * m * u * u; }, 0, 40 * std::sqrt(T / m));
@@ -100,7 +102,7 @@ TEST(EnergyBalanceCoefficients, CollisionLossMatchesQuadrature) {
   const double Nl = 700, Nh = 150, T = 37.0, e = eb.e, sigma = eb.geom.sigma;
   const double N[2] = {Nl, Nh}, m[2] = {eb.m.m_l, eb.m.m_h};
   double loss = 0;
-  for (int i = 0; i < 2; ++i)
+  for (int i = 0; i < 2; ++i) {
     for (int j = i; j < 2; ++j) {
       const double mu = m[i] * m[j] / (m[i] + m[j]);
       auto n = [&](int s, double z) {
@@ -117,6 +119,7 @@ TEST(EnergyBalanceCoefficients, CollisionLossMatchesQuadrature) {
       const double per_pair = sigma * sigma * (1 - e * e) * 0.5 * mu * 0.5 * pi * g3;
       loss += overlap * per_pair * (i == j ? 0.5 : 1.0);  // like pairs counted once
     }
+  }
   EXPECT_NEAR(loss, eb.coefficients(Nl, Nh).beta1 * std::sqrt(T), 1e-8 * loss);
 }
 

@@ -21,9 +21,11 @@ Config oscillating(double t_end = 4000) {
 
 double max_abs_diff(const CountSeries& a, const CountSeries& b) {
   double d = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    for (int k = 0; k < a.K; ++k)
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    for (int k = 0; k < a.K; ++k) {
       d = std::max({d, std::abs(a.Nl[i][k] - b.Nl[i][k]), std::abs(a.Nh[i][k] - b.Nh[i][k])});
+    }
+  }
   return d;
 }
 

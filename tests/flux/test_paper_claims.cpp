@@ -48,7 +48,8 @@ TEST(PaperClaims, NoiseMakesTheOrderIrregular) {
 TEST(PaperClaims, OscillationThresholdFallsWithHeavyFraction) {
   // Lowest v' (on a 0.025 grid) at which the deterministic model oscillates, for phi_h = 0.1..0.3.
   auto threshold = [](double phi) {
-    for (double v = 0.5; v < 1.3; v += 0.025) {
+    for (int step = 0; step < 32; ++step) {  // v' = 0.5, 0.525, ..., 1.275
+      const double v = 0.5 + 0.025 * step;
       Config c;
       c.gas.phi_h = phi;
       c.drive.v_prime = v;
@@ -65,12 +66,14 @@ TEST(PaperClaims, OscillationThresholdFallsWithHeavyFraction) {
 }
 
 TEST(PaperClaims, NoOscillationAtLargeHeavyFraction) {
-  for (double phi : {0.5, 0.6})
-    for (double v = 0.3; v <= 1.5 + 1e-9; v += 0.05) {
+  for (double phi : {0.5, 0.6}) {
+    for (int step = 0; step <= 24; ++step) {  // v' = 0.3, 0.35, ..., 1.5
+      const double v = 0.3 + 0.05 * step;
       Config c;
       c.gas.phi_h = phi;
       c.drive.v_prime = v;
       const auto s = analysis::analyse_clustering(flux::run_flux_model(c).counts, clustering_params(c));
       EXPECT_NE(s.state, analysis::State::OSC) << "phi_h " << phi << " v' " << v;
     }
+  }
 }

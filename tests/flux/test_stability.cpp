@@ -41,12 +41,13 @@ TEST(Stability, SystemJacobianIsMinusLaplacianTimesFluxJacobian) {
   const auto J = numeric_jacobian(c, y);
   const double G[2][2] = {{r.G.ll, r.G.lh}, {r.G.hl, r.G.hh}};
   const double scale = std::abs(r.G.ll) + std::abs(r.G.lh);
-  for (int a = 0; a < 2 * K; ++a)
+  for (int a = 0; a < 2 * K; ++a) {
     for (int b = 0; b < 2 * K; ++b) {
       const int sa = a / K, ka = a % K, sb = b / K, kb = b % K;
       const double L = ka == kb ? 2.0 : -1.0;  // K = 3 ring: everyone is a neighbour
       EXPECT_NEAR(J[a * 2 * K + b], -L * G[sa][sb], 1e-6 * scale) << a << "," << b;
     }
+  }
 }
 
 TEST(EggersBifurcation, HomogeneousStateLosesStabilityWhereFPrimeVanishes) {

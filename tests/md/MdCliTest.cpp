@@ -201,11 +201,12 @@ TEST(MdCommand, SnapshotsHoldEverySphereInsideTheCellWithoutOverlaps) {
   }
   ASSERT_EQ(r.size(), 300u);
   EXPECT_EQ(heavy, 60);  // round(phi_h N0) = 0.2 * 300
-  for (std::size_t i = 0; i < r.size(); ++i)
+  for (std::size_t i = 0; i < r.size(); ++i) {
     for (std::size_t j = i + 1; j < r.size(); ++j) {
       const double dx = r[i][0] - r[j][0], dy = r[i][1] - r[j][1], dz = r[i][2] - r[j][2];
       ASSERT_GE(dx * dx + dy * dy + dz * dz, 4.0 * (1.0 - 1e-9)) << i << " " << j;
     }
+  }
   fs::remove_all(d);
 }
 

@@ -3,7 +3,6 @@
 // twice; SIGTERM stops cleanly; bad plans exit with status 2; Slurm scripts and --task chunks.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
-#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -32,6 +32,7 @@ pid_t start(const std::vector<std::string>& args, const fs::path& log, const std
   std::vector<std::string> all{GRANCLOCK_EXE};
   all.insert(all.end(), args.begin(), args.end());
   std::vector<char*> argv;
+  argv.reserve(all.size() + 1);
   for (auto& a : all) argv.push_back(a.data());
   argv.push_back(nullptr);
   const pid_t pid = ::fork();
@@ -171,11 +172,12 @@ TEST(SweepCli, KilledSweepResumesToTheSameTableAndNoRunCompletesTwice) {
   // The workers die with the sweep: none may keep writing into a run directory.
   std::vector<pid_t> orphans;
   std::set<std::string> interrupted_ids;
-  for (const auto& d : fs::directory_iterator(fs::path(cut) / "runs"))
+  for (const auto& d : fs::directory_iterator(fs::path(cut) / "runs")) {
     for (pid_t child : unfinished_attempts(d.path())) {
       orphans.push_back(child);
       interrupted_ids.insert(d.path().filename().string());
     }
+  }
   EXPECT_FALSE(orphans.empty()) << "no run was in progress at the kill";
   // They get SIGKILL as the sweep dies; 50 ms is far less than the rest of a run (~0.2 s), so an
   // orphan would still be seen here.

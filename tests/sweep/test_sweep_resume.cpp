@@ -92,7 +92,7 @@ TEST(SweepResume, HalfWrittenRunsAreRedone) {
   write_text(store.run_dir(runs[1]) / "out" / "partial.csv", "t,N\n1,");
   write_text(store.run_dir(runs[2]) / "complete.json", "");
   fs::remove_all(store.run_dir(runs[3]));
-  write_text(store.run_dir(runs[3]) / "out" / "summary.json", "{\"state\": \"AS");
+  write_text(store.run_dir(runs[3]) / "out" / "summary.json", R"({"state": "AS)");
   EXPECT_EQ(store.status(runs[1]), RunStatus::Pending);
   EXPECT_EQ(store.status(runs[2]), RunStatus::Pending);
   EXPECT_EQ(store.status(runs[3]), RunStatus::Pending);
