@@ -1,5 +1,5 @@
 #pragma once
-// States and clustering order from compartment counts (MODEL.md §6), shared by MD and flux model.
+// States and clustering order from compartment counts (docs/MODEL.md §6), shared by MD and flux model.
 #include <optional>
 #include <string>
 #include <vector>

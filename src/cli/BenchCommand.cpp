@@ -37,7 +37,7 @@ Config periodic_hard_spheres(int n) {
 }
 
 Config driven_bilayer(double v_prime) {
-  Config c;  // MODEL.md defaults: e = e_w = 0.9, m_h/m_l = 8, phi_h = 0.2, g = 1, saw-tooth floor
+  Config c;  // docs/MODEL.md defaults: e = e_w = 0.9, m_h/m_l = 8, phi_h = 0.2, g = 1, saw-tooth floor
   c.cell.K = 1;
   c.cell.Lx = c.cell.Ly = 60;
   c.cell.cyclic = false;  // walls all round (a cyclic cell of one compartment would be periodic in x)

@@ -110,7 +110,7 @@ void register_reproduce_command(CLI::App& app) {
     const auto t0 = std::chrono::steady_clock::now();
     const fs::path dir = *out;
     fs::create_directories(dir);
-    const Config base;  // MODEL.md defaults: K = 3 ring, N0 = 1600, e = e_w = 0.9, m_h/m_l = 8
+    const Config base;  // docs/MODEL.md defaults: K = 3 ring, N0 = 1600, e = e_w = 0.9, m_h/m_l = 8
     fmt::print("reproduce: scanning v' for phi_h = 0.1 ... 0.6 (deterministic flux model, {} workers)\n", *jobs);
     std::vector<double> vs;
     const int per_unit = *scale == "full" ? 40 : 20;  // v' grid step 0.025 or 0.05 over 0.3 .. 1.5
@@ -184,12 +184,13 @@ void register_reproduce_command(CLI::App& app) {
     std::string md = fmt::format(
         R"(# granclock reproduce — flux-model report
 
-Paper: *Irregular oscillation of bi-disperse granular gas in cyclic three compartments* (text in
-`shared/paper/`). Model and units: `shared/MODEL.md` §5–6 (r = m_l = g = 1, V = 2 v'). Cell: K = 3
+Paper: *Irregular Oscillation of Bi-disperse Granular Gas in Cyclic Three Compartments*, Chinese
+Physics Letters. Model and units: `docs/MODEL.md` of the granclock sources, §1 and §5–6 (r = m_l = g = 1,
+V = 2 v'). Cell: K = 3
 ring, 60 × 60 compartments, window at h = 65, H = 6; N0 = 1600, m_h/m_l = 8, e = e_w = 0.9.
 Every run below has its resolved `config.toml`; re-run one with `granclock flux DIR/config.toml --out NEW`.
 Integration: RK4, dt = {dt}; noise: Euler–Maruyama on each directed window flux, K_i = 2.8.
-Analysis (MODEL.md §6): cluster threshold f_c = {fc}, transient t_skip = {tskip} skipped, t_end = {tend}.
+Analysis (`docs/MODEL.md` §6): cluster threshold f_c = {fc}, transient t_skip = {tskip} skipped, t_end = {tend}.
 
 The MD part of the paper (Figs. 1–2) needs the compartment cell in the event-driven engine
 (issue #4 and its part 2) and is not in this report yet.

@@ -10,7 +10,7 @@ ConfigSource RunOptions::source() const {
 }
 
 void add_run_options(CLI::App& cmd, RunOptions& opt, bool out_required) {
-  cmd.add_option("config", opt.config_file, "TOML configuration file (default: MODEL.md defaults)")
+  cmd.add_option("config", opt.config_file, "TOML configuration file (default: docs/MODEL.md defaults)")
       ->check(CLI::ExistingFile);
   cmd.add_option("--set,-s", opt.overrides, "override a key: section.key=value (repeatable)")
       ->allow_extra_args(false)

@@ -1,7 +1,7 @@
 #pragma once
 // The resolved configuration of one run: plain structs, filled and validated once at the edge
 // (core/ConfigKeys + io/ConfigFile) and then passed by const reference to the physics.
-// Defaults are those of ../shared/MODEL.md; units are those of MODEL.md §1 (r = m_l = g = 1).
+// Defaults are those of docs/MODEL.md; units are those of docs/MODEL.md §1 (r = m_l = g = 1).
 #include <cstdint>
 #include <string>
 

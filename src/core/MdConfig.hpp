@@ -5,10 +5,10 @@
 
 namespace granclock {
 
-// What the MD box is: the compartment cell of MODEL.md §2 (floor, walls, gravity), or a fully
+// What the MD box is: the compartment cell of docs/MODEL.md §2 (floor, walls, gravity), or a fully
 // periodic box used to validate the engine against equilibrium kinetic theory.
 enum class MdGeometry { Cell, Periodic };
-// The floor of the cell: the driven saw-tooth plate of MODEL.md §3, or a fixed wall with e_wall.
+// The floor of the cell: the driven saw-tooth plate of docs/MODEL.md §3, or a fixed wall with e_wall.
 enum class FloorKind { Sawtooth, Fixed };
 // The neighbour-search grid of the cell: cells coarsened where the gas is dilute (layer plan from
 // the density profile at every re-basing), or one cell size everywhere. Speed only.
@@ -19,7 +19,7 @@ struct MdConfig {
   double T0 = 1.0;    // initial granular temperature (Maxwellian velocities)
   MdGeometry geometry = MdGeometry::Cell;
   FloorKind floor = FloorKind::Sawtooth;
-  double g = 1.0;              // gravity (MODEL.md §1 sets g = 1; 0 for validations)
+  double g = 1.0;              // gravity (docs/MODEL.md §1 sets g = 1; 0 for validations)
   double Lz = 60.0;            // periodic box: extent along z
   double phi = 0.0;            // periodic box: > 0 makes it a cube of this packing fraction
   double init_phi = 0.2;       // cell: packing fraction of the slab the spheres start in

@@ -1,5 +1,5 @@
 #pragma once
-// Granular temperature of a compartment from the energy balance of MODEL.md §5 (paper Eq. 3):
+// Granular temperature of a compartment from the energy balance of docs/MODEL.md §5.3 (paper Eq. 3):
 // with x = sqrt(T), alpha x^3 + (beta1 + beta2) x - gamma = 0. See docs/FLUX_MODEL.md for the
 // derivation of each coefficient.
 #include "core/Config.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The flux model (paper Eq. 1, MODEL.md §5) for any compartment graph and any flux law:
+// The flux model (paper Eq. 1, docs/MODEL.md §5) for any compartment graph and any flux law:
 // dN_{i,s}/dt = sum over the windows of s of [F_i(neighbour) - F_i(s)].
 // State layout: y = [N_l,1 .. N_l,K, N_h,1 .. N_h,K].
 #include <vector>

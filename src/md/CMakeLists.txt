@@ -1,4 +1,4 @@
-# The event-driven MD engine (part 1: spheres, walls, saw-tooth floor, cell grid, calendar queue).
+# The event-driven MD engine: spheres, walls, partitions with windows, saw-tooth floor, cell grid, calendar queue.
 # No file I/O and no CLI here; granclock md / bench live in src/cli.
 add_library(granclock_md STATIC
   Simulation.cpp
@@ -7,7 +7,8 @@ add_library(granclock_md STATIC
   events/EventTree.cpp
   events/EventCalendar.cpp
   cells/CellGrid.cpp
-  cells/GridPlan.cpp)
+  cells/GridPlan.cpp
+  geometry/PartitionWall.cpp)
 add_library(granclock::md ALIAS granclock_md)
 target_link_libraries(granclock_md PUBLIC granclock::core random123 PRIVATE granclock::warnings)
 # sqrt without errno lets the contact-time loop vectorise; results are unchanged (IEEE sqrt).

@@ -50,6 +50,7 @@ SimulationSetup make_setup(const Config& cfg) {
   s.min_cell = cfg.md.cell_size;
   s.graded_grid = cfg.md.cell_grading == CellGrading::Density;
   s.extent = {b.X, b.Y, b.Z};
+  s.compartments = b.K;
   if (cfg.md.geometry == MdGeometry::Periodic) {
     for (double L : s.extent)
       if (L < 6.0 * kRadius) throw std::invalid_argument("periodic box: every side must be at least 3 diameters");
@@ -63,13 +64,24 @@ SimulationSetup make_setup(const Config& cfg) {
   s.container.add(floor);
   s.container.add(PlaneWall{1, 0.0, +1, BoundaryCategory::LateralWall, false, ew, 0.0});
   s.container.add(PlaneWall{1, b.Y, -1, BoundaryCategory::LateralWall, false, ew, 0.0});
-  const BoundaryCategory ends = cfg.cell.cyclic ? BoundaryCategory::Partition : BoundaryCategory::EndWall;
-  s.container.add(PlaneWall{0, 0.0, +1, ends, false, ew, 0.0});
-  s.container.add(PlaneWall{0, b.X, -1, ends, false, ew, 0.0});
-  for (int k = 1; k < b.K; ++k) {
-    const double xw = k * b.compartment_length;
-    s.container.add(PlaneWall{0, xw, -1, BoundaryCategory::Partition, false, ew, 0.0});
-    s.container.add(PlaneWall{0, xw, +1, BoundaryCategory::Partition, false, ew, 0.0});
+  if (!cfg.cell.cyclic) {
+    s.container.add(PlaneWall{0, 0.0, +1, BoundaryCategory::EndWall, false, ew, 0.0});
+    s.container.add(PlaneWall{0, b.X, -1, BoundaryCategory::EndWall, false, ew, 0.0});
+  }
+  // Partition walls with their window: on a ring at every k Lx (the one at x = 0 is also the one
+  // at x = K Lx), on a line between neighbours only.
+  const double width = cfg.cell.window_b();
+  for (int k = cfg.cell.cyclic ? 0 : 1; k < b.K; ++k) {
+    PartitionWall w;
+    w.x_w = k * b.compartment_length;
+    w.period = cfg.cell.cyclic ? b.X : 0.0;
+    w.z_lo = cfg.cell.window_h;
+    w.z_hi = cfg.cell.window_h + cfg.cell.window_H;
+    w.narrow = width < b.Y;
+    w.y_lo = w.narrow ? 0.5 * (b.Y - width) : 0.0;
+    w.y_hi = w.narrow ? 0.5 * (b.Y + width) : b.Y;
+    w.e_w = ew;
+    s.container.add(w);
   }
   return s;
 }

@@ -20,8 +20,8 @@ struct BoxShape {
 [[nodiscard]] BoxShape box_shape(const Config& cfg);
 
 // The engine's setup: grid, gravity, rules, and walls. Cell: floor (saw-tooth or fixed), lateral
-// walls at y = 0 and y = Ly, end walls (non-cyclic) and solid partitions at every compartment
-// boundary (part 1 has no window slots: part 2 replaces them by PartitionWall with a window).
+// walls at y = 0 and y = Ly, end walls (non-cyclic) and partition walls at every compartment
+// boundary: PartitionWall with its window slot (cell.window_h, cell.window_H, cell.window_width).
 [[nodiscard]] SimulationSetup make_setup(const Config& cfg);
 
 // Random non-overlapping positions (random sequential addition), exactly round(phi_h N0) heavy

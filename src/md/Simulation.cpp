@@ -43,6 +43,8 @@ const char* to_string(BoundaryCategory c) {
       return "partition";
     case BoundaryCategory::Rim:
       return "rim";
+    case BoundaryCategory::WindowEdge:
+      return "window_edge";
     case BoundaryCategory::Count:
       break;
   }
@@ -97,7 +99,11 @@ void Simulation::allocate(const std::vector<SphereInit>& spheres) {
   if (n >= (std::size_t{1} << 31)) throw std::invalid_argument("MD: too many spheres");
   const double sigma = 2.0 * setup_.radius;
   sigma2_ = sigma * sigma;
-  grid_ = CellGrid(setup_.extent, setup_.periodic, std::max(sigma, setup_.min_cell), n);
+  if (setup_.compartments < 1 || setup_.compartments > 65535)
+    throw std::invalid_argument("MD: the number of compartments must lie in [1, 65535]");
+  grid_ = CellGrid(setup_.extent, setup_.periodic, std::max(sigma, setup_.min_cell), n, {}, setup_.compartments);
+  compartment_.assign(n, 0);
+  compartment_count_.assign(2 * static_cast<std::size_t>(setup_.compartments), 0);
   kin_.resize(n);
   mass_.resize(n);
   species_.resize(n);
@@ -129,6 +135,7 @@ void Simulation::start() {
   for (auto& p : pred_) p = Prediction{};
   queue_.reset(n + 1);
   reorder_by_cell();
+  count_compartments();
   for (std::uint32_t i = 0; i < n; ++i) predict(i);
   push_system(now_ + setup_.rebase_interval, SystemEventKind::Rebase);
   at_rebase_ = true;
@@ -152,6 +159,27 @@ EngineState Simulation::state() const {
   st.count = count_;
   st.last_contact = last_contact_;
   return st;
+}
+
+// From the cells (derived state, so a run continued from a re-basing counts as the one that went on).
+void Simulation::count_compartments() {
+  std::fill(compartment_count_.begin(), compartment_count_.end(), 0U);
+  for (std::uint32_t i = 0; i < kin_.size(); ++i) {
+    const int c = compartment_of_cell(grid_.coord(i));
+    compartment_[i] = static_cast<std::uint16_t>(c);
+    ++compartment_count_[2 * static_cast<std::size_t>(c) + species_[i]];
+  }
+}
+
+void Simulation::move_compartment(std::uint32_t i, int to) {
+  const int from = compartment_[i];
+  --compartment_count_[2 * static_cast<std::size_t>(from) + species_[i]];
+  ++compartment_count_[2 * static_cast<std::size_t>(to) + species_[i]];
+  compartment_[i] = static_cast<std::uint16_t>(to);
+  if (crossing_observer_) {
+    const Kinematics& k = kin_[i];  // at now_: the transit has just advanced it
+    crossing_observer_(Crossing{time(), i, species_[i], from, to, k.x, k.y, k.z});
+  }
 }
 
 void Simulation::push_system(double t, SystemEventKind kind) {
@@ -386,9 +414,17 @@ void Simulation::file_boundaries() {
   std::vector<std::vector<std::vector<std::uint16_t>>> by_layer(2 * planes + 1);  // [2 plane + axis], z last
   for (std::size_t bb = 0; bb < setup_.container.size(); ++bb) {
     const auto b = static_cast<std::uint16_t>(bb);
-    const Container::ContactRange cr = setup_.container.contact_range(b, setup_.radius);
-    const double margin = 1e-9 * std::max({1.0, std::abs(cr.lo), std::abs(cr.hi)});
-    for (std::size_t p = 0; p < (cr.axis == 2 ? 1 : planes); ++p) {
+    const Container::ContactRange full = setup_.container.contact_range(b, setup_.radius);
+    const double margin = 1e-9 * std::max({1.0, std::abs(full.lo), std::abs(full.hi)});
+    // On a periodic axis a range past either end is also filed at the other end.
+    std::vector<Container::ContactRange> parts{full};
+    if (grid_.periodic(full.axis)) {
+      const double L = grid_.extent(full.axis);
+      if (full.lo - margin < 0.0) parts.push_back({full.axis, full.lo + L, L});
+      if (full.hi + margin >= L) parts.push_back({full.axis, 0.0, full.hi - L});
+    }
+    for (const Container::ContactRange& cr : parts) {
+      for (std::size_t p = 0; p < (cr.axis == 2 ? 1 : planes); ++p) {
       int from = 0, to = 0;
       std::vector<std::vector<std::uint16_t>>* layers = nullptr;
       if (cr.axis == 2) {
@@ -402,7 +438,11 @@ void Simulation::file_boundaries() {
         layers = &by_layer[2 * p + static_cast<std::size_t>(cr.axis)];
       }
       if (layers->size() <= static_cast<std::size_t>(to)) layers->resize(static_cast<std::size_t>(to) + 1);
-      for (int l = from; l <= to; ++l) (*layers)[static_cast<std::size_t>(l)].push_back(b);
+      for (int l = from; l <= to; ++l) {
+        auto& ids = (*layers)[static_cast<std::size_t>(l)];
+        if (std::find(ids.begin(), ids.end(), b) == ids.end()) ids.push_back(b);
+      }
+    }
     }
   }
   const auto compress = [](const std::vector<std::vector<std::uint16_t>>& rows, BoundaryFiling& f) {
@@ -432,7 +472,8 @@ void Simulation::plan_grid() {
   for (std::size_t i = 0; i < kin_.size(); ++i) heights[i] = kin_[i].z;
   std::vector<int> plan = plan_layers(heights, shape);
   if (plan == grid_plan_) return;
-  grid_ = CellGrid(setup_.extent, setup_.periodic, std::max(2.0 * setup_.radius, setup_.min_cell), kin_.size(), plan);
+  grid_ = CellGrid(setup_.extent, setup_.periodic, std::max(2.0 * setup_.radius, setup_.min_cell), kin_.size(), plan,
+                   setup_.compartments);
   grid_plan_ = std::move(plan);
   file_boundaries();
 }
@@ -504,6 +545,10 @@ void Simulation::transit(std::uint32_t i, int axis, int dir) {
   grid_.remove(i);
   grid_.insert(i, c);
   ++stats_.events[static_cast<int>(EventKind::CellTransit)];
+  if (axis == 0 || new_plane) {  // compartment boundaries are x faces of every plane
+    const int comp = compartment_of_cell(c);
+    if (comp != compartment_[i]) move_compartment(i, comp);
+  }
   find_boundaries(i, axis);
   // The trajectory is unchanged: events of others that name i stay valid, and so do i's wall and
   // pair caches if its cached partner has not moved on. Then only the cells that have just come
@@ -747,6 +792,18 @@ std::string Simulation::check_invariants() const {
     if (queue_.time(i) != t_next) return fmt::format("sphere {}: queue key differs from its event", i);
   }
   if (!grid_.lists_consistent(n)) return "cell lists inconsistent";
+  // Compartments: each sphere's is that of its position (a centre on a boundary may be on either
+  // side), and the counts are those of the spheres.
+  std::vector<std::uint32_t> recount(compartment_count_.size(), 0);
+  const double width = grid_.extent(0) / setup_.compartments;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const int c = compartment_[i];
+    const double x = s[i].x;
+    if (x < c * width - tol || x > (c + 1) * width + tol)
+      return fmt::format("sphere {} at x = {} is counted in compartment {} at t = {}", i, x, c + 1, time());
+    ++recount[2 * static_cast<std::size_t>(c) + species_[i]];
+  }
+  if (recount != compartment_count_) return "compartment counts differ from the spheres'";
   if (!queue_.consistent()) return "event queue inconsistent";
   return {};
 }

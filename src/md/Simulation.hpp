@@ -32,6 +32,10 @@ struct SimulationSetup {
   bool graded_grid = true;  // non-periodic z: cells coarsen where the gas is dilute (GridPlan.hpp)
   // The widest pair-scan loop to use, where the CPU has it (all give the same results, bit for bit).
   ScanKernel scan_kernel = ScanKernel::Avx512;
+  // x is cut into this many equal compartments (the cell's, or the periodic box's slabs): the grid's
+  // cells along x are aligned with their boundaries, so a change of compartment is a cell transit,
+  // and the engine keeps the number of spheres of each species per compartment as they move.
+  int compartments = 1;
 };
 
 struct SphereInit {
@@ -63,6 +67,15 @@ struct EngineState {
   std::vector<std::uint32_t> id;    // original index of each
   std::vector<std::uint32_t> count;
   std::vector<double> last_contact;  // relative to epoch (TC model)
+};
+
+// A sphere's centre crossing from one compartment into another (at a cell transit along x).
+struct Crossing {
+  double t = 0;            // absolute time
+  std::uint32_t i = 0;     // engine index (see Simulation::original_index)
+  int species = 0;         // 0 light, 1 heavy
+  int from = 0, to = 0;    // compartments, 0-based
+  double x = 0, y = 0, z = 0;  // the centre, on the compartment boundary
 };
 
 // What an observer sees after each processed event (tests, event logs).
@@ -118,6 +131,15 @@ class Simulation {
   [[nodiscard]] std::string check_invariants() const;
 
   void set_observer(std::function<void(const EventInfo&)> f) { observer_ = std::move(f); }
+  // Called at every change of compartment of a sphere's centre (window crossings).
+  void set_crossing_observer(std::function<void(const Crossing&)> f) { crossing_observer_ = std::move(f); }
+
+  // Spheres of a species (0 light, 1 heavy) whose centre is in compartment c (0-based), kept
+  // incrementally at cell transits.
+  [[nodiscard]] std::uint32_t compartment_count(int c, int species) const {
+    return compartment_count_[2 * static_cast<std::size_t>(c) + static_cast<std::size_t>(species)];
+  }
+  [[nodiscard]] int compartment(std::uint32_t i) const { return compartment_[i]; }
 
  private:
   struct SystemEvent {
@@ -156,6 +178,11 @@ class Simulation {
   void rescan_pairs(std::uint32_t i);
   void find_boundaries(std::uint32_t i, int axis);
   void file_boundaries();
+  [[nodiscard]] int compartment_of_cell(const std::array<int, 3>& c) const {
+    return c[0] / (grid_.cells_in(0, c[2]) / setup_.compartments);
+  }
+  void count_compartments();  // compartment_ and compartment_count_ from the cells
+  void move_compartment(std::uint32_t i, int to);
   void plan_grid();
   void notify(const EventInfo& e) {
     if (observer_) observer_(e);
@@ -180,6 +207,9 @@ class Simulation {
   EventStats stats_;
   std::function<void(const EventInfo&)> observer_;
   std::function<void(const Simulation&)> rebase_hook_;
+  std::function<void(const Crossing&)> crossing_observer_;
+  std::vector<std::uint16_t> compartment_;         // per sphere: the compartment of its cell
+  std::vector<std::uint32_t> compartment_count_;  // [2 compartment + species]
   bool at_rebase_ = false;  // no event since the last re-basing: state() is available
   // Per sphere, since its last full prediction: the earliest pair contact found (any partner,
   // with the partner's event counter for validity), the earliest boundary contact, and per axis

@@ -7,11 +7,23 @@
 namespace granclock::md {
 
 CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, double min_cell, std::size_t particles,
-                   const std::vector<int>& layer_factors)
+                   const std::vector<int>& layer_factors, int x_multiple)
     : L_(extent), periodic_(periodic) {
+  if (x_multiple < 1) throw std::invalid_argument("cell grid: x_multiple must be at least 1");
+  // Cells along x come in whole multiples of x_multiple, so that every compartment boundary is a
+  // cell face in every plane (a change of compartment is a cell transit).
+  const auto aligned_x = [&](int n, int at_least) {  // n rounded down to a multiple, then up to at_least
+    const int m = (n / x_multiple) * x_multiple;
+    return m >= at_least ? m : ((at_least + x_multiple - 1) / x_multiple) * x_multiple;
+  };
   std::array<int, 3> n{};
   for (int d = 0; d < 3; ++d) {
     n[d] = std::max(1, static_cast<int>(std::floor(extent[d] / min_cell)));
+    if (d == 0) {
+      if (n[0] < x_multiple)
+        throw std::invalid_argument("cell grid: a compartment is narrower than one cell (sigma or md.cell_size)");
+      n[0] = aligned_x(n[0], 1);
+    }
     // Periodic axes and the wrapped z need three distinct layers so that the neighbours of a cell
     // are distinct and the minimum image is unique.
     if ((periodic[d] || d == 2) && n[d] < 3) {
@@ -37,6 +49,7 @@ CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, d
   const auto plane_for = [&](int k) {
     std::array<int, 2> m{};
     for (int a = 0; a < 2; ++a) m[a] = std::max(periodic[a] ? 3 : 1, base_n_[a] / k);
+    m[0] = aligned_x(base_n_[0] / k, periodic[0] ? 3 : 1);
     for (std::size_t p = 0; p < planes_.size(); ++p)
       if (planes_[p].n == m) return static_cast<int>(p);
     Plane pl;

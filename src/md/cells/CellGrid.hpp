@@ -55,7 +55,7 @@ class CellGrid {
   // layer_factors: the thickness of each layer in base layers (its plane's cells are as many base
   // cells wide); empty = every layer one base layer (a uniform grid). Ignored on a periodic z.
   CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, double min_cell, std::size_t particles,
-           const std::vector<int>& layer_factors = {});
+           const std::vector<int>& layer_factors = {}, int x_multiple = 1);
 
   // x, y: cells of the base plane; z: stored layers.
   [[nodiscard]] int cells(int axis) const { return axis == 2 ? static_cast<int>(layers_.size()) : base_n_[axis]; }

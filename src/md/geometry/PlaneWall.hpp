@@ -1,6 +1,6 @@
 #pragma once
-// An axis-aligned plane that spheres meet from one side: the floor, a lateral wall, an end wall, or
-// one face of a solid partition (a partition is two PlaneWalls, one per side).
+// An axis-aligned plane that spheres meet from one side: the floor, a lateral wall, an end wall.
+// (Partitions with windows are PartitionWall.)
 #include <cstdint>
 
 #include "md/Kinematics.hpp"
@@ -9,7 +9,9 @@
 namespace granclock::md {
 
 // What a boundary is, for the event statistics (summary.json "events by kind").
-enum class BoundaryCategory : std::uint8_t { Floor, LateralWall, EndWall, Partition, Rim, Count };
+// Partition: the solid face of a partition wall; Rim: a rim of its window slot; WindowEdge: a vertical
+// edge of a narrow window.
+enum class BoundaryCategory : std::uint8_t { Floor, LateralWall, EndWall, Partition, Rim, WindowEdge, Count };
 const char* to_string(BoundaryCategory c);
 
 struct PlaneWall {
