@@ -31,6 +31,7 @@ struct MdConfig {
   double progress_interval = 2.0;       // wall-clock seconds between progress lines (0: none)
   std::int64_t snapshot_every = 0;      // granclock md: all spheres every this many samples (0: never)
   std::int64_t checkpoint_every = 100;  // granclock md: checkpoint every this many re-basings (0: never)
+  double profile_dz = 0.5;              // granclock md: bin width of the profiles n_i(z), T_i(z)
 };
 
 }  // namespace granclock

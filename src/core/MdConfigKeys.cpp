@@ -50,6 +50,10 @@ std::vector<KeySpec> md_config_keys() {
                       "'granclock md' writes DIR/checkpoint.bin every this many md.rebase_interval; a run "
                       "killed later continues from it, bit for bit, with 'granclock md --resume --out DIR'; 0 = never",
                       closed(0, 1e12)));
+  k.push_back(real("md.profile_dz", &C::md, &MdConfig::profile_dz, "r",
+                   "'granclock md': bin width in z of profiles.csv (time-averaged n_i(z), T_i(z) per compartment "
+                   "and species, sampled every run.dt_sample after run.t_skip)",
+                   closed(1e-3, 1e3)));
   return k;
 }
 

@@ -8,7 +8,8 @@ add_library(granclock_md STATIC
   events/EventCalendar.cpp
   cells/CellGrid.cpp
   cells/GridPlan.cpp
-  geometry/PartitionWall.cpp)
+  geometry/PartitionWall.cpp
+  observables/Observables.cpp)
 add_library(granclock::md ALIAS granclock_md)
 target_link_libraries(granclock_md PUBLIC granclock::core random123 PRIVATE granclock::warnings)
 # sqrt without errno lets the contact-time loop vectorise; results are unchanged (IEEE sqrt).

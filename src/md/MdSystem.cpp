@@ -201,15 +201,19 @@ int compartment_of(double x, const BoxShape& box) {
 }
 
 CompartmentSample sample_compartments(const Simulation& sim, const BoxShape& box) {
+  // Counts from the engine's incremental tally (a sphere belongs to the compartment of its cell,
+  // i.e. of its centre); temperatures need every velocity at this time.
   CompartmentSample c;
   c.Nl.assign(box.K, 0.0);
   c.Nh.assign(box.K, 0.0);
+  for (int s = 0; s < box.K; ++s) {
+    c.Nl[s] = sim.compartment_count(s, 0);
+    c.Nh[s] = sim.compartment_count(s, 1);
+  }
   std::vector<double> twoE(box.K, 0.0);
   for (std::uint32_t i = 0; i < sim.size(); ++i) {
     const Kinematics k = sim.state(i);
-    const int s = compartment_of(k.x, box);
-    (sim.species(i) == 1 ? c.Nh : c.Nl)[s] += 1.0;
-    twoE[s] += sim.mass(i) * (k.vx * k.vx + k.vy * k.vy + k.vz * k.vz);
+    twoE[sim.compartment(i)] += sim.mass(i) * (k.vx * k.vx + k.vy * k.vy + k.vz * k.vz);
   }
   c.T.resize(box.K);
   for (int s = 0; s < box.K; ++s) {

@@ -14,3 +14,5 @@ granclock_add_test(md_engine_test SOURCES EngineTest.cpp LIBS granclock::md LABE
 granclock_add_test(md_physics_test SOURCES PhysicsTest.cpp LIBS granclock::md LABELS md)
 granclock_add_test(md_cli_test SOURCES MdCliTest.cpp LIBS nlohmann_json::nlohmann_json LABELS md)
 add_dependencies(md_cli_test granclock)
+granclock_add_test(md_partition_wall_test SOURCES PartitionWallTest.cpp LIBS granclock::md LABELS md)
+granclock_add_test(md_compartment_cell_test SOURCES CompartmentCellTest.cpp LIBS granclock::md LABELS md physics)
