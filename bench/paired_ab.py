@@ -13,6 +13,10 @@ A side is a path to a granclock binary, optionally preceded by environment setti
 
   python3 bench/paired_ab.py 12 bilayer_n1600_v0.85 /tmp/base/granclock build/release/src/cli/granclock
 
+CASE may also be "CASE_A,CASE_B": side A runs CASE_A, side B runs CASE_B (to compare two cases on
+one build, e.g. the compartment cell against the bilayer). Ratios are given for collisions/s and
+for events/s.
+
 A difference is real when the quartiles are on one side of 1 and B wins (or loses) nearly every
 pair; docs/PERFORMANCE.md quotes results in this form.
 """
@@ -42,7 +46,7 @@ def rate(side, case, core, quick):
     cases = json.loads(out)["cases"]
     if not cases:
         sys.exit(f"paired_ab: {path} has no bench case {case!r}")
-    return cases[0]["collisions_per_s"]
+    return cases[0]["collisions_per_s"], cases[0]["events_per_s"]
 
 
 def main():
@@ -51,25 +55,28 @@ def main():
     if len(argv) != 4 or not argv[0].isdigit() or int(argv[0]) < 1:
         sys.exit("usage: paired_ab.py PAIRS CASE SIDE_A SIDE_B [--quick]   (PAIRS >= 1)")
     pairs, case, a_side, b_side = int(argv[0]), argv[1], argv[2], argv[3]
+    case_a, case_b = case.split(",", 1) if "," in case else (case, case)
     core = int(os.environ.get("PAIRED_AB_CORE", "0"))
-    ratios, rates_a, rates_b = [], [], []
+    rates_a, rates_b = [], []
     for k in range(pairs):
         if k % 2 == 0:
-            a = rate(a_side, case, core, quick)
-            b = rate(b_side, case, core, quick)
+            a = rate(a_side, case_a, core, quick)
+            b = rate(b_side, case_b, core, quick)
         else:
-            b = rate(b_side, case, core, quick)
-            a = rate(a_side, case, core, quick)
+            b = rate(b_side, case_b, core, quick)
+            a = rate(a_side, case_a, core, quick)
         rates_a.append(a)
         rates_b.append(b)
-        ratios.append(b / a)
-    ratios.sort()
-    n = len(ratios)
-    wins = sum(r > 1.0 for r in ratios)
-    print(f"{case}: B/A median {statistics.median(ratios):.4f}, quartiles [{ratios[n // 4]:.4f}, "
-          f"{ratios[(3 * n) // 4]:.4f}], B faster in {wins}/{n} pairs")
-    print(f"  A {a_side}: median {statistics.median(rates_a):.4g}, best {max(rates_a):.4g} collisions/s")
-    print(f"  B {b_side}: median {statistics.median(rates_b):.4g}, best {max(rates_b):.4g} collisions/s")
+    for m, metric in enumerate(["collisions/s", "events/s"]):
+        ratios = sorted(b[m] / a[m] for a, b in zip(rates_a, rates_b))
+        n = len(ratios)
+        wins = sum(r > 1.0 for r in ratios)
+        print(f"{case} {metric}: B/A median {statistics.median(ratios):.4f}, quartiles [{ratios[n // 4]:.4f}, "
+              f"{ratios[(3 * n) // 4]:.4f}], B faster in {wins}/{n} pairs")
+        print(f"  A {case_a} {a_side}: median {statistics.median(r[m] for r in rates_a):.4g}, "
+              f"best {max(r[m] for r in rates_a):.4g} {metric}")
+        print(f"  B {case_b} {b_side}: median {statistics.median(r[m] for r in rates_b):.4g}, "
+              f"best {max(r[m] for r in rates_b):.4g} {metric}")
 
 
 if __name__ == "__main__":

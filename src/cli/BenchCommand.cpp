@@ -46,6 +46,13 @@ Config driven_bilayer(double v_prime) {
   return c;
 }
 
+Config compartment_cell(double v_prime) {
+  Config c;  // docs/MODEL.md defaults: the paper's cell, K = 3 ring of 60 x 60, windows h = 65, H = 6
+  c.gas.N0 = 1600;
+  c.drive.v_prime = v_prime;
+  return c;
+}
+
 std::vector<BenchCase> bench_cases(bool quick) {
   const std::uint64_t f = quick ? 20 : 1;
   return {
@@ -59,6 +66,10 @@ std::vector<BenchCase> bench_cases(bool quick) {
        driven_bilayer(0.85), 200.0, 2'000'000 / f},
       {"bilayer_n1600_v0.25", "as above with v' = 0.25: a denser, cooler layer", driven_bilayer(0.25), 200.0,
        2'000'000 / f},
+      {"cell3_n1600_v0.85",
+       "the paper's cell: K = 3 ring of 60 x 60 compartments, windows h = 65, H = 6 open, N0 = 1600, "
+       "phi_h = 0.2, v' = 0.85; timed after t = 4000, when the gas has spread through the windows",
+       compartment_cell(0.85), 4000.0, 1'000'000 / f},
   };
 }
 
@@ -93,7 +104,15 @@ void register_bench_command(CLI::App& app) {
   cmd->add_option("--case", *only, "run only these cases (repeatable)");
   cmd->callback([json, quick, repeat, only] {
     nlohmann::json out{{"cases", nlohmann::json::array()}};
-    for (const auto& bc : bench_cases(*quick)) {
+    const auto cases = bench_cases(*quick);
+    for (const auto& name : *only) {
+      if (std::none_of(cases.begin(), cases.end(), [&](const BenchCase& bc) { return bc.name == name; })) {
+        std::string known;
+        for (const auto& bc : cases) known += (known.empty() ? "" : ", ") + bc.name;
+        throw ConfigError(fmt::format("bench --case: unknown case '{}' (known: {})", name, known));
+      }
+    }
+    for (const auto& bc : cases) {
       if (!only->empty() && std::find(only->begin(), only->end(), bc.name) == only->end()) continue;
       std::vector<Measurement> runs;
       runs.reserve(static_cast<std::size_t>(*repeat));

@@ -1,9 +1,8 @@
-// `granclock md`: runs the event-driven MD engine (issue #4, part 1) and writes the outputs every
-// run shares (config.toml, counts.csv, summary.json with the engine's event statistics), and a
-// checkpoint (checkpoint.bin) every md.checkpoint_every re-basings from which --resume continues.
-// Part 1 has solid partitions (no window slots yet), so spheres stay in compartment 1; counts.csv
-// has K = cell.K columns per species all the same. Draws the counts figure (counts.gp/.png/.svg)
-// unless --no-plot is given (the sweep passes it).
+// `granclock md`: runs the event-driven MD engine and writes the outputs every run shares
+// (config.toml, counts.csv, summary.json with the engine's event statistics), the MD's own
+// (crossings.csv as crossings happen, profiles.csv at the end, snapshots), and a checkpoint
+// (checkpoint.bin) every md.checkpoint_every re-basings from which --resume continues. Draws the
+// counts figure (counts.gp/.png/.svg) unless --no-plot is given (the sweep passes it).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -17,6 +16,7 @@
 #include "cli/Commands.hpp"
 #include "io/ConfigFile.hpp"
 #include "io/MdCheckpoint.hpp"
+#include "io/MdOutputs.hpp"
 #include "io/OutputLayout.hpp"
 #include "io/Plot.hpp"
 #include "io/RunOutput.hpp"
@@ -25,6 +25,29 @@
 namespace granclock::cli {
 
 namespace {
+
+// Crossings per wall and direction, and the light fraction (summary.json "crossings").
+nlohmann::json crossings_json(const md::CrossingTally& tally, const Config& cfg, const md::BoxShape& box) {
+  const int K = cfg.cell.K;
+  nlohmann::json walls = nlohmann::json::array();
+  const bool ring = cfg.cell.cyclic || cfg.md.geometry == MdGeometry::Periodic;
+  for (int w = ring ? 0 : 1; w < K; ++w) {
+    const int below = (w + K - 1) % K, above = w;  // 0-based compartments at x < x_w and x > x_w
+    nlohmann::json dirs;
+    for (int d = 0; d < 2; ++d) {
+      const int from = d == 0 ? below : above, to = d == 0 ? above : below;
+      dirs[fmt::format("{}_to_{}", from + 1, to + 1)] = {{"light", tally.count(w, d, 0)},
+                                                         {"heavy", tally.count(w, d, 1)}};
+    }
+    walls.push_back({{"x", w * box.compartment_length}, {"between", {below + 1, above + 1}}, {"crossings", dirs}});
+  }
+  const auto light = tally.total(0), heavy = tally.total(1);
+  return {{"total", light + heavy},
+          {"light", light},
+          {"heavy", heavy},
+          {"light_fraction", light + heavy > 0 ? static_cast<double>(light) / static_cast<double>(light + heavy) : 0.0},
+          {"walls", walls}};
+}
 
 nlohmann::json md_stats_json(const md::Simulation& sim, double wall_seconds) {
   using md::BoundaryCategory;
@@ -41,7 +64,7 @@ nlohmann::json md_stats_json(const md::Simulation& sim, double wall_seconds) {
   std::vector<int> layer_factors;  // the grid's layers (as planned at the last re-basing)
   layer_factors.reserve(static_cast<std::size_t>(g.cells(2)));
   for (int l = 0; l < g.cells(2); ++l) layer_factors.push_back(g.layer_factor(l));
-  return {{"engine", "edmd part 1 (solid partitions, no windows)"},
+  return {{"engine", "edmd (partition walls with window slots)"},
           {"N", sim.size()},
           {"t_end", sim.time()},
           {"events", events},
@@ -63,7 +86,7 @@ nlohmann::json md_stats_json(const md::Simulation& sim, double wall_seconds) {
 }  // namespace
 
 void register_md_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("md", "run the event-driven MD of the compartment cell (part 1: solid partitions)");
+  auto* cmd = app.add_subcommand("md", "run the event-driven MD of the compartment cell");
   auto opt = std::make_shared<RunOptions>();
   auto no_plot = std::make_shared<bool>(false);
   auto resume = std::make_shared<bool>(false);
@@ -122,7 +145,19 @@ void register_md_command(CLI::App& app) {
     }();
     CountSeries counts;
     counts.K = box.K;
-    if (restart) counts = std::move(restart->counts);
+    md::CrossingTally tally(box.K);
+    md::ProfileAccumulator profiles(box.K, cfg.md.profile_dz);
+    if (restart) {
+      counts = std::move(restart->counts);
+      tally = std::move(restart->crossings);
+      profiles = std::move(restart->profiles);
+    }
+    CrossingLog crossing_log(dir / layout::kCrossings.name, restart.has_value(),
+                             restart ? restart->crossings_bytes : 0);
+    sim.set_crossing_observer([&](const md::Crossing& c) {
+      tally.add(c, box.compartment_length);
+      crossing_log.add(c, sim.original_index(c.i));
+    });
     const double wall_before = restart ? restart->wall_seconds : 0.0;
     restart.reset();
     auto sample = [&] {
@@ -133,6 +168,7 @@ void register_md_command(CLI::App& app) {
       }
       auto c = md::sample_compartments(sim, box);
       counts.push(sim.time(), std::move(c.Nl), std::move(c.Nh), std::move(c.T));
+      if (sim.time() >= cfg.run.t_skip) profiles.add_sample(sim);
     };
     using clock = std::chrono::steady_clock;
     const auto start = clock::now();
@@ -144,7 +180,10 @@ void register_md_command(CLI::App& app) {
     if (cfg.md.checkpoint_every > 0) {
       sim.set_rebase_hook([&](const md::Simulation& s) {
         if (s.stats().rebases % static_cast<std::uint64_t>(cfg.md.checkpoint_every) != 0) return;
-        write_md_checkpoint(checkpoint_file, MdCheckpoint{config_text, elapsed(), s.state(), counts});
+        // The log first: the checkpoint records its length, which must be on disk.
+        const std::uint64_t log_bytes = crossing_log.flush();
+        write_md_checkpoint(checkpoint_file,
+                            MdCheckpoint{config_text, elapsed(), s.state(), counts, tally, log_bytes, profiles});
         if (++written == *exit_after) {
           fmt::print(stderr, "md: exiting after checkpoint {} at t = {} (--exit-after-checkpoint)\n", written,
                      s.time());
@@ -191,7 +230,12 @@ void register_md_command(CLI::App& app) {
       sample();
     }
     const double wall = elapsed();
-    const auto summary = write_run_outputs(dir, cfg, counts, "md", md_stats_json(sim, wall));
+    crossing_log.flush();
+    write_profiles_csv(dir / layout::kProfiles.name, profiles, box.compartment_length * box.Y);
+    nlohmann::json stats = md_stats_json(sim, wall);
+    stats["crossings"] = crossings_json(tally, cfg, box);
+    stats["profile_samples"] = profiles.samples;
+    const auto summary = write_run_outputs(dir, cfg, counts, "md", stats);
     std::filesystem::remove(checkpoint_file);  // the outputs are complete
     if (!*no_plot) {
       plot_counts(dir,

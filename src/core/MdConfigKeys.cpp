@@ -43,8 +43,8 @@ std::vector<KeySpec> md_config_keys() {
   k.push_back(real("md.progress_interval", &C::md, &MdConfig::progress_interval, "s",
                    "wall-clock seconds between progress lines of 'granclock md'; 0 = none", non_negative()));
   k.push_back(integer("md.snapshot_every", &C::md, &MdConfig::snapshot_every, "samples",
-                      "'granclock md' writes DIR/snapshots/snapshot_<k>.csv (id, species, x, y, z, vx, vy, vz of "
-                      "every sphere at sample k) every this many samples (run.dt_sample); 0 = never",
+                      "'granclock md' writes DIR/snapshots/snapshot_<k>.xyz (extended XYZ: species, position, velocity, "
+                      "radius, mass, id of every sphere at sample k) every this many samples (run.dt_sample); 0 = never",
                       closed(0, 1e12)));
   k.push_back(integer("md.checkpoint_every", &C::md, &MdConfig::checkpoint_every, "re-basings",
                       "'granclock md' writes DIR/checkpoint.bin every this many md.rebase_interval; a run "

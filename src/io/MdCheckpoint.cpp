@@ -13,7 +13,8 @@ namespace granclock {
 
 namespace {
 
-constexpr char kMagic[8] = {'G', 'C', 'M', 'D', 'C', 'K', 'P', '1'};
+// Version 2: the crossing tally, the length of crossings.csv and the profile sums follow the samples.
+constexpr char kMagic[8] = {'G', 'C', 'M', 'D', 'C', 'K', 'P', '2'};
 
 // The layout fingerprint: sizes of the raw records, so a checkpoint from another build with a
 // different layout is refused instead of misread.
@@ -112,20 +113,36 @@ void write_md_checkpoint(const std::filesystem::path& file, const MdCheckpoint& 
     w.put<std::uint64_t>(table->size());
     for (const auto& row : *table) w.put_vector(row);
   }
+  w.put<std::int64_t>(ck.crossings.K);
+  w.put_vector(ck.crossings.n);
+  w.put(ck.crossings.rows);
+  w.put(ck.crossings_bytes);
+  const auto& p = ck.profiles;
+  w.put<std::int64_t>(p.K);
+  w.put(p.dz);
+  w.put(p.samples);
+  w.put_vector(p.count);
+  w.put_vector(p.mv2);
   write_file_atomic(file, w.bytes());
 }
 
 void write_md_snapshot(const std::filesystem::path& file, const md::Simulation& sim) {
   std::vector<std::uint32_t> by_id(sim.size());
   for (std::uint32_t i = 0; i < sim.size(); ++i) by_id[sim.original_index(i)] = i;
-  std::string text = fmt::format("# t = {:.17g}\n", sim.time());
-  const auto& cols = layout::snapshot_columns();
-  for (std::size_t c = 0; c < cols.size(); ++c) text += (c ? "," : "") + cols[c];
-  text += '\n';
+  const auto& grid = sim.grid();
+  const auto pbc = [&](int a) { return grid.periodic(a) ? 'T' : 'F'; };
+  // Extended XYZ (layout::kSnapshotColumns): the count, the frame line, one line per sphere.
+  std::string text =
+      fmt::format("{}\nLattice=\"{:.17g} 0 0 0 {:.17g} 0 0 0 {:.17g}\" Properties={} Time={:.17g} pbc=\"{} {} {}\"\n",
+                  sim.size(), grid.extent(0), grid.extent(1), grid.extent(2), layout::snapshot_properties(), sim.time(),
+                  pbc(0), pbc(1), pbc(2));
+  const double radius = sim.setup().radius;
   for (std::uint32_t id = 0; id < by_id.size(); ++id) {
-    const md::Kinematics k = sim.state(by_id[id]);
-    text += fmt::format("{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", id, sim.species(by_id[id]), k.x, k.y,
-                        k.z, k.vx, k.vy, k.vz);
+    const std::uint32_t i = by_id[id];
+    const md::Kinematics k = sim.state(i);
+    text += fmt::format("{} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {}\n",
+                        layout::kSpeciesLabels.at(static_cast<std::size_t>(sim.species(i))), k.x, k.y, k.z, k.vx, k.vy,
+                        k.vz, radius, sim.mass(i), id);
   }
   write_file_atomic(file, text);
 }
@@ -161,6 +178,20 @@ MdCheckpoint read_md_checkpoint(const std::filesystem::path& file) {
       if (row.size() != static_cast<std::size_t>(c.K)) r.fail("sample row of the wrong width");
     }
   }
+  ck.crossings.K = static_cast<int>(r.get<std::int64_t>());
+  ck.crossings.n = r.get_vector<std::uint64_t>();
+  if (ck.crossings.K != c.K || ck.crossings.n.size() != 4 * static_cast<std::size_t>(c.K))
+    r.fail("crossing tally of the wrong size");
+  ck.crossings.rows = r.get<std::uint64_t>();
+  ck.crossings_bytes = r.get<std::uint64_t>();
+  auto& p = ck.profiles;
+  p.K = static_cast<int>(r.get<std::int64_t>());
+  p.dz = r.get<double>();
+  p.samples = r.get<std::uint64_t>();
+  p.count = r.get_vector<double>();
+  p.mv2 = r.get_vector<double>();
+  if (p.K != c.K || p.count.size() != p.mv2.size() || p.count.size() % (2 * static_cast<std::size_t>(c.K)) != 0)
+    r.fail("profile sums of the wrong size");
   r.expect_end();
   const std::size_t n = e.spheres.size();
   if (e.id.size() != n || e.count.size() != n || e.last_contact.size() != n)

@@ -8,6 +8,7 @@
 
 #include "analysis/Counts.hpp"
 #include "md/Simulation.hpp"
+#include "md/observables/Observables.hpp"
 
 namespace granclock {
 
@@ -16,10 +17,13 @@ struct MdCheckpoint {
   double wall_seconds = 0;  // wall time spent before the checkpoint (for the rates in summary.json)
   md::EngineState engine;
   CountSeries counts;  // every sample taken so far
+  md::CrossingTally crossings;
+  std::uint64_t crossings_bytes = 0;  // length of crossings.csv at the checkpoint (cut back to it on resume)
+  md::ProfileAccumulator profiles;
 };
 
 void write_md_checkpoint(const std::filesystem::path& file, const MdCheckpoint& ck);
-// A snapshot of every sphere (layout::snapshot_columns), written atomically, exact (%.17g).
+// A snapshot of every sphere: extended XYZ (layout::kSnapshotColumns), written atomically, exact (%.17g).
 void write_md_snapshot(const std::filesystem::path& file, const md::Simulation& sim);
 // Throws std::runtime_error naming the file and what is wrong (missing, truncated, other layout).
 [[nodiscard]] MdCheckpoint read_md_checkpoint(const std::filesystem::path& file);

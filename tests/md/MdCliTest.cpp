@@ -178,23 +178,37 @@ TEST(MdCommand, SnapshotsHoldEverySphereInsideTheCellWithoutOverlaps) {
                 d.string() + " > /dev/null"),
             0);
   int files = 0;
-  for (const auto& e : fs::directory_iterator(d / "snapshots")) files += e.path().extension() == ".csv" ? 1 : 0;
+  for (const auto& e : fs::directory_iterator(d / "snapshots")) files += e.path().extension() == ".xyz" ? 1 : 0;
   EXPECT_EQ(files, 5);  // samples 0, 5, 10, 15, 20
-  std::ifstream in(d / "snapshots" / "snapshot_10.csv");
+  // Extended XYZ: the count, the frame line (box K Lx, Ly, grid height; x periodic: a ring), then
+  // species pos velo radius mass id per sphere.
+  std::ifstream in(d / "snapshots" / "snapshot_10.xyz");
   std::string line;
   std::getline(in, line);
-  EXPECT_EQ(line, "# t = 10");
+  EXPECT_EQ(line, "300");
   std::getline(in, line);
-  EXPECT_EQ(line, "id,species,x,y,z,vx,vy,vz");
+  const std::string lattice = R"(Lattice="180 0 0 0 60 0 0 0 )";
+  const std::string rest =
+      R"(" Properties=species:S:1:pos:R:3:velo:R:3:radius:R:1:mass:R:1:id:I:1 Time=10 pbc="T F F")";
+  EXPECT_EQ(line.substr(0, lattice.size()), lattice) << line;
+  ASSERT_GT(line.size(), lattice.size() + rest.size()) << line;
+  EXPECT_EQ(line.substr(line.size() - rest.size()), rest) << line;
+  EXPECT_GT(std::stod(line.substr(lattice.size())), 0.0) << line;  // the grid height
   std::vector<std::array<double, 3>> r;
   int heavy = 0;
   for (int id = 0; std::getline(in, line); ++id) {
     std::istringstream row(line);
-    std::string f[8];
-    for (auto& x : f) std::getline(row, x, ',');
-    EXPECT_EQ(std::stoi(f[0]), id);
-    heavy += std::stoi(f[1]);
-    r.push_back({std::stod(f[2]), std::stod(f[3]), std::stod(f[4])});
+    std::string species;
+    double x[3], v[3], radius = 0, mass = 0;
+    int file_id = -1;
+    row >> species >> x[0] >> x[1] >> x[2] >> v[0] >> v[1] >> v[2] >> radius >> mass >> file_id;
+    ASSERT_FALSE(row.fail()) << line;
+    EXPECT_EQ(file_id, id);
+    EXPECT_TRUE(species == "Li" || species == "Pb") << species;  // light, heavy
+    heavy += species == "Pb" ? 1 : 0;
+    EXPECT_EQ(mass, species == "Pb" ? 8.0 : 1.0);  // gas.mass_ratio = 8
+    EXPECT_EQ(radius, 1.0);
+    r.push_back({x[0], x[1], x[2]});
     EXPECT_GE(r.back()[1], 1.0 - 1e-9);  // lateral walls at y = 0 and 60, radius 1
     EXPECT_LE(r.back()[1], 59.0 + 1e-9);
     EXPECT_GE(r.back()[2], 1.0 - 1e-9);  // above the floor

@@ -53,7 +53,9 @@ struct PartitionWall {
   // Whether the point (x_w, y, z) of the plane belongs to the solid part (closed set).
   [[nodiscard]] bool solid_at(double y, double z) const { return !(z > z_lo && z < z_hi && y > y_lo && y < y_hi); }
 
-  // Time from k.t until the sphere first touches the wall; kNever if it does not. Never negative.
+  // Time from k.t until the sphere first touches the wall (the image of the wall nearest the
+  // centre now, on a periodic x: the engine asks only from the cell layers next to the wall); kNever
+  // if it does not. Never negative.
   [[nodiscard]] double contact_time(const Kinematics& k, double r, double g) const;
   // Distance of the centre from the solid part, minus r (negative: overlapping). For the checker.
   [[nodiscard]] double clearance(const Kinematics& k, double r) const;

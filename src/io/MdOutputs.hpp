@@ -1,0 +1,36 @@
+#pragma once
+// The MD run files beyond counts.csv (layout in io/OutputLayout.hpp): crossings.csv, appended as
+// crossings happen and cut back to the checkpoint's length on resume (so a resumed run's file is
+// byte for byte the uninterrupted run's, even after a SIGKILL), and profiles.csv, written at the end.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "md/observables/Observables.hpp"
+
+namespace granclock {
+
+class CrossingLog {
+ public:
+  // A fresh log (header only), or the log of a resumed run cut back to `resume_bytes` (its length
+  // at the checkpoint; refused when the file is shorter, i.e. rows were lost).
+  CrossingLog(std::filesystem::path file, bool resume, std::uint64_t resume_bytes);
+  ~CrossingLog();
+  CrossingLog(const CrossingLog&) = delete;
+  CrossingLog& operator=(const CrossingLog&) = delete;
+
+  void add(const md::Crossing& c, std::uint32_t id);
+  // Writes what is buffered and syncs it to disk; returns the file's length (for the checkpoint).
+  std::uint64_t flush();
+
+ private:
+  std::filesystem::path file_;
+  int fd_ = -1;
+  std::string buffer_;
+  std::uint64_t bytes_ = 0;  // written to the file so far
+};
+
+// profiles.csv: one row per compartment, species and z bin (layout::profile_columns()).
+void write_profiles_csv(const std::filesystem::path& file, const md::ProfileAccumulator& p, double area);
+
+}  // namespace granclock
