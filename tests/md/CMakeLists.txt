@@ -16,3 +16,6 @@ granclock_add_test(md_cli_test SOURCES MdCliTest.cpp LIBS nlohmann_json::nlohman
 add_dependencies(md_cli_test granclock)
 granclock_add_test(md_partition_wall_test SOURCES PartitionWallTest.cpp LIBS granclock::md LABELS md)
 granclock_add_test(md_compartment_cell_test SOURCES CompartmentCellTest.cpp LIBS granclock::md LABELS md physics)
+# The three states of the paper's MD, one short `granclock md` run each (about 1.5 min in all).
+granclock_add_test(md_states_test SOURCES MdStatesTest.cpp LIBS nlohmann_json::nlohmann_json LABELS md physics e2e)
+add_dependencies(md_states_test granclock)

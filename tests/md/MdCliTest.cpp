@@ -2,8 +2,10 @@
 // prints its JSON; bad keys exit with status 2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
+#include <sys/wait.h>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -18,8 +20,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The exit status of the command, or -1 when it did not exit normally (killed by a signal).
+int exit_status(int status) {
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
 int run(const std::string& args) {
-  return WEXITSTATUS(std::system((std::string(GRANCLOCK_EXE) + " " + args).c_str()));
+  return exit_status(std::system((std::string(GRANCLOCK_EXE) + " " + args).c_str()));
 }
 
 TEST(MdCommand, WritesConfigCountsAndSummaryWithEventStatistics) {
@@ -92,6 +98,18 @@ nlohmann::json summary_without_timing(const fs::path& dir) {
   return j;
 }
 
+// crossings.csv (appended during the run, cut back to the checkpoint's length on resume) and
+// profiles.csv are byte for byte those of the uninterrupted run, and not empty.
+void expect_same_md_files(const fs::path& a, const fs::path& b) {
+  const std::string crossings = read_all(a / "crossings.csv");
+  EXPECT_GT(std::count(crossings.begin(), crossings.end(), '\n'), 10) << "the run should see window crossings";
+  EXPECT_EQ(crossings.rfind("t,id,species,from,to,y,z\n", 0), 0u);
+  EXPECT_EQ(crossings, read_all(b / "crossings.csv"));
+  const std::string profiles = read_all(a / "profiles.csv");
+  EXPECT_GT(std::count(profiles.begin(), profiles.end(), '\n'), 10);
+  EXPECT_EQ(profiles, read_all(b / "profiles.csv"));
+}
+
 const std::string kCheckpointed =
     "md --set gas.N0=600 --set run.t_end=300 --set run.dt_sample=8 --set run.t_skip=0 --set md.rebase_interval=16 "
     "--set md.checkpoint_every=2 --set md.progress_interval=0 --no-plot ";
@@ -111,6 +129,7 @@ TEST(MdCommand, ResumedRunEqualsTheUninterruptedOneBitForBit) {
   EXPECT_EQ(read_all(a / "counts.csv"), read_all(b / "counts.csv"));
   EXPECT_EQ(summary_without_timing(a), summary_without_timing(b));
   EXPECT_EQ(read_all(a / "config.toml"), read_all(b / "config.toml"));
+  expect_same_md_files(a, b);
   fs::remove_all(a);
   fs::remove_all(b);
 }
@@ -127,13 +146,14 @@ TEST(MdCommand, KilledRunResumesFromItsLastCheckpoint) {
   const std::string kill_script =
       "( " + std::string(GRANCLOCK_EXE) + " " + args + b.string() + " > /dev/null & pid=$!; while [ ! -f " +
       (b / "checkpoint.bin").string() +
-      " ]; do sleep 0.01; if ! kill -0 $pid 2>/dev/null; then exit 9; fi; done; kill -9 $pid; "
+      " ]; do sleep 0.01; if ! kill -0 $pid 2>/dev/null; then exit 9; fi; done; sleep 0.3; kill -9 $pid; "
       "wait $pid; exit 0 )";
-  ASSERT_EQ(WEXITSTATUS(std::system(kill_script.c_str())), 0) << "the run ended before its first checkpoint";
+  ASSERT_EQ(exit_status(std::system(kill_script.c_str())), 0) << "the run ended before its first checkpoint";
   ASSERT_FALSE(fs::exists(b / "summary.json"));
   ASSERT_EQ(run("md --resume --no-plot --out " + b.string() + " > /dev/null"), 0);
   EXPECT_EQ(read_all(a / "counts.csv"), read_all(b / "counts.csv"));
   EXPECT_EQ(summary_without_timing(a), summary_without_timing(b));
+  expect_same_md_files(a, b);
   fs::remove_all(a);
   fs::remove_all(b);
 }
