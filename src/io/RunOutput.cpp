@@ -12,7 +12,9 @@ nlohmann::json write_run_outputs(const std::filesystem::path& dir, const Config&
   std::filesystem::create_directories(dir);
   write_resolved_config(cfg, dir / layout::kConfig.name);
   write_counts_csv(counts, dir / layout::kCounts.name);
-  auto j = clustering_json(analysis::analyse_clustering(counts, clustering_params(cfg)));
+  const auto clustering = analysis::analyse_clustering(counts, clustering_params(cfg));
+  auto j = clustering_json(clustering);
+  j["dissolutions"] = dissolutions_json(analysis::cluster_dissolutions(counts, clustering));
   j["model"] = model;
   j["run"] = run_stats;
   write_json(j, dir / layout::kSummary.name);
@@ -24,7 +26,9 @@ nlohmann::json reanalyse_run(const std::filesystem::path& dir) {
   src.file = dir / layout::kConfig.name;
   const Config cfg = load_config(src);
   const auto counts = read_counts_csv(dir / layout::kCounts.name);
-  auto j = clustering_json(analysis::analyse_clustering(counts, clustering_params(cfg)));
+  const auto clustering = analysis::analyse_clustering(counts, clustering_params(cfg));
+  auto j = clustering_json(clustering);
+  j["dissolutions"] = dissolutions_json(analysis::cluster_dissolutions(counts, clustering));
   const auto old_path = dir / layout::kSummary.name;
   if (std::filesystem::exists(old_path)) {
     const auto old = read_json(old_path);

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <stdexcept>
 
 #include "io/ConfigFile.hpp"
@@ -36,6 +37,29 @@ nlohmann::json clustering_json(const analysis::ClusteringSummary& s) {
   j["samples"] = s.samples;
   j["t_analysed"] = {s.t_first, s.t_last};
   return j;
+}
+
+nlohmann::json dissolutions_json(const std::vector<analysis::Dissolution>& list) {
+  const auto num = [](double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); };
+  auto entries = nlohmann::json::array();
+  int light_first = 0, decided = 0;
+  for (const auto& d : list) {
+    entries.push_back({{"compartment", d.compartment},
+                       {"t_switch", d.t_switch},
+                       {"t_full", d.t_full},
+                       {"light0", d.light0},
+                       {"heavy0", d.heavy0},
+                       {"t_light_half", num(d.t_light_half)},
+                       {"t_heavy_half", num(d.t_heavy_half)},
+                       {"t_half", num(d.t_half)},
+                       {"light_gone_at_half", num(d.light_gone)},
+                       {"heavy_gone_at_half", num(d.heavy_gone)}});
+    if (!std::isnan(d.t_light_half) && !std::isnan(d.t_heavy_half)) {
+      ++decided;
+      if (d.t_light_half < d.t_heavy_half) ++light_first;
+    }
+  }
+  return {{"list", entries}, {"light_half_first", light_first}, {"decided", decided}};
 }
 
 void write_json(const nlohmann::json& j, const std::filesystem::path& file) {

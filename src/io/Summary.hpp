@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/Clustering.hpp"
+#include "analysis/Dissolution.hpp"
 #include "core/Config.hpp"
 
 namespace granclock {
@@ -12,6 +13,9 @@ namespace granclock {
 // Keys: state, switches, sequence, steps, reversal_fraction, mean_dwell, dwell_times, switch_times,
 // clustered_fraction, mean_max_fraction, samples, t_analysed.
 [[nodiscard]] nlohmann::json clustering_json(const analysis::ClusteringSummary& s);
+// summary.json "dissolutions": per switch, how the old cluster emptied (analysis/Dissolution.hpp),
+// and in how many of them the light count fell to half before the heavy count did.
+[[nodiscard]] nlohmann::json dissolutions_json(const std::vector<analysis::Dissolution>& list);
 void write_json(const nlohmann::json& j, const std::filesystem::path& file);
 [[nodiscard]] nlohmann::json read_json(const std::filesystem::path& file);
 

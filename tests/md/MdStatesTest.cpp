@@ -47,6 +47,11 @@ TEST(MdStates, IntermediatePlateMakesTheClusterHop) {
   EXPECT_GE(j["switches"].get<int>(), 2);
   // Light spheres carry most of the crossings (they leave a cluster first and shuttle between the others).
   EXPECT_GT(j["run"]["crossings"]["light_fraction"].get<double>(), 0.5);
+  // The paper's observation: a cluster loses its light spheres first. Every dissolution in the run:
+  // the light count of the old cluster halves before its heavy count does.
+  const auto& d = j["dissolutions"];
+  EXPECT_GE(d["decided"].get<int>(), 2);
+  EXPECT_EQ(d["light_half_first"], d["decided"]);
 }
 
 TEST(MdStates, FastPlateSpreadsTheGasEvenly) {
