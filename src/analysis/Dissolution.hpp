@@ -11,11 +11,11 @@
 namespace granclock::analysis {
 
 struct Dissolution {
-  int compartment = 0;  // 1-based: the cluster compartment that empties
-  double t_switch = 0;  // the switch that ends it
-  double t_full = 0;    // the sample at which it held the most spheres (since it became the cluster)
-  double light0 = 0, heavy0 = 0;               // its counts then
-  double t_light_half = 0, t_heavy_half = 0;   // first samples with at most half of light0 / heavy0 (NaN: never)
+  int compartment = 0;            // 1-based: the cluster compartment that empties
+  double t_switch = 0;            // the switch that ends it
+  double t_full = 0;              // the sample at which it held the most spheres (since it became the cluster)
+  double light0 = 0, heavy0 = 0;  // its counts then
+  double t_light_half = 0, t_heavy_half = 0;  // first samples with at most half of light0 / heavy0 (NaN: never)
   // When half of all its spheres had gone (first such sample; NaN: never): how many light and heavy
   // ones had left since t_full (heavy_gone < 0: heavy spheres were still arriving).
   double t_half = 0, light_gone = 0, heavy_gone = 0;

@@ -24,14 +24,13 @@ std::string header(const std::vector<std::string>& cols) {
 }
 }  // namespace
 
-CrossingLog::CrossingLog(std::filesystem::path file, bool resume, std::uint64_t resume_bytes)
-    : file_(std::move(file)) {
+CrossingLog::CrossingLog(std::filesystem::path file, bool resume, std::uint64_t resume_bytes) : file_(std::move(file)) {
   if (resume) {
     std::error_code ec;
     const auto size = std::filesystem::file_size(file_, ec);
     if (ec || size < resume_bytes) {
-      throw std::runtime_error(fmt::format("{}: shorter than at the checkpoint ({} bytes); rows were lost",
-                                           file_.string(), resume_bytes));
+      throw std::runtime_error(
+          fmt::format("{}: shorter than at the checkpoint ({} bytes); rows were lost", file_.string(), resume_bytes));
     }
     std::filesystem::resize_file(file_, resume_bytes);  // rows after the checkpoint are written again
     bytes_ = resume_bytes;
@@ -73,9 +72,8 @@ void write_profiles_csv(const std::filesystem::path& file, const md::ProfileAccu
     for (int s = 0; s < 2; ++s) {
       for (std::size_t b = 0; b < p.bins(); ++b) {
         text += fmt::format("{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", c + 1, layout::species_name(s),
-                            static_cast<double>(b) * p.dz, static_cast<double>(b + 1) * p.dz,
-                            p.density(b, c, s, area), p.temperature(b, c, s),
-                            p.count[md::ProfileAccumulator::index(b, p.K, c, s)]);
+                            static_cast<double>(b) * p.dz, static_cast<double>(b + 1) * p.dz, p.density(b, c, s, area),
+                            p.temperature(b, c, s), p.count[md::ProfileAccumulator::index(b, p.K, c, s)]);
       }
     }
   }

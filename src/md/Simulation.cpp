@@ -104,6 +104,7 @@ void Simulation::allocate(const std::vector<SphereInit>& spheres) {
   grid_ = CellGrid(setup_.extent, setup_.periodic, std::max(sigma, setup_.min_cell), n, {}, setup_.compartments);
   compartment_.assign(n, 0);
   compartment_count_.assign(2 * static_cast<std::size_t>(setup_.compartments), 0);
+  tabulate_compartments();
   kin_.resize(n);
   mass_.resize(n);
   species_.resize(n);
@@ -159,6 +160,19 @@ EngineState Simulation::state() const {
   st.count = count_;
   st.last_contact = last_contact_;
   return st;
+}
+
+void Simulation::tabulate_compartments() {
+  const std::size_t planes = grid_.planes();
+  plane_offset_.assign(planes, 0);
+  std::vector<int> width(planes, 0);  // x cells of each plane
+  for (int l = 0; l < grid_.cells(2); ++l) width[static_cast<std::size_t>(grid_.plane_of(l))] = grid_.cells_in(0, l);
+  compartment_of_x_.clear();
+  for (std::size_t p = 0; p < planes; ++p) {
+    plane_offset_[p] = compartment_of_x_.size();
+    const int per = width[p] / setup_.compartments;  // whole cells per compartment (the grid is aligned)
+    for (int c = 0; c < width[p]; ++c) compartment_of_x_.push_back(static_cast<std::uint16_t>(c / per));
+  }
 }
 
 // From the cells (derived state, so a run continued from a re-basing counts as the one that went on).
@@ -425,24 +439,24 @@ void Simulation::file_boundaries() {
     }
     for (const Container::ContactRange& cr : parts) {
       for (std::size_t p = 0; p < (cr.axis == 2 ? 1 : planes); ++p) {
-      int from = 0, to = 0;
-      std::vector<std::vector<std::uint16_t>>* layers = nullptr;
-      if (cr.axis == 2) {
-        from = grid_.layer_at(cr.lo - margin);
-        to = grid_.layer_at(cr.hi + margin);
-        layers = &by_layer.back();
-      } else {
-        const int l = layer_of_plane[p];
-        from = grid_.coordinate(cr.axis, cr.lo - margin, l);
-        to = grid_.coordinate(cr.axis, cr.hi + margin, l);
-        layers = &by_layer[2 * p + static_cast<std::size_t>(cr.axis)];
+        int from = 0, to = 0;
+        std::vector<std::vector<std::uint16_t>>* layers = nullptr;
+        if (cr.axis == 2) {
+          from = grid_.layer_at(cr.lo - margin);
+          to = grid_.layer_at(cr.hi + margin);
+          layers = &by_layer.back();
+        } else {
+          const int l = layer_of_plane[p];
+          from = grid_.coordinate(cr.axis, cr.lo - margin, l);
+          to = grid_.coordinate(cr.axis, cr.hi + margin, l);
+          layers = &by_layer[2 * p + static_cast<std::size_t>(cr.axis)];
+        }
+        if (layers->size() <= static_cast<std::size_t>(to)) layers->resize(static_cast<std::size_t>(to) + 1);
+        for (int l = from; l <= to; ++l) {
+          auto& ids = (*layers)[static_cast<std::size_t>(l)];
+          if (std::find(ids.begin(), ids.end(), b) == ids.end()) ids.push_back(b);
+        }
       }
-      if (layers->size() <= static_cast<std::size_t>(to)) layers->resize(static_cast<std::size_t>(to) + 1);
-      for (int l = from; l <= to; ++l) {
-        auto& ids = (*layers)[static_cast<std::size_t>(l)];
-        if (std::find(ids.begin(), ids.end(), b) == ids.end()) ids.push_back(b);
-      }
-    }
     }
   }
   const auto compress = [](const std::vector<std::vector<std::uint16_t>>& rows, BoundaryFiling& f) {
@@ -476,6 +490,7 @@ void Simulation::plan_grid() {
                    setup_.compartments);
   grid_plan_ = std::move(plan);
   file_boundaries();
+  tabulate_compartments();
 }
 
 // Pairs only, from scratch (the sphere's trajectory is unchanged; it is at now_).
@@ -545,7 +560,7 @@ void Simulation::transit(std::uint32_t i, int axis, int dir) {
   grid_.remove(i);
   grid_.insert(i, c);
   ++stats_.events[static_cast<int>(EventKind::CellTransit)];
-  if (axis == 0 || new_plane) {  // compartment boundaries are x faces of every plane
+  if (setup_.compartments > 1 && (axis == 0 || new_plane)) {  // compartment boundaries are x faces of every plane
     const int comp = compartment_of_cell(c);
     if (comp != compartment_[i]) move_compartment(i, comp);
   }

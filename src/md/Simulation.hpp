@@ -71,10 +71,10 @@ struct EngineState {
 
 // A sphere's centre crossing from one compartment into another (at a cell transit along x).
 struct Crossing {
-  double t = 0;            // absolute time
-  std::uint32_t i = 0;     // engine index (see Simulation::original_index)
-  int species = 0;         // 0 light, 1 heavy
-  int from = 0, to = 0;    // compartments, 0-based
+  double t = 0;                // absolute time
+  std::uint32_t i = 0;         // engine index (see Simulation::original_index)
+  int species = 0;             // 0 light, 1 heavy
+  int from = 0, to = 0;        // compartments, 0-based
   double x = 0, y = 0, z = 0;  // the centre, on the compartment boundary
 };
 
@@ -178,10 +178,13 @@ class Simulation {
   void rescan_pairs(std::uint32_t i);
   void find_boundaries(std::uint32_t i, int axis);
   void file_boundaries();
+  // The compartment of a cell: a table per plane of the grid (a transit pays one load, no division).
   [[nodiscard]] int compartment_of_cell(const std::array<int, 3>& c) const {
-    return c[0] / (grid_.cells_in(0, c[2]) / setup_.compartments);
+    return compartment_of_x_[plane_offset_[static_cast<std::size_t>(grid_.plane_of(c[2]))] +
+                             static_cast<std::size_t>(c[0])];
   }
-  void count_compartments();  // compartment_ and compartment_count_ from the cells
+  void tabulate_compartments();  // compartment_of_x_ for the current grid
+  void count_compartments();     // compartment_ and compartment_count_ from the cells
   void move_compartment(std::uint32_t i, int to);
   void plan_grid();
   void notify(const EventInfo& e) {
@@ -208,9 +211,11 @@ class Simulation {
   std::function<void(const EventInfo&)> observer_;
   std::function<void(const Simulation&)> rebase_hook_;
   std::function<void(const Crossing&)> crossing_observer_;
-  std::vector<std::uint16_t> compartment_;         // per sphere: the compartment of its cell
+  std::vector<std::uint16_t> compartment_;        // per sphere: the compartment of its cell
   std::vector<std::uint32_t> compartment_count_;  // [2 compartment + species]
-  bool at_rebase_ = false;  // no event since the last re-basing: state() is available
+  std::vector<std::uint16_t> compartment_of_x_;   // per plane, per x cell: its compartment
+  std::vector<std::size_t> plane_offset_;         // where each plane's row starts
+  bool at_rebase_ = false;                        // no event since the last re-basing: state() is available
   // Per sphere, since its last full prediction: the earliest pair contact found (any partner,
   // with the partner's event counter for validity), the earliest boundary contact, and per axis
   // the next crossing of a face of its cell (absolute local times). A cell transit keeps them and

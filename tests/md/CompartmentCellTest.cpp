@@ -46,8 +46,10 @@ TEST(CompartmentCell, NoSphereCrossesAPartitionOutsideItsWindow) {
     bool cyclic;
     std::uint64_t events;
   };
-  const std::vector<Case> cases{{0.85, 0.0, true, 20000000},  {1.5, 0.0, true, 30000000},
-                                {1.5, 12.0, true, 30000000},  {1.2, 0.0, false, 20000000}};
+  const std::vector<Case> cases{{0.85, 0.0, true, 20000000},
+                                {1.5, 0.0, true, 30000000},
+                                {1.5, 12.0, true, 30000000},
+                                {1.2, 0.0, false, 20000000}};
   std::uint64_t total_events = 0, total_crossings = 0;
   for (const Case& k : cases) {
     Config c;
@@ -67,13 +69,12 @@ TEST(CompartmentCell, NoSphereCrossesAPartitionOutsideItsWindow) {
     for (int s = 0; s < c.cell.K; ++s) light += sim.compartment_count(s, 0), heavy += sim.compartment_count(s, 1);
     const auto rims = sim.stats().boundary[static_cast<int>(BoundaryCategory::Rim)];
     const auto edges = sim.stats().boundary[static_cast<int>(BoundaryCategory::WindowEdge)];
-    std::printf("v' = %.2f, window width %.0f, %s: %llu events, %llu crossings, %llu rim and %llu edge contacts, "
-                "%llu checks, worst excursion %.3e\n",
-                k.v_prime, k.window_width, k.cyclic ? "ring" : "line",
-                static_cast<unsigned long long>(sim.events_processed()),
-                static_cast<unsigned long long>(leak.crossings), static_cast<unsigned long long>(rims),
-                static_cast<unsigned long long>(edges), static_cast<unsigned long long>(sim.stats().checks),
-                leak.worst);
+    std::printf(
+        "v' = %.2f, window width %.0f, %s: %llu events, %llu crossings, %llu rim and %llu edge contacts, "
+        "%llu checks, worst excursion %.3e\n",
+        k.v_prime, k.window_width, k.cyclic ? "ring" : "line", static_cast<unsigned long long>(sim.events_processed()),
+        static_cast<unsigned long long>(leak.crossings), static_cast<unsigned long long>(rims),
+        static_cast<unsigned long long>(edges), static_cast<unsigned long long>(sim.stats().checks), leak.worst);
     EXPECT_EQ(leak.leaks, 0u);
     EXPECT_GT(leak.crossings, 1000u) << "the test needs traffic through the windows";
     EXPECT_GT(rims, 1000u);
@@ -106,8 +107,8 @@ TEST(CompartmentCell, NoSphereCrossesAPartitionOutsideItsWindow) {
 //    tested in a dilute gas.
 // T is the kinetic temperature of species i measured in the band: in a closed gas of N0 spheres at
 // fixed energy (microcanonical) a sphere high up has less kinetic energy to draw on, by a relative
-// O((m g z - <m g z>) / (N0 T)), which is 5 % for the heavy spheres at the window when N0 = 20. Tolerance: 3.5 standard errors of the
-// ratio measured / predicted from 16 independent blocks.
+// O((m g z - <m g z>) / (N0 T)), which is 5 % for the heavy spheres at the window when N0 = 20. Tolerance: 3.5 standard
+// errors of the ratio measured / predicted from 16 independent blocks.
 struct EffusionRun {
   int n0;
   double t_block;
@@ -186,7 +187,9 @@ void check_effusion(const EffusionRun& run) {
   }
 }
 
-TEST(CompartmentCell, WindowFluxIsEffusionAtTheDensityOfTheWindowPlane) { check_effusion({200, 4000.0, true}); }
+TEST(CompartmentCell, WindowFluxIsEffusionAtTheDensityOfTheWindowPlane) {
+  check_effusion({200, 4000.0, true});
+}
 
 TEST(CompartmentCell, WindowFluxOfADiluteGasIsEffusionFromTheCompartmentsBand) {
   check_effusion({20, 40000.0, false});

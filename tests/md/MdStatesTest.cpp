@@ -22,10 +22,11 @@ namespace fs = std::filesystem;
 nlohmann::json run_md(const std::string& name, double v_prime, double t_end) {
   const fs::path dir = granclock::test::scratch_path(name);
   fs::remove_all(dir);
-  const std::string cmd = std::string(GRANCLOCK_EXE) + " md --set drive.v_prime=" + std::to_string(v_prime) +
-                          " --set run.t_end=" + std::to_string(t_end) +
-                          " --set run.t_skip=5000 --set run.dt_sample=50 --set md.progress_interval=0 --no-plot --out " +
-                          dir.string() + " > /dev/null";
+  const std::string cmd =
+      std::string(GRANCLOCK_EXE) + " md --set drive.v_prime=" + std::to_string(v_prime) +
+      " --set run.t_end=" + std::to_string(t_end) +
+      " --set run.t_skip=5000 --set run.dt_sample=50 --set md.progress_interval=0 --no-plot --out " + dir.string() +
+      " > /dev/null";
   const int status = std::system(cmd.c_str());
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
   std::ifstream in(dir / "summary.json");

@@ -44,7 +44,9 @@ class Container {
   }
   // Earliest contact (relative to k.t) with one boundary; kNever if none.
   [[nodiscard]] double contact_time(std::uint16_t id, const Kinematics& k, double r, double g) const {
-    if (is_partition(id)) return partition(id).contact_time(k, r, g);
+    // Planes are what most examinations meet (the floor under every sphere of the bottom layer).
+    if (is_partition(id)) [[unlikely]]
+      return partition(id).contact_time(k, r, g);
     return planes_[id].contact_time(k, r, g);
   }
   // Resolves a contact with boundary id; returns what was touched, for the statistics.

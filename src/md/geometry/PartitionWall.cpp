@@ -140,10 +140,12 @@ double PartitionWall::contact_time(const Kinematics& k, double r, double g) cons
     if (t < best && solid_at(k.y + k.vy * t, k.z + (k.vz - 0.5 * g * t) * t)) best = t;
   }
   // The rims, lines along y (for a narrow window their extensions beyond the window are solid).
-  for (const double z_rim : {z_lo, z_hi}) best = std::min(best, line_contact_time_under_gravity(dx, k.z - z_rim, k.vx, k.vz, g, r));
+  for (const double z_rim : {z_lo, z_hi})
+    best = std::min(best, line_contact_time_under_gravity(dx, k.z - z_rim, k.vx, k.vz, g, r));
   // The vertical edges of a narrow window, lines along z: relative motion in (x, y) is uniform.
   if (narrow) {
-    for (const double y_e : {y_lo, y_hi}) best = std::min(best, pair_contact_time(dx, k.y - y_e, 0.0, k.vx, k.vy, 0.0, r * r));
+    for (const double y_e : {y_lo, y_hi})
+      best = std::min(best, pair_contact_time(dx, k.y - y_e, 0.0, k.vx, k.vy, 0.0, r * r));
   }
   return best;
 }
@@ -167,12 +169,14 @@ PartitionWall::Nearest PartitionWall::nearest(const Kinematics& k) const {
   return best;
 }
 
-double PartitionWall::clearance(const Kinematics& k, double r) const { return nearest(k).distance - r; }
+double PartitionWall::clearance(const Kinematics& k, double r) const {
+  return nearest(k).distance - r;
+}
 
 WallFeature PartitionWall::collide(Kinematics& k) const {
   const Nearest n = nearest(k);
   const double u = k.vx * n.nx + k.vy * n.ny + k.vz * n.nz;  // along the normal into the gas
-  if (u >= 0.0) return n.feature;                           // already leaving: leave it alone
+  if (u >= 0.0) return n.feature;                            // already leaving: leave it alone
   const double du = InelasticWall{e_w}.rebound(u) - u;
   k.vx += du * n.nx;
   k.vy += du * n.ny;

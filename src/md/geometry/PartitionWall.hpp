@@ -32,7 +32,7 @@ enum class WallFeature : std::uint8_t { Face, Rim, Edge };
 
 struct PartitionWall {
   double x_w = 0.0;
-  double period = 0.0;  // > 0: x is periodic with this length (the wall at x = 0 of a ring)
+  double period = 0.0;            // > 0: x is periodic with this length (the wall at x = 0 of a ring)
   double z_lo = 0.0, z_hi = 0.0;  // the window: z_lo < z < z_hi ...
   double y_lo = 0.0, y_hi = 0.0;  // ... and y_lo < y < y_hi
   bool narrow = false;            // the window is narrower than the wall: vertical edges count
