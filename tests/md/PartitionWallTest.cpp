@@ -36,20 +36,20 @@ namespace {
 using LD = long double;
 
 // --- Sizes and tolerances -----------------------------------------------------------------------
-constexpr int kFullWindowTrajectories = 1'000'000;   // whole wall, full-width window
-constexpr int kNarrowWindowTrajectories = 200'000;   // whole wall, narrow window (edges, corners)
-constexpr int kLineTrajectories = 1'000'000;         // line_contact_time_under_gravity alone
-constexpr int kSamples = 20'000;                     // grid steps over the horizon
-constexpr double kHorizonCap = 4.0;                  // longest horizon (time units)
-constexpr double kNearBand = 1.0;                    // horizon: while |x - x_w| <= r + kNearBand
-constexpr LD kDeep = 1e-9L;                          // a contact penetrating deeper must be found
-constexpr LD kTouch = 1e-9L;                         // |h| below this at a root: a grazing touch
-constexpr double kTimeTol = 1e-7;                    // times agree within kTimeTol (1 + t)
-constexpr LD kOverlapAtStart = 1e-12L;               // start states overlapping deeper are excluded
+constexpr int kFullWindowTrajectories = 1'000'000;  // whole wall, full-width window
+constexpr int kNarrowWindowTrajectories = 200'000;  // whole wall, narrow window (edges, corners)
+constexpr int kLineTrajectories = 1'000'000;        // line_contact_time_under_gravity alone
+constexpr int kSamples = 20'000;                    // grid steps over the horizon
+constexpr double kHorizonCap = 4.0;                 // longest horizon (time units)
+constexpr double kNearBand = 1.0;                   // horizon: while |x - x_w| <= r + kNearBand
+constexpr LD kDeep = 1e-9L;                         // a contact penetrating deeper must be found
+constexpr LD kTouch = 1e-9L;                        // |h| below this at a root: a grazing touch
+constexpr double kTimeTol = 1e-7;                   // times agree within kTimeTol (1 + t)
+constexpr LD kOverlapAtStart = 1e-12L;              // start states overlapping deeper are excluded
 // Self-check of the test: a nonzero value shifts the reference distance; the tests must then fail.
 constexpr LD kReferenceShift = 0.0L;
 
-constexpr double kR = 1.0;  // sphere radius of the random tests
+constexpr double kR = 1.0;            // sphere radius of the random tests
 constexpr double kRandomShare = 0.5;  // of the random wall flights; the rest are constructed grazing
 
 // The geometry of the tests: window 65 < z < 71; full width 0 < y < 60 or narrow 27 < y < 33.
@@ -96,7 +96,9 @@ F reference_distance_in(const PartitionWall& w, F dx, F y, F z) {
   return std::sqrt(dx * dx + best2);  // the nearest point is (x_w, py, pz): dx^2 + its distance^2 in the plane
 }
 
-LD reference_distance(const PartitionWall& w, LD dx, LD y, LD z) { return reference_distance_in<LD>(w, dx, y, z); }
+LD reference_distance(const PartitionWall& w, LD dx, LD y, LD z) {
+  return reference_distance_in<LD>(w, dx, y, z);
+}
 
 // The sampling loop reads h in double first where it is clearly positive (far from 0 compared with
 // the double round-off, ~1e-13 here), and in long double near 0: every sign that matters is taken
@@ -104,7 +106,7 @@ LD reference_distance(const PartitionWall& w, LD dx, LD y, LD z) { return refere
 constexpr double kSurelyPositive = 1e-9;
 
 // h(t) = dist(c(t), S) - r along a flight under gravity, in long double from the double start state.
-struct WallGap {
+struct WallGap {  // NOLINT(clang-analyzer-optin.performance.Padding): a few objects; fields in reading order
   const PartitionWall* w;
   Kinematics k;
   double r, g;
@@ -115,7 +117,7 @@ struct WallGap {
     return reference_distance(*w, x - static_cast<LD>(w->x_w), y, z) - static_cast<LD>(r) + kReferenceShift;
   }
   [[nodiscard]] LD sample(LD t) const {
-    const double td = static_cast<double>(t);
+    const auto td = static_cast<double>(t);
     const double x = k.x + k.vx * td, y = k.y + k.vy * td, z = k.z + (k.vz - 0.5 * g * td) * td;
     const double hd = reference_distance_in<double>(*w, x - w->x_w, y, z) - r + static_cast<double>(kReferenceShift);
     return hd > kSurelyPositive ? static_cast<LD>(hd) : (*this)(t);
@@ -131,7 +133,7 @@ struct LineGap {
     return std::sqrt(X * X + Z * Z) - static_cast<LD>(r) + kReferenceShift;
   }
   [[nodiscard]] LD sample(LD t) const {
-    const double td = static_cast<double>(t);
+    const auto td = static_cast<double>(t);
     const double X = X0 + ux * td, Z = Z0 + (uz - 0.5 * g * td) * td;
     const double hd = std::sqrt(X * X + Z * Z) - r + static_cast<double>(kReferenceShift);
     return hd > kSurelyPositive ? static_cast<LD>(hd) : (*this)(t);
@@ -289,9 +291,9 @@ struct Tally {
         "    reference contacts %ld (deep %ld), agreeing %ld (worst |dt| %.3g)\n"
         "    misses %ld, spurious early %ld, negative %ld, grazing found by implementation only %ld,\n"
         "    shallow (< 1e-9) touches found by the reference only %ld, implementation roots beyond horizon %ld\n",
-        name, checked, excluded, grazing_constructed, 100.0 * static_cast<double>(grazing_constructed) / static_cast<double>(checked),
-        ref_contacts, ref_deep, agree, worst_agreeing_dt, misses, spurious, negative, grazing_impl_only, shallow_ref_only,
-        impl_beyond_horizon);
+        name, checked, excluded, grazing_constructed,
+        100.0 * static_cast<double>(grazing_constructed) / static_cast<double>(checked), ref_contacts, ref_deep, agree,
+        worst_agreeing_dt, misses, spurious, negative, grazing_impl_only, shallow_ref_only, impl_beyond_horizon);
   }
 };
 
@@ -300,7 +302,7 @@ template <class H, class Describe>
 void compare(Tally& tally, const H& h, double T, double t_impl, const ReferenceContact& ref, const Describe& describe) {
   ++tally.checked;
   const LD tr = ref.t;
-  const double t_ref = static_cast<double>(tr);
+  const auto t_ref = static_cast<double>(tr);
   if (ref.contact) ++tally.ref_contacts;
   if (ref.contact && ref.deep) ++tally.ref_deep;
   if (t_impl < 0.0) {
@@ -363,11 +365,21 @@ struct Rng {
 };
 
 using V3 = std::array<double, 3>;
-V3 add(V3 a, V3 b, double s) { return {a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]}; }
-V3 scale(V3 a, double s) { return {s * a[0], s * a[1], s * a[2]}; }
-double dot(V3 a, V3 b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-V3 normalized(V3 a) { return scale(a, 1.0 / std::sqrt(dot(a, a))); }
-V3 cross(V3 a, V3 b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+V3 add(V3 a, V3 b, double s) {
+  return {a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]};
+}
+V3 scale(V3 a, double s) {
+  return {s * a[0], s * a[1], s * a[2]};
+}
+double dot(V3 a, V3 b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+V3 normalized(V3 a) {
+  return scale(a, 1.0 / std::sqrt(dot(a, a)));
+}
+V3 cross(V3 a, V3 b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
 
 // The state at t = 0 of a flight that is at c with velocity v at time tc.
 Kinematics propagate_back(V3 c, V3 v, double tc, double g) {
@@ -401,10 +413,18 @@ Flight wall_flight(Rng& rng, const PartitionWall& w, double r) {
     f.k.vx = speed * d[0], f.k.vy = speed * d[1], f.k.vz = speed * d[2];
     if (rng.chance(0.1)) {  // special values
       switch (static_cast<int>(rng.uniform(0.0, 4.0))) {
-        case 0: f.k.vx = 0.0; break;
-        case 1: f.k.vz = 0.0; break;
-        case 2: f.k.z = z_rim; break;
-        default: f.k.y = w.narrow ? (rng.chance(0.5) ? w.y_lo : w.y_hi) : f.k.y; break;
+        case 0:
+          f.k.vx = 0.0;
+          break;
+        case 1:
+          f.k.vz = 0.0;
+          break;
+        case 2:
+          f.k.z = z_rim;
+          break;
+        default:
+          f.k.y = w.narrow ? (rng.chance(0.5) ? w.y_lo : w.y_hi) : f.k.y;
+          break;
       }
     }
     return f;
@@ -418,7 +438,10 @@ Flight wall_flight(Rng& rng, const PartitionWall& w, double r) {
   // Feature: 1 (a face; slides keep h near 0 for long, slow to sample: 4 %), else 0, 2 (rims), 3, 4 (edges, corners).
   constexpr std::array<int, 4> kLineFeatures{0, 2, 3, 4};
   const int n_line = w.narrow ? 4 : 2;
-  const int feature = rng.chance(0.04) ? 1 : kLineFeatures[static_cast<std::size_t>(std::min(n_line - 1, static_cast<int>(rng.uniform(0.0, n_line))))];
+  const int feature =
+      rng.chance(0.04)
+          ? 1
+          : kLineFeatures[static_cast<std::size_t>(std::min(n_line - 1, static_cast<int>(rng.uniform(0.0, n_line))))];
   if (feature == 0) {  // a rim, from the window's side
     const double phi = rng.uniform(0.0, std::numbers::pi) * (z_rim == w.z_lo ? 1.0 : -1.0);
     n = {std::cos(phi), 0.0, std::sin(phi)};
@@ -457,7 +480,7 @@ Flight wall_flight(Rng& rng, const PartitionWall& w, double r) {
     const V3 n1{dx / rho, 0.0, sz * s / rho}, n2{dx / rho, sy * s / rho, 0.0};
     n = normalized(add(n1, n2, 1.0));
     t1 = normalized(cross(n1, n2));
-    t2 = normalized(cross(n, t1));                      // along the tubes' bisector, off both
+    t2 = normalized(cross(n, t1));                                       // along the tubes' bisector, off both
     const double beta = rng.chance(0.6) ? 0.0 : rng.uniform(-0.5, 0.5);  // mostly along the crease
     V3 v = add(scale(t1, std::cos(beta) * (rng.chance(0.5) ? 1.0 : -1.0)), t2, std::sin(beta));
     v = normalized(add(v, n, nu));
@@ -471,7 +494,8 @@ Flight wall_flight(Rng& rng, const PartitionWall& w, double r) {
   return f;
 }
 
-void print_state(const char* what, const Kinematics& k, double r, double g, double t_impl, const ReferenceContact& ref) {
+void print_state(const char* what, const Kinematics& k, double r, double g, double t_impl,
+                 const ReferenceContact& ref) {
   std::printf("  %s: x=%a y=%a z=%a vx=%a vy=%a vz=%a r=%g g=%g: implementation %.17g, reference %s %.17Lg%s\n", what,
               k.x, k.y, k.z, k.vx, k.vy, k.vz, r, g, t_impl, ref.contact ? "contact" : "none", ref.t,
               ref.deep ? " (deep)" : "");
@@ -496,9 +520,8 @@ Tally run_wall_comparison(const PartitionWall& w, int count, std::uint64_t seed,
     if (f.grazing) ++tally.grazing_constructed;
     const ReferenceContact ref = reference_contact(h, T, motion(f.k.vx, f.k.vy, f.k.vz, f.g));
     const double t_impl = w.contact_time(f.k, kR, f.g);
-    compare(tally, h, T, t_impl, ref, [&](const char* what, double ti, const ReferenceContact& rc) {
-      print_state(what, f.k, kR, f.g, ti, rc);
-    });
+    compare(tally, h, T, t_impl, ref,
+            [&](const char* what, double ti, const ReferenceContact& rc) { print_state(what, f.k, kR, f.g, ti, rc); });
   }
   tally.print(name);
   return tally;
@@ -515,7 +538,8 @@ TEST(PartitionWall, ContactTimeMatchesBruteForceOnAMillionFlightsThroughAFullWin
 }
 
 TEST(PartitionWall, ContactTimeMatchesBruteForceNearTheEdgesAndCornersOfANarrowWindow) {
-  const Tally t = run_wall_comparison(narrow_wall(), kNarrowWindowTrajectories, 0x5eed'0002, "narrow window, contact_time");
+  const Tally t =
+      run_wall_comparison(narrow_wall(), kNarrowWindowTrajectories, 0x5eed'0002, "narrow window, contact_time");
   EXPECT_GE(t.checked, 200'000);
   EXPECT_GE(t.grazing_constructed * 5, t.checked);
   EXPECT_EQ(t.misses, 0);
@@ -561,8 +585,8 @@ TEST(PartitionWall, RimRootMatchesBruteForceOnAMillionTrajectories) {
     const ReferenceContact ref = reference_contact(h, T, motion(ux, 0.0, uz, g));
     const double t_impl = line_contact_time_under_gravity(X0, Z0, ux, uz, g, r);
     compare(tally, h, T, t_impl, ref, [&](const char* what, double ti, const ReferenceContact& rc) {
-      std::printf("  %s: X0=%a Z0=%a ux=%a uz=%a g=%g r=%g: implementation %.17g, reference %s %.17Lg%s\n", what, X0, Z0,
-                  ux, uz, g, r, ti, rc.contact ? "contact" : "none", rc.t, rc.deep ? " (deep)" : "");
+      std::printf("  %s: X0=%a Z0=%a ux=%a uz=%a g=%g r=%g: implementation %.17g, reference %s %.17Lg%s\n", what, X0,
+                  Z0, ux, uz, g, r, ti, rc.contact ? "contact" : "none", rc.t, rc.deep ? " (deep)" : "");
     });
   }
   tally.print("rim line alone, line_contact_time_under_gravity");
@@ -607,13 +631,13 @@ TEST(PartitionWall, NearestAgreesWithTheDistanceToTheSetCornersIncluded) {
 
 // --- Targeted throws and collisions ------------------------------------------------------------
 
-struct Throw {
+struct Throw {  // NOLINT(clang-analyzer-optin.performance.Padding): a few hundred objects; fields in reading order
   const char* name;
   Kinematics k;
   double g;
-  int expect_contact;     // 1: yes, 0: no, -1: decided by the reference only
-  double expect_t;        // analytic time (g = 0), NaN: none known
-  bool grazing;           // times compared to a graze's looser precision
+  int expect_contact;  // 1: yes, 0: no, -1: decided by the reference only
+  double expect_t;     // analytic time (g = 0), NaN: none known
+  bool grazing;        // times compared to a graze's looser precision
 };
 
 // The checks of one throw: contact (or none) and its time against the analytic value and the
@@ -659,11 +683,16 @@ void check_throw(const PartitionWall& w, const Throw& th, double r) {
     EXPECT_NEAR(u2, -e * u, 1e-13 * (1.0 + std::abs(u))) << "normal component";
     const V3 tang0{at.vx - u * n.nx, at.vy - u * n.ny, at.vz - u * n.nz};
     const V3 tang1{k.vx - u2 * n.nx, k.vy - u2 * n.ny, k.vz - u2 * n.nz};
-    for (int i = 0; i < 3; ++i) EXPECT_NEAR(tang1[static_cast<std::size_t>(i)], tang0[static_cast<std::size_t>(i)], 1e-13 * (1.0 + std::sqrt(e0)));
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(tang1[static_cast<std::size_t>(i)], tang0[static_cast<std::size_t>(i)],
+                  1e-13 * (1.0 + std::sqrt(e0)));
+    }
     const double e1 = k.vx * k.vx + k.vy * k.vy + k.vz * k.vz;
     // Elastic: conserved to round-off (the unit normal is itself rounded: a few ulps of |v|^2).
     EXPECT_LE(e1, e0 * (1.0 + 1e-14)) << "energy increased by " << (e1 - e0) / e0 << " relative";
-    if (e < 1.0) { EXPECT_LT(e1, e0); }
+    if (e < 1.0) {
+      EXPECT_LT(e1, e0);
+    }
     if (e == 1.0) worst_elastic_gain = std::max(worst_elastic_gain, (e1 - e0) / e0);
     EXPECT_EQ(k.x, at.x);
     EXPECT_EQ(k.y, at.y);
@@ -706,7 +735,8 @@ void line_feature_throws(const char* name, V3 p, V3 m, V3 along, std::vector<Thr
       }
       for (const double theta_deg : {15.0, 45.0, 90.0, 135.0, 170.0}) {  // head-on along a normal
         const double th_r = theta_deg * std::numbers::pi / 180.0;
-        const V3 nrm{side * std::cos(th_r) * (theta_deg == 90.0 ? 0.0 : 1.0), m[1] * std::sin(th_r), m[2] * std::sin(th_r)};
+        const V3 nrm{side * std::cos(th_r) * (theta_deg == 90.0 ? 0.0 : 1.0), m[1] * std::sin(th_r),
+                     m[2] * std::sin(th_r)};
         const V3 nn = normalized(nrm);
         const V3 c0 = add(p, nn, 2.5);
         Kinematics k{};
@@ -740,8 +770,12 @@ TEST(PartitionWall, ThrowsAtEachRimEdgeAndCornerHitOrMissAndReboundAlongTheNorma
         for (const double side : {1.0, -1.0}) {
           for (const double s : {r * (1.0 - 1e-6), r * (1.0 + 1e-6), 0.5 * r}) {
             const V3 c{nw.x_w, y_e + sy * s, z_r + sz * s};
-            Throw th{"narrow: corner, diagonal pass", propagate_back(c, {-side * 2.0, 0.0, 0.0}, 1.5, g), g, s < r ? 1 : 0,
-                     std::nan(""), s > 0.9 * r};
+            Throw th{"narrow: corner, diagonal pass",
+                     propagate_back(c, {-side * 2.0, 0.0, 0.0}, 1.5, g),
+                     g,
+                     s < r ? 1 : 0,
+                     std::nan(""),
+                     s > 0.9 * r};
             if (g == 0.0 && s < r) th.expect_t = 1.5 - std::sqrt(r * r - s * s) / 2.0;
             narrow_throws.push_back(th);
           }
@@ -757,9 +791,9 @@ TEST(PartitionWall, ThrowsAtEachRimEdgeAndCornerHitOrMissAndReboundAlongTheNorma
                                         g == 0.0 ? 1.0 : std::nan(""), false});
           for (const double off : {-1e-6, 1e-6}) {
             k.y = y_e + sy * off, k.z = z_r + sz * 0.5 * r;
-            narrow_throws.push_back(Throw{"narrow: corner, beside an edge", k, g, g == 0.0 ? 1 : -1,
-                                          g == 0.0 ? (off < 0.0 ? 1.0 : (3.0 - std::sqrt(r * r - off * off)) / 2.0) : std::nan(""),
-                                          false});
+            narrow_throws.push_back(
+                Throw{"narrow: corner, beside an edge", k, g, g == 0.0 ? 1 : -1,
+                      g == 0.0 ? (off < 0.0 ? 1.0 : (3.0 - std::sqrt(r * r - off * off)) / 2.0) : std::nan(""), false});
           }
         }
       }
@@ -798,7 +832,8 @@ TEST(PartitionWall, RecedingFromARoundOffContactNeverGivesAPastOrImmediateContac
       const double z_rim = rng.chance(0.5) ? w.z_lo : w.z_hi;
       if (feature == 0) {  // face
         n = {side, 0.0, 0.0};
-        c = {w.x_w + side * rho, 0.5 * (w.y_lo + w.y_hi), z_rim == w.z_lo ? w.z_lo - rng.uniform(0.0, 2.0) : w.z_hi + rng.uniform(0.0, 2.0)};
+        c = {w.x_w + side * rho, 0.5 * (w.y_lo + w.y_hi),
+             z_rim == w.z_lo ? w.z_lo - rng.uniform(0.0, 2.0) : w.z_hi + rng.uniform(0.0, 2.0)};
       } else if (feature == 1) {  // rim
         const double phi = rng.uniform(0.01, std::numbers::pi - 0.01) * (z_rim == w.z_lo ? 1.0 : -1.0);
         n = {std::cos(phi), 0.0, std::sin(phi)};
@@ -847,7 +882,9 @@ TEST(PartitionWall, RecedingFromARoundOffContactNeverGivesAPastOrImmediateContac
       // Approaching instead: the contact is now.
       Kinematics a = k;
       a.vx = -a.vx, a.vy = -a.vy, a.vz = -a.vz;
-      if (h(0.0L) < -5e-16L) { EXPECT_EQ(w.contact_time(a, r, g), 0.0) << "feature " << feature; }
+      if (h(0.0L) < -5e-16L) {
+        EXPECT_EQ(w.contact_time(a, r, g), 0.0) << "feature " << feature;
+      }
       EXPECT_LE(w.contact_time(a, r, g), 1e-10) << "feature " << feature;
     }
   }
@@ -870,7 +907,9 @@ TEST(PartitionWall, RecedingFromARoundOffContactNeverGivesAPastOrImmediateContac
     } else {
       ASSERT_FALSE(ref.contact && ref.deep);
     }
-    if (h(0.0L) < -5e-16L) { EXPECT_EQ(line_contact_time_under_gravity(X0, Z0, -ux, -uz, g, r), 0.0); }
+    if (h(0.0L) < -5e-16L) {
+      EXPECT_EQ(line_contact_time_under_gravity(X0, Z0, -ux, -uz, g, r), 0.0);
+    }
   }
 }
 
@@ -913,7 +952,9 @@ TEST(PartitionWall, PeriodicWallSeesTheImageAcrossTheSeam) {
       const WallGap h{&plain, kb, cs.r, cs.g};
       const ReferenceContact ref = reference_contact(h, T, motion(kb.vx, kb.vy, kb.vz, cs.g));
       EXPECT_EQ(ref.contact, ta <= T);
-      if (ref.contact) { EXPECT_NEAR(ta, static_cast<double>(ref.t), 1e-9 * (1.0 + ta)); }
+      if (ref.contact) {
+        EXPECT_NEAR(ta, static_cast<double>(ref.t), 1e-9 * (1.0 + ta));
+      }
       if (ta == kNever) continue;
       free_flight(ka, ta, cs.g);
       free_flight(kb, tb, cs.g);

@@ -1,7 +1,7 @@
 #pragma once
 // Helpers shared by the sweep tests: private temporary directories and plans written to files.
 #include <gtest/gtest.h>
-#include <stdlib.h>
+#include <cstdlib>  // mkdtemp (POSIX; glibc declares it here too)
 
 #include <filesystem>
 #include <fstream>

@@ -12,13 +12,14 @@ void CrossingTally::add(const Crossing& c, double Lx) {
   if (wall < 0) wall += K;
   // Towards +x: from the compartment below the wall to the one above it (mod K on a ring).
   const int direction = c.to == (c.from + 1) % K && c.from == (wall + K - 1) % K ? 0 : 1;
-  ++n[static_cast<std::size_t>((wall * 2 + direction) * 2 + c.species)];
+  ++n[(static_cast<std::size_t>(wall) * 2 + static_cast<std::size_t>(direction)) * 2 +
+      static_cast<std::size_t>(c.species)];
   ++rows;
 }
 
 std::uint64_t CrossingTally::total(int species) const {
   std::uint64_t s = 0;
-  for (std::size_t k = static_cast<std::size_t>(species); k < n.size(); k += 2) s += n[k];
+  for (auto k = static_cast<std::size_t>(species); k < n.size(); k += 2) s += n[k];
   return s;
 }
 

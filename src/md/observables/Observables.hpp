@@ -22,7 +22,8 @@ struct CrossingTally {
   // The wall of a crossing at x (compartment length Lx) and its direction (from -> to).
   void add(const Crossing& c, double Lx);
   [[nodiscard]] std::uint64_t count(int wall, int direction, int species) const {
-    return n[static_cast<std::size_t>((wall * 2 + direction) * 2 + species)];
+    return n[(static_cast<std::size_t>(wall) * 2 + static_cast<std::size_t>(direction)) * 2 +
+             static_cast<std::size_t>(species)];
   }
   [[nodiscard]] std::uint64_t total(int species) const;
 };
