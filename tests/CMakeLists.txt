@@ -1,5 +1,5 @@
 find_package(GTest REQUIRED)
-find_package(rapidcheck QUIET)
+find_package(rapidcheck REQUIRED)  # property tests; librapidcheck-dev (scripts/install-deps)
 
 # granclock_add_test(NAME SOURCES... [LIBS ...] [LABELS ...]): one GoogleTest executable per unit,
 # registered as one CTest test carrying the labels "unit" and LABELS (select with ctest -L).
