@@ -129,6 +129,11 @@ void register_md_command(CLI::App& app) {
       }
     } else {
       cfg = load_config(opt->source());
+      try {
+        md::check_md_config(cfg);  // before anything is written
+      } catch (const std::invalid_argument& e) {
+        throw ConfigError(e.what());
+      }
       std::filesystem::create_directories(dir);
       std::filesystem::remove(checkpoint_file);   // a fresh run: an old checkpoint is not ours,
       std::filesystem::remove_all(snapshot_dir);  // nor are old snapshots

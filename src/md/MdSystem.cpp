@@ -39,7 +39,25 @@ BoxShape box_shape(const Config& cfg) {
   return b;
 }
 
+void check_md_config(const Config& cfg) {
+  if (cfg.md.geometry != MdGeometry::Cell) return;
+  const double sigma = 2.0 * kRadius;
+  if (cfg.cell.window_H <= sigma) {
+    throw std::invalid_argument(fmt::format(
+        "config key 'cell.window_H': a sphere of diameter {} passes only a taller window; must be in ({}, inf) for "
+        "the MD (got {})",
+        sigma, sigma, cfg.cell.window_H));
+  }
+  if (cfg.cell.window_width > 0.0 && cfg.cell.window_width <= sigma) {
+    throw std::invalid_argument(fmt::format(
+        "config key 'cell.window_width': a sphere of diameter {} passes only a wider window; must be 0 (the whole "
+        "wall) or in ({}, cell.Ly = {}] for the MD (got {})",
+        sigma, sigma, cfg.cell.Ly, cfg.cell.window_width));
+  }
+}
+
 SimulationSetup make_setup(const Config& cfg) {
+  check_md_config(cfg);
   const BoxShape b = box_shape(cfg);
   SimulationSetup s;
   s.radius = kRadius;

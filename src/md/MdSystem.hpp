@@ -19,6 +19,10 @@ struct BoxShape {
 };
 [[nodiscard]] BoxShape box_shape(const Config& cfg);
 
+// The rules of a configuration that only the MD has (spheres of radius r = 1 must fit through the
+// windows); throws std::invalid_argument naming the key, its value and the allowed range.
+void check_md_config(const Config& cfg);
+
 // The engine's setup: grid, gravity, rules, and walls. Cell: floor (saw-tooth or fixed), lateral
 // walls at y = 0 and y = Ly, end walls (non-cyclic) and partition walls at every compartment
 // boundary: PartitionWall with its window slot (cell.window_h, cell.window_H, cell.window_width).

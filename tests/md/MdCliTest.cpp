@@ -249,6 +249,28 @@ TEST(MdCommand, BadKeyExitsWithStatus2) {
   EXPECT_EQ(run("md --set md.geometry=sphere --out /tmp/granclock_md_bad 2> /dev/null"), 2);
 }
 
+// A window a sphere cannot pass is refused before anything is written, naming the key and range.
+TEST(MdCommand, WindowsTooSmallForASphereAreRefused) {
+  const fs::path dir = granclock::test::scratch_path("md_cli_window");
+  fs::remove_all(dir);
+  for (const char* setting : {"cell.window_H=2", "cell.window_H=1.5", "cell.window_width=1.9"}) {
+    const std::string bad = setting;
+    const fs::path log = dir.string() + ".log";
+    EXPECT_EQ(run("md --set " + bad + " --out " + dir.string() + " 2> " + log.string()), 2) << bad;
+    const std::string msg = read_all(log);
+    const std::string key = bad.substr(0, bad.find('='));
+    EXPECT_NE(msg.find("'" + key + "'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("must be"), std::string::npos) << msg;
+    EXPECT_FALSE(fs::exists(dir)) << "no run output for a refused configuration";
+    fs::remove(log);
+  }
+  // The flux model has point particles: the same window is fine there.
+  EXPECT_EQ(run("flux --set cell.window_H=1.5 --set run.t_end=100 --set run.t_skip=0 --no-plot --out " + dir.string() +
+                " > /dev/null"),
+            0);
+  fs::remove_all(dir);
+}
+
 TEST(BenchCommand, PrintsJsonCases) {
   const fs::path out = granclock::test::scratch_path("bench_test.json");
   ASSERT_EQ(run("bench --json --quick > " + out.string()), 0);
