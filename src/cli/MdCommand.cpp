@@ -148,6 +148,11 @@ void register_md_command(CLI::App& app) {
         throw ConfigError(fmt::format("md: {}", e.what()));
       }
     }();
+    if (restart) {  // a checkpoint that passed its checksum must also be a valid state
+      const std::string err = sim.check_invariants();
+      if (!err.empty())
+        throw ConfigError(fmt::format("md --resume: {} holds an invalid state: {}", checkpoint_file.string(), err));
+    }
     CountSeries counts;
     counts.K = box.K;
     md::CrossingTally tally(box.K);

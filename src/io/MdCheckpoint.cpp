@@ -1,6 +1,7 @@
 #include "io/MdCheckpoint.hpp"
 
 #include <fmt/format.h>
+#include <xxhash.h>
 
 #include <cstring>
 #include <stdexcept>
@@ -13,8 +14,19 @@ namespace granclock {
 
 namespace {
 
-// Version 2: the crossing tally, the length of crossings.csv and the profile sums follow the samples.
-constexpr char kMagic[8] = {'G', 'C', 'M', 'D', 'C', 'K', 'P', '2'};
+// The file: a header (magic, format version, layout tag, payload length), the payload, and an
+// xxHash64 of header and payload, so a damaged file (a flipped bit, a cut) is refused before any of
+// it is read. Version 2: the crossing tally, the length of crossings.csv and the profile sums.
+constexpr char kMagic[8] = {'G', 'C', 'M', 'D', 'C', 'K', 'P', 'T'};
+constexpr std::uint32_t kVersion = 2;
+struct Header {
+  char magic[8];
+  std::uint32_t version;
+  std::uint32_t reserved;
+  std::uint64_t layout;
+  std::uint64_t payload_bytes;
+};
+static_assert(sizeof(Header) == 32);
 
 // The layout fingerprint: sizes of the raw records, so a checkpoint from another build with a
 // different layout is refused instead of misread.
@@ -93,8 +105,6 @@ class Reader {
 
 void write_md_checkpoint(const std::filesystem::path& file, const MdCheckpoint& ck) {
   Writer w;
-  for (char c : kMagic) w.put(c);
-  w.put<std::uint64_t>(layout_tag());
   w.put_string(ck.config_toml);
   w.put(ck.wall_seconds);
   const auto& e = ck.engine;
@@ -123,7 +133,16 @@ void write_md_checkpoint(const std::filesystem::path& file, const MdCheckpoint& 
   w.put(p.samples);
   w.put_vector(p.count);
   w.put_vector(p.mv2);
-  write_file_atomic(file, w.bytes());
+  Header h{};
+  std::memcpy(h.magic, kMagic, sizeof(kMagic));
+  h.version = kVersion;
+  h.layout = layout_tag();
+  h.payload_bytes = w.bytes().size();
+  std::string out(reinterpret_cast<const char*>(&h), sizeof(h));
+  out += w.bytes();
+  const std::uint64_t sum = XXH64(out.data(), out.size(), 0);
+  out.append(reinterpret_cast<const char*>(&sum), sizeof(sum));
+  write_file_atomic(file, out);
 }
 
 void write_md_snapshot(const std::filesystem::path& file, const md::Simulation& sim) {
@@ -150,10 +169,26 @@ void write_md_snapshot(const std::filesystem::path& file, const md::Simulation& 
 MdCheckpoint read_md_checkpoint(const std::filesystem::path& file) {
   if (!std::filesystem::exists(file))
     throw std::runtime_error(fmt::format("checkpoint {}: no such file", file.string()));
-  Reader r(read_file(file), file.string());
-  for (char c : kMagic)
-    if (r.get<char>() != c) r.fail("wrong magic number");
-  if (r.get<std::uint64_t>() != layout_tag()) r.fail("different record layout");
+  std::string bytes = read_file(file);
+  const auto refuse = [&](const std::string& what) {
+    throw std::runtime_error(fmt::format("checkpoint {}: {}; refused", file.string(), what));
+  };
+  if (bytes.size() < sizeof(Header) + sizeof(std::uint64_t))
+    refuse(fmt::format("{} bytes, shorter than a header", bytes.size()));
+  Header h{};
+  std::memcpy(&h, bytes.data(), sizeof(h));
+  if (std::memcmp(h.magic, kMagic, sizeof(kMagic)) != 0) refuse("wrong magic number (not a granclock checkpoint)");
+  if (h.version != kVersion) refuse(fmt::format("format version {}, this build reads version {}", h.version, kVersion));
+  if (h.layout != layout_tag()) refuse("written by a build with another record layout");
+  if (h.payload_bytes != bytes.size() - sizeof(Header) - sizeof(std::uint64_t)) {
+    refuse(fmt::format("its header says {} bytes of content, the file holds {}", h.payload_bytes,
+                       bytes.size() - sizeof(Header) - sizeof(std::uint64_t)));
+  }
+  std::uint64_t stored = 0;
+  std::memcpy(&stored, bytes.data() + bytes.size() - sizeof(stored), sizeof(stored));
+  if (XXH64(bytes.data(), bytes.size() - sizeof(stored), 0) != stored)
+    refuse("checksum mismatch (the file is damaged)");
+  Reader r(bytes.substr(sizeof(Header), h.payload_bytes), file.string());
   MdCheckpoint ck;
   ck.config_toml = r.get_string();
   ck.wall_seconds = r.get<double>();
