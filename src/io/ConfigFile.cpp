@@ -1,9 +1,13 @@
 #include "io/ConfigFile.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <toml++/toml.h>
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -82,16 +86,33 @@ std::string resolved_toml(const Config& cfg) {
 }
 
 void write_file_atomic(const std::filesystem::path& file, const std::string& text) {
+  // Temporary file, synced, renamed over the old one, directory synced: a kill or a crash at any
+  // moment leaves the old file or the new one, never a mix.
   auto tmp = file;
   tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(fmt::format("cannot write '{}'", tmp.string()));
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error(fmt::format("error writing '{}'", tmp.string()));
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) throw std::runtime_error(fmt::format("cannot write '{}': {}", tmp.string(), std::strerror(errno)));
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t w = ::write(fd, text.data() + done, text.size() - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w < 0) {
+      const int err = errno;
+      ::close(fd);
+      throw std::runtime_error(fmt::format("error writing '{}': {}", tmp.string(), std::strerror(err)));
+    }
+    done += static_cast<std::size_t>(w);
   }
+  const bool synced = ::fsync(fd) == 0;
+  ::close(fd);
+  if (!synced) throw std::runtime_error(fmt::format("cannot sync '{}': {}", tmp.string(), std::strerror(errno)));
   std::filesystem::rename(tmp, file);
+  const auto parent = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
+  const int dir = ::open(parent.c_str(), O_RDONLY | O_DIRECTORY);
+  if (dir >= 0) {  // the rename itself made durable (best effort: some file systems refuse)
+    (void)::fsync(dir);
+    ::close(dir);
+  }
 }
 
 void write_resolved_config(const Config& cfg, const std::filesystem::path& file) {
