@@ -91,6 +91,7 @@ void register_md_command(CLI::App& app) {
   auto no_plot = std::make_shared<bool>(false);
   auto resume = std::make_shared<bool>(false);
   auto exit_after = std::make_shared<std::int64_t>(0);
+  auto crash_in = std::make_shared<std::int64_t>(0);
   add_run_options(*cmd, *opt);
   cmd->add_flag("--no-plot", *no_plot, "do not draw counts.png/svg");
   cmd->add_flag("--resume", *resume,
@@ -99,7 +100,10 @@ void register_md_command(CLI::App& app) {
   cmd->add_option("--exit-after-checkpoint", *exit_after,
                   "(testing) exit with status 3 right after writing checkpoint N, as if the run were killed")
       ->check(CLI::PositiveNumber);
-  cmd->callback([opt, no_plot, resume, exit_after] {
+  cmd->add_option("--crash-in-checkpoint", *crash_in,
+                  "(testing) die (status 4) half way through writing checkpoint N, as a kill would")
+      ->check(CLI::PositiveNumber);
+  cmd->callback([opt, no_plot, resume, exit_after, crash_in] {
     const std::filesystem::path dir = opt->out_dir;
     const std::filesystem::path config_file = dir / layout::kConfig.name,
                                 checkpoint_file = dir / layout::kCheckpoint.name,
@@ -192,8 +196,9 @@ void register_md_command(CLI::App& app) {
         if (s.stats().rebases % static_cast<std::uint64_t>(cfg.md.checkpoint_every) != 0) return;
         // The log first: the checkpoint records its length, which must be on disk.
         const std::uint64_t log_bytes = crossing_log.flush();
-        write_md_checkpoint(checkpoint_file,
-                            MdCheckpoint{config_text, elapsed(), s.state(), counts, tally, log_bytes, profiles});
+        const MdCheckpoint ck{config_text, elapsed(), s.state(), counts, tally, log_bytes, profiles};
+        if (written + 1 == *crash_in) write_md_checkpoint_and_die_half_way(checkpoint_file, ck);
+        write_md_checkpoint(checkpoint_file, ck);
         if (++written == *exit_after) {
           fmt::print(stderr, "md: exiting after checkpoint {} at t = {} (--exit-after-checkpoint)\n", written,
                      s.time());
@@ -246,7 +251,8 @@ void register_md_command(CLI::App& app) {
     stats["crossings"] = crossings_json(tally, cfg, box);
     stats["profile_samples"] = profiles.samples;
     const auto summary = write_run_outputs(dir, cfg, counts, "md", stats);
-    std::filesystem::remove(checkpoint_file);  // the outputs are complete
+    std::filesystem::remove(checkpoint_file);                                           // the outputs are complete
+    std::filesystem::remove(std::filesystem::path(checkpoint_file.string() + ".tmp"));  // a crashed write's leftover
     if (!*no_plot) {
       plot_counts(dir,
                   fmt::format("event-driven MD, N0={}, v'={}, phi_h={}", cfg.gas.N0, cfg.drive.v_prime, cfg.gas.phi_h),

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 #include <xxhash.h>
 
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
 #include <type_traits>
 
@@ -103,7 +105,25 @@ class Reader {
 
 }  // namespace
 
+namespace {
+std::string checkpoint_bytes(const MdCheckpoint& ck);
+}
+
 void write_md_checkpoint(const std::filesystem::path& file, const MdCheckpoint& ck) {
+  write_file_atomic(file, checkpoint_bytes(ck));
+}
+
+void write_md_checkpoint_and_die_half_way(const std::filesystem::path& file, const MdCheckpoint& ck) {
+  const std::string bytes = checkpoint_bytes(ck);
+  auto tmp = file;
+  tmp += ".tmp";  // the name write_file_atomic uses
+  std::ofstream(tmp, std::ios::binary | std::ios::trunc)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
+  std::_Exit(4);
+}
+
+namespace {
+std::string checkpoint_bytes(const MdCheckpoint& ck) {
   Writer w;
   w.put_string(ck.config_toml);
   w.put(ck.wall_seconds);
@@ -142,8 +162,9 @@ void write_md_checkpoint(const std::filesystem::path& file, const MdCheckpoint& 
   out += w.bytes();
   const std::uint64_t sum = XXH64(out.data(), out.size(), 0);
   out.append(reinterpret_cast<const char*>(&sum), sizeof(sum));
-  write_file_atomic(file, out);
+  return out;
 }
+}  // namespace
 
 void write_md_snapshot(const std::filesystem::path& file, const md::Simulation& sim) {
   std::vector<std::uint32_t> by_id(sim.size());

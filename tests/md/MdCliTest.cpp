@@ -134,6 +134,25 @@ TEST(MdCommand, ResumedRunEqualsTheUninterruptedOneBitForBit) {
   fs::remove_all(b);
 }
 
+// Dying half way through writing a checkpoint (the temporary file half written, not renamed)
+// leaves the previous checkpoint whole: the run resumes from it and ends as the uninterrupted one.
+TEST(MdCommand, CrashWhileWritingACheckpointLeavesThePreviousOneUsable) {
+  const fs::path a = granclock::test::scratch_path("md_crash_a"), b = granclock::test::scratch_path("md_crash_b");
+  fs::remove_all(a);
+  fs::remove_all(b);
+  ASSERT_EQ(run(kCheckpointed + "--out " + a.string() + " > /dev/null"), 0);
+  ASSERT_EQ(run(kCheckpointed + "--crash-in-checkpoint 3 --out " + b.string() + " 2> /dev/null"), 4);
+  ASSERT_TRUE(fs::exists(b / "checkpoint.bin.tmp")) << "the crash should leave its half-written file";
+  ASSERT_TRUE(fs::exists(b / "checkpoint.bin"));
+  ASSERT_EQ(run("md --resume --no-plot --out " + b.string() + " > /dev/null"), 0);
+  EXPECT_EQ(read_all(a / "counts.csv"), read_all(b / "counts.csv"));
+  EXPECT_EQ(summary_without_timing(a), summary_without_timing(b));
+  expect_same_md_files(a, b);
+  EXPECT_FALSE(fs::exists(b / "checkpoint.bin.tmp"));
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
 TEST(MdCommand, KilledRunResumesFromItsLastCheckpoint) {
   const fs::path a = granclock::test::scratch_path("md_kill_a"), b = granclock::test::scratch_path("md_kill_b");
   fs::remove_all(a);
