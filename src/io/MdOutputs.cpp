@@ -15,9 +15,7 @@ namespace granclock {
 
 namespace {
 std::string header(const std::vector<std::string>& cols) {
-  std::string h;
-  for (std::size_t c = 0; c < cols.size(); ++c) h += (c ? "," : "") + cols[c];
-  return h + '\n';
+  return fmt::format("{}\n", fmt::join(cols, ","));  // as CountsCsv checks its header
 }
 [[noreturn]] void fail(const std::filesystem::path& f, const char* what) {
   throw std::runtime_error(fmt::format("{} '{}': {}", what, f.string(), std::strerror(errno)));
