@@ -4,6 +4,8 @@
 #   granclock_analysis  states and clustering order from compartment counts (MODEL.md §6)
 #   granclock_md        the event-driven MD engine (geometry, events, collision rules)
 #   granclock_io        files: TOML configs, CSV/JSON outputs, gnuplot figures
+#   granclock_render    3-D pictures of the cell (POV-Ray scenes of MD snapshots)
+#   granclock_report    the reproduce report: claims decided from data, figures, Markdown and HTML
 #   granclock_app       the sub-commands and the sweep driver, used by the executable and tests
 # granclock::physics is the facade that links every physics library.
 add_subdirectory(core)
@@ -12,6 +14,8 @@ add_subdirectory(analysis)
 add_subdirectory(md)
 add_subdirectory(io)
 add_subdirectory(sweep)
+add_subdirectory(render)
+add_subdirectory(report)
 add_subdirectory(cli)
 
 add_library(granclock_physics INTERFACE)

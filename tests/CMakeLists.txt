@@ -16,7 +16,7 @@ function(granclock_add_test name)
 endfunction()
 
 # One directory per subsystem, mirroring src/. (A developer may build a subset while working.)
-set(GRANCLOCK_TEST_DIRS core flux analysis io cli md sweep CACHE STRING "test directories to build")
+set(GRANCLOCK_TEST_DIRS core flux analysis io cli md sweep render report CACHE STRING "test directories to build")
 foreach(dir IN LISTS GRANCLOCK_TEST_DIRS)
   add_subdirectory(${dir})
 endforeach()

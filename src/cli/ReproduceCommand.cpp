@@ -1,267 +1,294 @@
-// `granclock reproduce`: re-runs the paper's flux-model results and writes report.md with
-// figures. (The MD part of the report arrives with the compartment cell, issue #4 part 2.)
+// `granclock reproduce`: re-runs the paper (flux model in this process; the MD as resumable sweeps,
+// locally or as Slurm job arrays) and writes DIR/index.html + DIR/report.md (report/ReproduceReport).
+//   [1/5] flux model phase diagram   [2/5] flux model runs (Fig. 3)   [3/5] MD states (Fig. 1a-c)
+//   [4/5] MD phase diagram (Fig. 1d) [5/5] figures and report
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
-#include <future>
-#include <map>
+#include <cmath>
+#include <ctime>
+#include <fstream>
 #include <thread>
 
 #include "cli/Commands.hpp"
+#include "cli/Version.hpp"
 #include "flux/FluxRun.hpp"
 #include "flux/Stability.hpp"
-#include "io/OutputLayout.hpp"
-#include "io/Plot.hpp"
-#include "io/RunOutput.hpp"
+#include "io/ConfigFile.hpp"
 #include "io/Summary.hpp"
+#include "report/ReproduceReport.hpp"
+#include "sweep/LocalRunner.hpp"
+#include "sweep/Plan.hpp"
+#include "sweep/RunStore.hpp"
+#include "sweep/Slurm.hpp"
 
 namespace granclock::cli {
 
 namespace {
 
 namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
 
-struct ScanPoint {
-  double phi_h, v_prime;
-  analysis::ClusteringSummary summary;
+struct ReproduceOptions {
+  std::string out = "out/reproduce";
+  std::string scale = "quick";
+  unsigned jobs = 0;  // 0: every usable core
+  bool no_run = false;
+  bool slurm = false;
+  std::string partition, time_limit;
 };
 
-// Deterministic flux model over a (phi_h, v') grid, on all cores; no files.
-std::vector<ScanPoint> scan(const Config& base, const std::vector<double>& phis, const std::vector<double>& vs,
-                            unsigned workers) {
-  std::vector<ScanPoint> pts;
+constexpr int kStages = 5;
+
+void stage(int k, const std::string& what) {
+  fmt::print(stderr, "reproduce [{}/{}] {}\n", k, kStages, what);
+  std::fflush(stderr);
+}
+
+std::string hms(double s) {
+  const auto t = static_cast<long long>(std::max(0.0, s));
+  return fmt::format("{}:{:02}:{:02}", t / 3600, t / 60 % 60, t % 60);
+}
+
+// Deterministic flux model over a (phi_h, v') grid on all cores (no files), with the
+// homogeneous state's linear-stability prediction at each point; progress on stderr.
+void flux_scan(const Config& base, const std::vector<double>& phis, const std::vector<double>& vs, unsigned workers,
+               std::vector<report::StatePoint>& states, std::vector<report::StatePoint>& stability) {
   for (double p : phis)
-    for (double v : vs) pts.push_back({p, v, {}});
-  std::atomic<std::size_t> next{0};
+    for (double v : vs) states.push_back({v, p, ""});
+  stability = states;
+  std::atomic<std::size_t> next{0}, done{0};
   auto work = [&] {
-    for (std::size_t i; (i = next++) < pts.size();) {
+    for (std::size_t i; (i = next++) < states.size();) {
       Config c = base;
-      c.gas.phi_h = pts[i].phi_h;
-      c.drive.v_prime = pts[i].v_prime;
-      pts[i].summary = analysis::analyse_clustering(flux::run_flux_model(c).counts, clustering_params(c));
+      c.gas.phi_h = states[i].phi_h;
+      c.drive.v_prime = states[i].v_prime;
+      const auto s = analysis::analyse_clustering(flux::run_flux_model(c).counts, clustering_params(c));
+      states[i].state = analysis::to_string(s.state);
+      stability[i].state = flux::homogeneous_stability(c).prediction;
+      ++done;
     }
   };
+  const auto t0 = Clock::now();
   std::vector<std::thread> pool;
   for (unsigned w = 0; w < workers; ++w) pool.emplace_back(work);
+  const bool tty = ::isatty(STDERR_FILENO) != 0;
+  auto last = t0;
+  while (done < states.size()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    const auto now = Clock::now();
+    if (now - last < (tty ? std::chrono::milliseconds(250) : std::chrono::seconds(15))) continue;
+    last = now;
+    const double el = std::chrono::duration<double>(now - t0).count();
+    const std::size_t d = done;
+    const std::string eta = d ? hms(el / double(d) * double(states.size() - d)) : "--";
+    fmt::print(stderr, "{}reproduce: flux scan {}/{} points | {} elapsed, ETA {}{}", tty ? "\r\033[K" : "", d,
+               states.size(), hms(el), eta, tty ? "" : "\n");
+    std::fflush(stderr);
+  }
   for (auto& t : pool) t.join();
-  return pts;
+  if (tty) fmt::print(stderr, "\r\033[K");
+  fmt::print(stderr, "reproduce: flux scan {} points in {}\n", states.size(),
+             hms(std::chrono::duration<double>(Clock::now() - t0).count()));
 }
 
-struct Window {
-  double lo = 0, hi = 0;  // lowest and highest oscillating v' on the grid
-  bool found = false;
-};
+report::RunResult flux_run(const Config& c, const fs::path& dir, const std::string& label) {
+  report::RunResult r;
+  r.label = label;
+  r.out = dir;
+  r.config = c;
+  r.summary = run_flux_to_dir(c, dir, false);
+  r.complete = true;
+  return r;
+}
 
-Window osc_window(const std::vector<ScanPoint>& pts, double phi) {
-  Window w;
-  for (const auto& p : pts) {
-    if (p.phi_h == phi && p.summary.state == analysis::State::OSC) {
-      if (!w.found) w.lo = p.v_prime;
-      w.hi = p.v_prime;
-      w.found = true;
+[[noreturn]] void stopped(int sig) {
+  fmt::print(stderr, "reproduce: stopped by signal {}; run the same command again to resume\n", sig);
+  std::fflush(nullptr);
+  std::exit(128 + sig);
+}
+
+// One MD sweep of the report: its plan written to DIR/plans, run (locally, or submitted to Slurm,
+// or not at all with --no-run), then read back: one RunResult per run, complete or not.
+std::vector<report::RunResult> md_sweep(const fs::path& dir, const report::MdSweepSpec& spec,
+                                        const ReproduceOptions& o, int jobs) {
+  const fs::path plan_file = dir / "plans" / (spec.name + ".toml");
+  fs::create_directories(plan_file.parent_path());
+  const std::string text = report::plan_text(spec);
+  write_file_atomic(plan_file, text);
+  const auto plan = sweep::parse_plan(text, plan_file.string());
+  const auto runs = sweep::expand_plan(plan);
+  const sweep::RunStore store(dir / "sweeps" / spec.name);
+  const fs::path exe = sweep::self_executable();
+  if (o.slurm && !o.no_run) {
+    // Through `granclock sweep --slurm`, so the job array is the sweep machinery's own.
+    std::vector<std::string> argv{exe.string(), "sweep", plan_file.string(), "--out", store.dir().string(), "--slurm"};
+    if (!o.partition.empty()) argv.insert(argv.end(), {"--partition", o.partition});
+    if (!o.time_limit.empty()) argv.insert(argv.end(), {"--time", o.time_limit});
+    const auto res = sweep::run_capture(argv);
+    fmt::print(stderr, "{}", res.output);
+    if (!WIFEXITED(res.status) || WEXITSTATUS(res.status) != 0)
+      throw std::runtime_error(fmt::format("submitting {} to Slurm failed ({})", spec.name,
+                                           sweep::describe_wait_status(res.status)));
+  } else if (!o.no_run) {
+    store.write_manifest(plan, runs);
+    sweep::LocalOptions lo;
+    lo.exe = exe;
+    lo.jobs = jobs;
+    lo.redraw = ::isatty(STDERR_FILENO) != 0;
+    lo.label = "reproduce: " + spec.name;
+    const auto r = sweep::run_local(plan, runs, store, lo);
+    if (r.signal) stopped(r.signal);
+    if (r.failed > 0 || r.failed_before > 0)
+      fmt::print(stderr, "reproduce: {} run(s) of {} failed (see {}); the report shows the others\n",
+                 r.failed + r.failed_before, spec.name, store.dir().string());
+  }
+  std::vector<report::RunResult> out;
+  for (const auto& run : runs) {
+    report::RunResult rr;
+    rr.label = fmt::format("φ_h = {:g}, v' = {:g}", run.config.gas.phi_h, run.config.drive.v_prime);
+    rr.out = store.run_dir(run) / sweep::files::kOut;
+    rr.config = run.config;
+    rr.complete = store.status(run) == sweep::RunStatus::Complete;
+    if (rr.complete) rr.summary = read_json(store.summary_file(run));
+    out.push_back(std::move(rr));
+  }
+  return out;
+}
+
+std::string machine_text() {
+  std::string model = "unknown CPU";
+  std::ifstream cpu("/proc/cpuinfo");
+  for (std::string line; std::getline(cpu, line);) {
+    if (line.rfind("model name", 0) == 0) {
+      model = line.substr(line.find(':') + 2);
+      break;
     }
   }
-  return w;
+  return fmt::format("{} ({} usable cores, host {})", model, sweep::available_cpus(), sweep::host_name());
 }
 
-std::string verdict(bool ok) {
-  return ok ? "**reproduced**" : "**not reproduced**";
+std::string command_text(const ReproduceOptions& o) {
+  std::string c = fmt::format("granclock reproduce --scale {} --out {}", o.scale, o.out);
+  if (o.slurm) c += " --slurm";
+  return c;
 }
 
-void plot_scan(const fs::path& dir, const std::vector<ScanPoint>& pts) {
-  std::string data = "# phi_h v_prime state_code state switches\n";
-  const std::map<analysis::State, int> code{
-      {analysis::State::ASY, 0}, {analysis::State::HOM, 1}, {analysis::State::OSC, 2}, {analysis::State::Undecided, 3}};
-  for (const auto& p : pts) {
-    data += fmt::format("{} {} {} {} {}\n", p.phi_h, p.v_prime, code.at(p.summary.state),
-                        analysis::to_string(p.summary.state), p.summary.switches);
+void reproduce(const ReproduceOptions& o) {
+  const auto t0 = Clock::now();
+  const auto scale = report::reproduce_scale(o.scale);
+  const fs::path dir = o.out;
+  fs::create_directories(dir);
+  const int jobs = o.jobs > 0 ? static_cast<int>(o.jobs) : sweep::available_cpus();
+  report::ReproduceData d;
+  d.scale = scale;
+  d.command = command_text(o);
+  d.version = version_text();
+  d.machine = machine_text();
+  d.started = sweep::utc_now();
+  d.jobs = jobs;
+  fmt::print(stderr, "reproduce: scale {} into {} on {} worker(s); {}\n", scale.name, dir.string(), jobs,
+             scale.name == "quick" ? "about 10 minutes on 2 cores"
+             : scale.name == "test" ? "seconds"
+                                    : "hours: the MD sweeps resume when run again");
+
+  // [1] Flux model phase diagram: docs/MODEL.md defaults (K = 3 ring, N0 = 1600, e = e_w = 0.9, m_h/m_l = 8).
+  Config base;
+  if (scale.flux_t_end > 0) base.run.t_end = scale.flux_t_end;
+  if (scale.flux_t_skip > 0) base.run.t_skip = scale.flux_t_skip;
+  std::vector<double> vs;
+  for (int i = 0; i <= 12 * scale.flux_v_per_unit / 10; ++i) vs.push_back(0.3 + i / double(scale.flux_v_per_unit));
+  const std::vector<double> phis{0.1, 0.2, 0.3, 0.4, 0.5, 0.6};
+  stage(1, fmt::format("flux model phase diagram: {} points (deterministic, t = {:g})", vs.size() * phis.size(),
+                       base.run.t_end));
+  flux_scan(base, phis, vs, static_cast<unsigned>(jobs), d.flux_points, d.stability_points);
+  // The same at phi_h = 0.2 with the window a sphere's centre can pass, H - 2r (Beyond the paper).
+  Config narrow = base;
+  narrow.cell.window_H = base.cell.window_H - 2.0;
+  std::vector<report::StatePoint> unused;
+  flux_scan(narrow, {0.2}, vs, static_cast<unsigned>(jobs), d.flux_points_h4, unused);
+  d.flux_v_step = 1.0 / scale.flux_v_per_unit;
+
+  // [2] Fig. 3: the middle of the oscillating window at phi_h = 0.2 (on a 0.05 grid), else the default v'.
+  Config det = base;
+  det.gas.phi_h = 0.2;
+  double lo = 0, hi = 0;
+  bool found = false;
+  for (const auto& p : d.flux_points) {
+    if (std::abs(p.phi_h - 0.2) > 1e-9 || p.state != "OSC") continue;
+    if (!found) lo = p.v_prime;
+    hi = p.v_prime;
+    found = true;
   }
-  write_file_atomic(dir / "scan.dat", data);
-  std::string body =
-      "set xlabel \"driving velocity v'\"\nset ylabel 'heavy fraction {/Symbol F}_h'\nset key outside right\n"
-      "set yrange [0.05:0.65]\nset grid\n"
-      "plot 'scan.dat' using ($3==0?$2:1/0):1 with points pt 5 ps 1.3 lc rgb 'black' title 'ASY', \\\n"
-      "     '' using ($3==1?$2:1/0):1 with points pt 7 ps 1.3 lc rgb 'forest-green' title 'HOM', \\\n"
-      "     '' using ($3==2?$2:1/0):1 with points pt 9 ps 1.6 lc rgb 'red' title 'OSC', \\\n"
-      "     '' using ($3==3?$2:1/0):1 with points pt 6 ps 1.3 lc rgb 'gray50' title 'undecided'\n";
-  const std::string script =
-      "set terminal pngcairo size 1000,520 font 'Sans,11'\nset output 'phase_diagram.png'\n" + body +
-      "set terminal svg size 1000,520 background rgb 'white'\nset output 'phase_diagram.svg'\n" + body;
-  write_file_atomic(dir / "phase_diagram.gp", script);
-  run_gnuplot(dir / "phase_diagram.gp");
+  if (found) {
+    det.drive.v_prime = std::round(20 * 0.5 * (lo + hi)) / 20;
+    d.fig3_choice = fmt::format(
+        "At φ_h = 0.2 the deterministic model oscillates for v' in [{:.3f}, {:.3f}] on this grid; Fig. 3 is run in "
+        "the middle of that window, v' = {:g}, all spheres starting in compartment 1 (one light sphere moved to "
+        "compartment 2 as the initial asymmetry). Noise: Euler–Maruyama on each directed window flux.",
+        lo, hi, det.drive.v_prime);
+  } else {
+    d.fig3_choice = fmt::format(
+        "At φ_h = 0.2 no v' of this grid oscillates; Fig. 3 is run at the default v' = {:g}.", det.drive.v_prime);
+  }
+  stage(2, fmt::format("flux model runs at phi_h = 0.2, v' = {:g} (Fig. 3; {} noisy seeds)", det.drive.v_prime,
+                       scale.noisy_seeds));
+  d.flux_det = flux_run(det, dir / "flux" / "fig3a_deterministic", "deterministic");
+  Config rev = det;
+  rev.flux.initial_asymmetry = -1;
+  d.flux_reversed = flux_run(rev, dir / "flux" / "deterministic_reversed", "deterministic, reversed asymmetry");
+  for (int seed = 1; seed <= scale.noisy_seeds; ++seed) {
+    Config c = det;
+    c.flux.noise_K = 2.8;
+    c.run.seed = static_cast<std::uint64_t>(seed);
+    d.flux_noisy.push_back(flux_run(c, dir / "flux" / fmt::format("noisy_seed{}", seed), fmt::format("seed {}", seed)));
+  }
+
+  // [3], [4] MD sweeps.
+  const std::string how = o.no_run ? "not run (--no-run): the report shows the runs already complete"
+                          : o.slurm ? "submitted as Slurm job arrays"
+                                    : fmt::format("run locally on {} worker(s)", jobs);
+  stage(3, fmt::format("MD states at phi_h = 0.2, v' = 0.6 / 0.65 / 0.8, t = {:g} (Fig. 1a-c, Fig. 2): {}",
+                       scale.md_states.t_end, how));
+  d.md_states = md_sweep(dir, scale.md_states, o, jobs);
+  stage(4, fmt::format("MD phase diagram: {} x {} points, t = {:g} (Fig. 1d): {}", scale.md_grid.v_prime.size(),
+                       scale.md_grid.phi_h.size(), scale.md_grid.t_end, how));
+  d.md_grid = md_sweep(dir, scale.md_grid, o, jobs);
+  if (o.slurm) d.md_note = "the MD runs were submitted to Slurm; run the same command again when they have finished";
+  if (o.no_run) d.md_note = "drawn with --no-run from the runs complete at that time";
+
+  stage(5, "figures, snapshots and the report");
+  d.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  report::write_reproduce_report(dir, d);
+  fmt::print("reproduce: wrote {} and {} ({})\n", (dir / "index.html").string(), (dir / "report.md").string(),
+             hms(std::chrono::duration<double>(Clock::now() - t0).count()));
 }
 
 }  // namespace
 
 void register_reproduce_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("reproduce", "re-run the paper's flux-model results; write report.md and figures");
-  auto out = std::make_shared<std::string>("out/reproduce");
-  auto jobs = std::make_shared<unsigned>(std::max(1u, std::thread::hardware_concurrency()));
-  auto scale = std::make_shared<std::string>("quick");
-  cmd->add_option("--out,-o", *out, "report directory")->capture_default_str();
-  cmd->add_option("--scale", *scale, "quick: v' scan step 0.05 (minutes); full: step 0.025")
-      ->check(CLI::IsMember({"quick", "full"}))
+  auto* cmd = app.add_subcommand(
+      "reproduce", "re-run the paper (MD and flux model) and write DIR/index.html and DIR/report.md with its figures");
+  auto o = std::make_shared<ReproduceOptions>();
+  cmd->add_option("--out,-o", o->out, "report directory")->capture_default_str();
+  cmd->add_option("--scale", o->scale,
+                  "quick: about 10 minutes on 2 cores (short MD runs, coarse grid); paper: the paper's run lengths "
+                  "(hours, resumable; --slurm for a cluster); test: seconds, for the end-to-end test")
+      ->check(CLI::IsMember(report::scale_names()))
       ->capture_default_str();
-  cmd->add_option("-j,--jobs", *jobs, "worker threads for the scans")
-      ->capture_default_str()
+  cmd->add_option("-j,--jobs", o->jobs, "concurrent runs and threads (default: every usable core)")
       ->check(CLI::Range(1u, 1024u));
-  cmd->callback([out, jobs, scale] {
-    const auto t0 = std::chrono::steady_clock::now();
-    const fs::path dir = *out;
-    fs::create_directories(dir);
-    const Config base;  // docs/MODEL.md defaults: K = 3 ring, N0 = 1600, e = e_w = 0.9, m_h/m_l = 8
-    fmt::print("reproduce: scanning v' for phi_h = 0.1 ... 0.6 (deterministic flux model, {} workers)\n", *jobs);
-    std::vector<double> vs;
-    const int per_unit = *scale == "full" ? 40 : 20;  // v' grid step 0.025 or 0.05 over 0.3 .. 1.5
-    for (int i = 0; i <= 12 * per_unit / 10; ++i) vs.push_back(0.3 + i / double(per_unit));
-    const std::vector<double> phis{0.1, 0.2, 0.3, 0.4, 0.5, 0.6};
-    const auto pts = scan(base, phis, vs, *jobs);
-    plot_scan(dir, pts);
-
-    const Window w2 = osc_window(pts, 0.2);
-    if (!w2.found) throw std::runtime_error("no oscillating v' found at phi_h = 0.2: the report cannot be made");
-    Config det = base;
-    det.gas.phi_h = 0.2;
-    det.drive.v_prime = std::round(20 * 0.5 * (w2.lo + w2.hi)) / 20;  // middle of the window, on a 0.05 grid
-    fmt::print("reproduce: phi_h = 0.2 oscillates for v' in [{:.3f}, {:.3f}]; runs at v' = {}\n", w2.lo, w2.hi,
-               det.drive.v_prime);
-    const auto sd = run_flux_to_dir(det, dir / "fig3a_deterministic", true);
-    Config rev = det;
-    rev.flux.initial_asymmetry = -1;
-    const auto sr = run_flux_to_dir(rev, dir / "deterministic_reversed", false);
-    Config noisy = det;
-    noisy.flux.noise_K = 2.8;
-    // Seed 1 is Fig. 3(b); further seeds show that the irregularity is not one lucky realisation.
-    std::vector<nlohmann::json> noisy_runs;
-    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-      Config c = noisy;
-      c.run.seed = seed;
-      noisy_runs.push_back(run_flux_to_dir(
-          c, dir / (seed == 1 ? std::string("fig3b_noisy") : fmt::format("noisy_seed{}", seed)), seed == 1));
-    }
-    const auto& sn = noisy_runs.front();
-    const auto stab = flux::homogeneous_stability(det);
-
-    // ---- report.md
-    auto rf = [](const nlohmann::json& j) {
-      return j["reversal_fraction"].is_null() ? -1.0 : j["reversal_fraction"].get<double>();
-    };
-    auto steps_sign = [](const nlohmann::json& j) {
-      int plus = 0, minus = 0;
-      for (int s : j["steps"]) (s > 0 ? plus : minus)++;
-      return std::pair{plus, minus};
-    };
-    const auto [dp, dm] = steps_sign(sd);
-    const auto [rp, rm] = steps_sign(sr);
-    const bool c1 = sd["state"] == "OSC" && sd["switches"].get<int>() >= 3 && rf(sd) == 0.0;
-    const bool c2 = c1 && sr["state"] == "OSC" && rf(sr) == 0.0 && ((dp > 0) != (rp > 0)) && dm == 0 && rp == 0;
-    double rsum = 0;
-    bool all_irregular = true;
-    std::string seed_rows;
-    for (std::size_t i = 0; i < noisy_runs.size(); ++i) {
-      const auto& j = noisy_runs[i];
-      rsum += rf(j);
-      all_irregular &= rf(j) > 0.2 && rf(j) < 0.8;  // a random order reverses half the time
-      seed_rows += fmt::format(
-          "| {} | {} | {} | {:.3f} | {} |\n", i + 1, j["state"].get<std::string>(), j["switches"].get<int>(), rf(j),
-          j["mean_dwell"].is_null() ? "n/a" : fmt::format("{:.0f}", j["mean_dwell"].get<double>()));
-    }
-    const auto nrev = static_cast<double>(noisy_runs.size());
-    std::string window_rows;
-    std::vector<Window> wins;
-    for (double p : phis) {
-      wins.push_back(osc_window(pts, p));
-      window_rows +=
-          fmt::format("| {} | {} |\n", p,
-                      wins.back().found ? fmt::format("{:.3f} – {:.3f}", wins.back().lo, wins.back().hi) : "none");
-    }
-    const bool c4 =
-        wins[0].found && wins[1].found && wins[2].found && wins[1].lo < wins[0].lo && wins[2].lo < wins[1].lo;
-    const bool c5 = !wins[4].found && !wins[5].found;
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-    std::string md = fmt::format(
-        R"(# granclock reproduce — flux-model report
-
-Paper: *Irregular Oscillation of Bi-disperse Granular Gas in Cyclic Three Compartments*, Chinese
-Physics Letters. Model and units: `docs/MODEL.md` of the granclock sources, §1 and §5–6 (r = m_l = g = 1,
-V = 2 v'). Cell: K = 3
-ring, 60 × 60 compartments, window at h = 65, H = 6; N0 = 1600, m_h/m_l = 8, e = e_w = 0.9.
-Every run below has its resolved `config.toml`; re-run one with `granclock flux DIR/config.toml --out NEW`.
-Integration: RK4, dt = {dt}; noise: Euler–Maruyama on each directed window flux, K_i = 2.8.
-Analysis (`docs/MODEL.md` §6): cluster threshold f_c = {fc}, transient t_skip = {tskip} skipped, t_end = {tend}.
-
-The MD part of the paper (Figs. 1–2) needs the compartment cell in the event-driven engine
-(issue #4 and its part 2) and is not in this report yet.
-
-## Claims and findings
-
-| # | paper's claim | found | verdict |
-|---|---|---|---|
-| 1 | deterministic flux model oscillates, clusters in a fixed cyclic order (Fig. 3a) | φ_h = 0.2, v' = {v}: {sd_state}, {sd_sw} switches, steps +1: {dp}, −1: {dm}, reversal fraction {sd_rf:.3f} | {v1} |
-| 2 | the direction of the cycle is set by the initial (tiny) asymmetry | one light sphere moved to compartment 3 instead of 2: {sr_state}, steps +1: {rp}, −1: {rm} | {v2} |
-| 3 | with white noise (K = 2.8) the order becomes irregular (Fig. 3b) | 5 seeds: mean reversal fraction {rmean:.3f} (ordered cycle: 0; random: 1/2) | {v3} |
-| 4 | the OSC threshold in v' falls as φ_h grows over 0.1–0.3 | lowest oscillating v': {t1:.3f} (0.1), {t2:.3f} (0.2), {t3:.3f} (0.3) | {v4} |
-| 5 | no oscillation for φ_h ≳ 0.5 | OSC points at φ_h = 0.5: {n5}, at 0.6: {n6} | {v5} |
-
-Claims 4–5 are the paper's MD phase diagram (Fig. 1d); here they are tested on the flux model only.
-
-## Oscillating window of the deterministic model
-
-v' grid 0.3–1.5, step {vstep} (`scan.dat`, `--scale {scale}`); OSC = at least two switches after t_skip.
-The lower edge depends on t_end: the cycle's period diverges there (docs/SWEEP.md has the
-diagram over t = 2e6 … 1e7, whose lower edges lie up to 0.075 lower).
-
-| φ_h | oscillating v' |
-|---|---|
-{window_rows}
-![phase diagram of the flux model](phase_diagram.png)
-
-Linear stability of the homogeneous state at φ_h = 0.2, v' = {v} (`granclock stability`):
-prediction **{stab_pred}**, largest growth rate {stab_g:.3e}. The oscillation is not a Hopf
-bifurcation of the homogeneous state: the homogeneous state is {stab_pred} here, and the cycle is a
-relaxation oscillation through clustered states (light spheres leave first, heavy ones follow).
-
-## Fig. 3(a): deterministic
-
-![deterministic](fig3a_deterministic/counts.png)
-
-Sequence of cluster compartments: `{sd_seq}`.
-
-## Fig. 3(b): with noise K = 2.8
-
-![noisy](fig3b_noisy/counts.png)
-
-Sequence (seed 1): `{sn_seq}`.
-
-| seed | state | switches | reversal fraction | mean dwell |
-|---|---|---|---|---|
-{seed_rows}
-Wall time of this report: {secs:.0f} s (`granclock reproduce --out {out}`).
-)",
-        fmt::arg("dt", det.flux.dt), fmt::arg("fc", det.analysis.f_c), fmt::arg("tskip", det.run.t_skip),
-        fmt::arg("tend", det.run.t_end), fmt::arg("v", det.drive.v_prime),
-        fmt::arg("sd_state", sd["state"].get<std::string>()), fmt::arg("sd_sw", sd["switches"].get<int>()),
-        fmt::arg("dp", dp), fmt::arg("dm", dm), fmt::arg("sd_rf", rf(sd)), fmt::arg("v1", verdict(c1)),
-        fmt::arg("sr_state", sr["state"].get<std::string>()), fmt::arg("rp", rp), fmt::arg("rm", rm),
-        fmt::arg("v2", verdict(c2)), fmt::arg("rmean", rsum / nrev), fmt::arg("v3", verdict(all_irregular)),
-        fmt::arg("t1", wins[0].lo), fmt::arg("t2", wins[1].lo), fmt::arg("t3", wins[2].lo), fmt::arg("v4", verdict(c4)),
-        fmt::arg("n5", std::count_if(pts.begin(), pts.end(),
-                                     [](const ScanPoint& p) {
-                                       return p.phi_h == 0.5 && p.summary.state == analysis::State::OSC;
-                                     })),
-        fmt::arg("n6", std::count_if(pts.begin(), pts.end(),
-                                     [](const ScanPoint& p) {
-                                       return p.phi_h == 0.6 && p.summary.state == analysis::State::OSC;
-                                     })),
-        fmt::arg("v5", verdict(c5)), fmt::arg("window_rows", window_rows), fmt::arg("stab_pred", stab.prediction),
-        fmt::arg("stab_g", stab.growth_rate), fmt::arg("sd_seq", sd["sequence"].dump()),
-        fmt::arg("sn_seq", sn["sequence"].dump()), fmt::arg("seed_rows", seed_rows), fmt::arg("secs", secs),
-        fmt::arg("out", *out), fmt::arg("vstep", 1.0 / per_unit), fmt::arg("scale", *scale));
-    write_file_atomic(dir / "report.md", md);
-    fmt::print("reproduce: wrote {}/report.md ({:.0f} s)\n", dir.string(), secs);
-  });
+  auto* no_run = cmd->add_flag("--no-run", o->no_run,
+                               "run no MD: draw the report from the MD runs already complete in DIR (e.g. while a "
+                               "Slurm array is still going)");
+  auto* slurm = cmd->add_flag("--slurm", o->slurm, "submit the MD sweeps as Slurm job arrays (granclock sweep --slurm)");
+  cmd->add_option("--partition", o->partition, "--slurm: partition")->needs(slurm);
+  cmd->add_option("--time", o->time_limit, "--slurm: time limit per run, e.g. 01:00:00")->needs(slurm);
+  no_run->excludes(slurm);
+  cmd->callback([o] { reproduce(*o); });
 }
 
 }  // namespace granclock::cli

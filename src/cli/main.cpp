@@ -4,13 +4,14 @@
 #include <exception>
 
 #include "cli/Commands.hpp"
+#include "cli/Version.hpp"
 
 // Only option registration (a programming error) and printing to a closed stderr can throw past the handlers.
 int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   using namespace granclock;
   CLI::App app{"granclock: granular clock and Maxwell's demon in compartmentalised granular gases"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "granclock 0.1.0");
+  app.set_version_flag("--version", std::string("granclock ") + version_text());
   cli::register_flux_command(app);
   cli::register_stability_command(app);
   cli::register_analyze_command(app);

@@ -32,11 +32,11 @@ class PaperFluxLaw {
   [[nodiscard]] FluxJacobian jacobian(double Nl, double Nh) const;
   [[nodiscard]] double temperature(double Nl, double Nh) const { return balance_.temperature(Nl, Nh); }
   [[nodiscard]] const EnergyBalance& balance() const { return balance_; }
+  // Eq. (2) per sphere of mass m at a given temperature T (e.g. one measured in the MD).
+  [[nodiscard]] double per_sphere(double m, double T) const;
 
  private:
-  // Flux of one species per sphere at temperature T, and its derivative in T.
-  [[nodiscard]] double per_sphere(double m, double T) const;
-  [[nodiscard]] double dlog_per_sphere_dT(double m, double T) const;
+  [[nodiscard]] double dlog_per_sphere_dT(double m, double T) const;  // d ln(per_sphere) / dT
   EnergyBalance balance_;
   double b_over_omega_, h_, H_;
 };

@@ -2,11 +2,17 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <unistd.h>
 
+#include <array>
 #include <cerrno>
+#include <charconv>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
+#include <string_view>
+#include <type_traits>
 
 #include "io/ConfigFile.hpp"
 #include "io/OutputLayout.hpp"
@@ -62,6 +68,81 @@ std::uint64_t CrossingLog::flush() {
   buffer_.clear();
   if (::fsync(fd_) != 0) fail(file_, "cannot sync");
   return bytes_;
+}
+
+namespace {
+// One field of a crossings.csv row, parsed whole (from_chars: no locale, no leading blanks, and the
+// whole field must be consumed, so "1.5x" or "" is refused).
+template <class Number>
+Number parse_field(std::string_view field, const char* column, const std::filesystem::path& file, int line) {
+  Number x{};
+  const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), x);
+  if (ec != std::errc() || end != field.data() + field.size())
+    throw std::runtime_error(fmt::format("{}:{}: column '{}': bad value '{}'", file.string(), line, column, field));
+  if constexpr (std::is_floating_point_v<Number>) {
+    if (!std::isfinite(x))
+      throw std::runtime_error(fmt::format("{}:{}: column '{}': not finite '{}'", file.string(), line, column, field));
+  }
+  return x;
+}
+}  // namespace
+
+std::vector<CrossingRecord> read_crossings_csv(const std::filesystem::path& file) {
+  const std::string text = read_file(file);
+  const auto& columns = layout::crossing_columns();
+  const std::string expected_header = fmt::format("{}", fmt::join(columns, ","));
+  constexpr std::size_t kFields = 7;  // t, id, species, from, to, y, z
+  if (columns.size() != kFields) throw std::logic_error("read_crossings_csv: layout::crossing_columns() changed");
+
+  if (text.empty()) throw std::runtime_error(fmt::format("{}:1: empty file (no header)", file.string()));
+  std::vector<CrossingRecord> rows;
+  std::size_t pos = 0;
+  for (int line = 1; pos < text.size(); ++line) {
+    const std::size_t eol = text.find('\n', pos);
+    if (eol == std::string::npos)
+      throw std::runtime_error(fmt::format("{}:{}: last row has no newline (cut while written?)", file.string(), line));
+    const std::string_view row(text.data() + pos, eol - pos);
+    pos = eol + 1;
+    if (line == 1) {
+      if (row != expected_header) {
+        throw std::runtime_error(fmt::format("{}:1: header '{}', expected '{}'", file.string(), row, expected_header));
+      }
+      continue;
+    }
+    std::array<std::string_view, kFields> field;
+    std::size_t n = 0, start = 0;
+    for (;;) {
+      const std::size_t comma = row.find(',', start);
+      const std::size_t stop = comma == std::string_view::npos ? row.size() : comma;
+      if (n < kFields) field[n] = row.substr(start, stop - start);
+      ++n;
+      if (comma == std::string_view::npos) break;
+      start = comma + 1;
+    }
+    if (n != kFields)
+      throw std::runtime_error(fmt::format("{}:{}: {} fields, expected {}", file.string(), line, n, kFields));
+    CrossingRecord r;
+    r.t = parse_field<double>(field[0], columns[0].c_str(), file, line);
+    r.id = parse_field<std::uint32_t>(field[1], columns[1].c_str(), file, line);
+    if (field[2] == layout::species_name(0)) {
+      r.species = 0;
+    } else if (field[2] == layout::species_name(1)) {
+      r.species = 1;
+    } else {
+      throw std::runtime_error(fmt::format("{}:{}: unknown species '{}' (expected '{}' or '{}')", file.string(), line,
+                                           field[2], layout::species_name(0), layout::species_name(1)));
+    }
+    r.from = parse_field<int>(field[3], columns[3].c_str(), file, line);
+    r.to = parse_field<int>(field[4], columns[4].c_str(), file, line);
+    if (r.from < 1 || r.to < 1 || r.from == r.to) {
+      throw std::runtime_error(
+          fmt::format("{}:{}: compartments from {} to {} (1-based, distinct)", file.string(), line, r.from, r.to));
+    }
+    r.y = parse_field<double>(field[5], columns[5].c_str(), file, line);
+    r.z = parse_field<double>(field[6], columns[6].c_str(), file, line);
+    rows.push_back(r);
+  }
+  return rows;
 }
 
 void write_profiles_csv(const std::filesystem::path& file, const md::ProfileAccumulator& p, double area) {

@@ -30,6 +30,21 @@ class CrossingLog {
   std::uint64_t bytes_ = 0;  // written to the file so far
 };
 
+// One row of crossings.csv (layout::crossing_columns()), as written by CrossingLog.
+struct CrossingRecord {
+  double t = 0;
+  std::uint32_t id = 0;  // the sphere's index in the initial state
+  int species = 0;       // 0 light, 1 heavy (layout::species_name)
+  int from = 0, to = 0;  // 1-based compartments, as in the file
+  double y = 0, z = 0;   // the centre on the partition plane
+};
+
+// Reads a crossings.csv. Throws std::runtime_error naming the file and the 1-based line on a
+// header other than layout::crossing_columns(), a row with the wrong number of fields, a field that
+// does not parse as a whole, an unknown species, a compartment below 1 or from == to, or a last row
+// without its newline (CrossingLog ends every row with one: a row without it was cut while written).
+[[nodiscard]] std::vector<CrossingRecord> read_crossings_csv(const std::filesystem::path& file);
+
 // profiles.csv: one row per compartment, species and z bin (layout::profile_columns()).
 void write_profiles_csv(const std::filesystem::path& file, const md::ProfileAccumulator& p, double area);
 

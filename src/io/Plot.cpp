@@ -17,15 +17,16 @@ const char* colour(int k) {
   return c[k % 8];
 }
 
-std::string panel(const std::string& prefix, int K, const std::string& ylabel, bool xlabel) {
+std::string panel(const std::string& data, const std::string& prefix, int K, const std::string& ylabel,
+                  bool xlabel) {
   // Columns: 1 = t, then Nl_1..Nl_K (2..K+1), Nh_1..Nh_K (K+2..2K+1).
   const int first = prefix == "Nl" ? 2 : K + 2;
   std::string s = fmt::format("set ylabel '{}'\n", ylabel);
   s += xlabel ? "set xlabel 'time t [sqrt(r/g)]'\nset format x '%g'\n" : "unset xlabel\nset format x ''\n";
   s += "plot ";
   for (int k = 0; k < K; ++k) {
-    s += fmt::format("{}'counts.csv' using 1:{} with lines lw 1.5 lc rgb '{}' title 'compartment {}'",
-                     k ? ", \\\n     " : "", first + k, colour(k), k + 1);
+    s += fmt::format("{}'{}' using 1:{} with lines lw 1.5 lc rgb '{}' title 'compartment {}'",
+                     k ? ", \\\n     " : "", data, first + k, colour(k), k + 1);
   }
   return s + "\n";
 }
@@ -50,20 +51,26 @@ void run_gnuplot(const std::filesystem::path& script) {
 }
 
 void plot_counts(const std::filesystem::path& dir, const std::string& title, int K) {
+  plot_counts_file(dir, layout::kCounts.name, std::filesystem::path(layout::kPlotScript.name).stem().string(), title,
+                   K);
+}
+
+void plot_counts_file(const std::filesystem::path& dir, const std::string& data, const std::string& stem,
+                      const std::string& title, int K) {
   std::string body = "set datafile separator ','\nset key outside right top\nset grid\nset lmargin 10\n";
   std::string quoted;  // gnuplot double-quoted string: escape backslashes and quotes
   for (char ch : title) quoted += (ch == '"' || ch == '\\') ? std::string("\\") + ch : std::string(1, ch);
   body += "set multiplot layout 2,1 title \"" + quoted + "\" noenhanced\n";
-  body += panel("Nl", K, "light N_{l,s}", false);
-  body += panel("Nh", K, "heavy N_{h,s}", true);
+  body += panel(data, "Nl", K, "light N_{l,s}", false);
+  body += panel(data, "Nh", K, "heavy N_{h,s}", true);
   body += "unset multiplot\n";
   std::string script = "# Paper Fig. 3 style: number of light (top) and heavy (bottom) spheres per compartment.\n";
-  script += fmt::format("set terminal pngcairo size 1200,800 font 'Sans,11'\nset output '{}'\n", layout::kPlotPng.name);
+  script += fmt::format("set terminal pngcairo size 1200,800 font 'Sans,11'\nset output '{}.png'\n", stem);
   script += body;
-  script += fmt::format("set terminal svg size 1200,800 font 'Sans,11' background rgb 'white'\nset output '{}'\n",
-                        layout::kPlotSvg.name);
+  script += fmt::format("set terminal svg size 1200,800 font 'Sans,11' background rgb 'white'\nset output '{}.svg'\n",
+                        stem);
   script += body;
-  const auto path = dir / layout::kPlotScript.name;
+  const auto path = dir / (stem + ".gp");
   write_file_atomic(path, script);
   run_gnuplot(path);
 }

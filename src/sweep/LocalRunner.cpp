@@ -222,7 +222,8 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
     std::string eta = "--";
     if (finished_now > 0 && left > 0) eta = duration_text(elapsed / finished_now * left);
     if (left == 0) eta = "0:00:00";
-    return fmt::format("sweep: {}/{} complete, {} running, {} failed, {} to do | {} elapsed, ETA {}", done, res.total,
+    return fmt::format("{}: {}/{} complete, {} running, {} failed, {} to do | {} elapsed, ETA {}", opt.label, done,
+                       res.total,
                        running.size(), res.failed + res.failed_before, left - static_cast<int>(running.size()),
                        duration_text(elapsed), eta);
   };
@@ -287,7 +288,7 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
       append_history(dir, "failed", fmt::format("not started: {}", e.what()));
       ++res.failed;
       res.failed_runs.push_back(i);
-      print(fmt::format("sweep: run {} [{}] {} FAILED to start: {}\n", run.index, axes_text(plan, run), run.id,
+      print(fmt::format("{}: run {} [{}] {} FAILED to start: {}\n", opt.label, run.index, axes_text(plan, run), run.id,
                         e.what()));
       return true;
     }
@@ -318,7 +319,7 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
       ++res.completed;
       if (!opt.redraw) {
         print(
-            fmt::format("sweep: run {} [{}] {} complete in {:.1f} s\n", run.index, axes_text(plan, run), run.id, wall));
+            fmt::format("{}: run {} [{}] {} complete in {:.1f} s\n", opt.label, run.index, axes_text(plan, run), run.id, wall));
       }
       return;
     }
@@ -344,7 +345,7 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
     append_history(dir, "failed", fmt::format("pid={} {}", pid, why));
     ++res.failed;
     res.failed_runs.push_back(a.position);
-    print(fmt::format("sweep: run {} [{}] {} FAILED ({}); log: {}\n", run.index, axes_text(plan, run), run.id, why,
+    print(fmt::format("{}: run {} [{}] {} FAILED ({}); log: {}\n", opt.label, run.index, axes_text(plan, run), run.id, why,
                       log.string()));
   };
 
@@ -376,7 +377,7 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
                                std::chrono::duration<double>(now - d.first_busy).count() > opt.busy_grace_s;
           if (give_up) {
             ++res.busy;
-            print(fmt::format("sweep: run {} {} is being run by another process; left to it\n", runs[d.position].index,
+            print(fmt::format("{}: run {} {} is being run by another process; left to it\n", opt.label, runs[d.position].index,
                               runs[d.position].id));
           } else {
             d.next_try = now + std::chrono::milliseconds(500);

@@ -19,6 +19,7 @@ struct LocalOptions {
   std::filesystem::path exe;     // substituted for {exe}
   std::FILE* progress = stderr;  // progress and per-run events; nullptr: silent
   bool redraw = false;           // progress as one redrawn line (a terminal) instead of log lines
+  std::string label = "sweep";   // first word of the progress lines
   double busy_grace_s = 10.0;    // how long to wait for runs claimed by another process
 };
 

@@ -1,5 +1,6 @@
 granclock_add_test(test_config_file SOURCES test_config_file.cpp LIBS granclock::io LABELS io)
 granclock_add_test(test_counts_csv SOURCES test_counts_csv.cpp LIBS granclock::io LABELS io)
+granclock_add_test(test_crossings_csv SOURCES test_crossings_csv.cpp LIBS granclock::io LABELS io)
 
 # test_xyz_snapshot reads an MD snapshot with ASE (python3-ase, scripts/install-deps). Debian's
 # package installs into /usr/bin/python3's dist-packages, which another python3 earlier on PATH

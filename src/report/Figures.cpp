@@ -1,0 +1,162 @@
+#include "report/Figures.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <numeric>
+
+#include "io/ConfigFile.hpp"
+#include "io/Plot.hpp"
+
+namespace granclock::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string rel(const std::string& file) {
+  return std::string(kFigureDir) + "/" + file;
+}
+
+FigureFiles files_of(const std::string& stem) {
+  return {rel(stem + ".png"), {rel(stem + ".svg"), rel(stem + ".csv"), rel(stem + ".gp")}};
+}
+
+struct StateStyle {
+  const char* state;
+  int point_type;
+  const char* colour;
+  double size;
+};
+// The paper's three states and ours; HOM green, ASY black, OSC red, undecided grey.
+constexpr StateStyle kStates[] = {{"ASY", 5, "black", 1.8},
+                                  {"HOM", 7, "forest-green", 1.9},
+                                  {"OSC", 9, "red", 2.3},
+                                  {"undecided", 6, "gray50", 1.8}};
+// Linear stability of the homogeneous state, drawn as large pale squares behind the states.
+constexpr StateStyle kStability[] = {{"clustering", 5, "#d9d9d9", 3.6}, {"oscillation", 5, "#ffd8a8", 3.6}};
+
+std::string layer_plots(const std::string& data, const std::string& model, const std::vector<StatePoint>& pts,
+                        const StateStyle* styles, std::size_t n, const std::string& title_prefix) {
+  std::string plots;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& st = styles[i];
+    if (std::none_of(pts.begin(), pts.end(), [&](const StatePoint& p) { return p.state == st.state; })) continue;
+    plots += fmt::format(
+        "{}'{}' skip 1 using (strcol(1) eq '{}' && strcol(4) eq '{}' ? $2 : NaN):3 with points pt {} ps {} "
+        "lc rgb '{}' title '{}{}'",
+        plots.empty() ? "" : ", \\\n     ", data, model, st.state, st.point_type, st.size, st.colour, title_prefix,
+        st.state);
+  }
+  return plots;
+}
+
+}  // namespace
+
+std::string gnuplot_quoted(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) q += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  return q + "\"";
+}
+
+void draw_gnuplot(const fs::path& report_dir, const std::string& stem, const std::string& header_comment,
+                  const std::string& body, int width, int height) {
+  const fs::path dir = report_dir / kFigureDir;
+  fs::create_directories(dir);
+  std::string script = header_comment;
+  script += fmt::format("set terminal pngcairo size {},{} font 'Sans,11'\nset output '{}.png'\n", width, height, stem);
+  script += body + "\nunset output\n";
+  script += fmt::format("set terminal svg size {},{} font 'Sans,11' background rgb 'white'\nset output '{}.svg'\n",
+                        width, height, stem);
+  script += body + "\n";
+  write_file_atomic(dir / (stem + ".gp"), script);
+  run_gnuplot(dir / (stem + ".gp"));
+}
+
+FigureFiles counts_figure(const fs::path& report_dir, const fs::path& counts_csv, const std::string& stem,
+                          const std::string& title, int K) {
+  const fs::path dir = report_dir / kFigureDir;
+  fs::create_directories(dir);
+  fs::copy_file(counts_csv, dir / (stem + ".csv"), fs::copy_options::overwrite_existing);
+  plot_counts_file(dir, stem + ".csv", stem, title, K);
+  return files_of(stem);
+}
+
+FigureFiles phase_diagrams_figure(const fs::path& report_dir, const std::string& stem,
+                                  const std::vector<StatePoint>& md, const std::vector<StatePoint>& flux,
+                                  const std::vector<StatePoint>& stability, const std::string& md_title,
+                                  const std::string& flux_title) {
+  const std::string data = stem + ".csv";
+  std::string csv = "model,v_prime,phi_h,state\n";
+  double vmin = 0.3, vmax = 1.5;
+  for (const auto* set : {&md, &flux, &stability}) {
+    const char* model = set == &md ? "md" : set == &flux ? "flux" : "stability";
+    for (const auto& p : *set) {
+      csv += fmt::format("{},{},{},{}\n", model, p.v_prime, p.phi_h, p.state);
+      vmin = std::min(vmin, p.v_prime);
+      vmax = std::max(vmax, p.v_prime);
+    }
+  }
+  fs::create_directories(report_dir / kFigureDir);
+  write_file_atomic(report_dir / kFigureDir / data, csv);
+  const std::string axes = fmt::format(
+      "set datafile separator ','\nset grid\nset xrange [{}:{}]\nset yrange [0.03:0.67]\n"
+      "set xlabel \"driving velocity v'\"\nset ylabel 'heavy fraction {{/Symbol F}}_h'\n"
+      "set key outside below horizontal\n",
+      vmin - 0.05, vmax + 0.05);
+  std::string body = axes + "set multiplot layout 1,2\n";
+  body += fmt::format("set title {} noenhanced\n", gnuplot_quoted(md_title));
+  const std::string md_plots = layer_plots(data, "md", md, kStates, std::size(kStates), "");
+  body += md_plots.empty() ? "set label 1 'no MD point complete yet' at graph 0.3, 0.5\nplot NaN notitle\nunset label 1\n"
+                           : "plot " + md_plots + "\n";
+  body += fmt::format("set title {} noenhanced\n", gnuplot_quoted(flux_title));
+  std::string flux_plots = layer_plots(data, "stability", stability, kStability, std::size(kStability),
+                                       "homogeneous state linearly unstable: ");
+  const std::string states = layer_plots(data, "flux", flux, kStates, std::size(kStates), "");
+  if (!states.empty()) flux_plots += (flux_plots.empty() ? "" : ", \\\n     ") + states;
+  body += flux_plots.empty() ? "plot NaN notitle\n" : "plot " + flux_plots + "\n";
+  body += "unset multiplot\n";
+  draw_gnuplot(report_dir, stem,
+               "# Fig. 1(d): MD phase diagram (left) and the deterministic flux model's (right), same axes.\n"
+               "# Data: " + data + " (model, v', phi_h, state).\n",
+               body, 1400, 640);
+  return files_of(stem);
+}
+
+FigureFiles dwell_figure(const fs::path& report_dir, const std::string& stem, const std::vector<DwellSeries>& series) {
+  const std::string data = stem + ".csv";
+  std::string csv = "source,dwell,dwell_over_mean,ecdf\n";
+  std::string plots;
+  static const char* colours[] = {"red", "blue", "black", "dark-green"};
+  int k = 0;
+  for (const auto& s : series) {
+    if (s.dwell.empty()) continue;
+    std::string label = s.label;  // a CSV field
+    std::replace(label.begin(), label.end(), ',', ';');
+    auto d = s.dwell;
+    std::sort(d.begin(), d.end());
+    const double mean = std::accumulate(d.begin(), d.end(), 0.0) / static_cast<double>(d.size());
+    for (std::size_t i = 0; i < d.size(); ++i)
+      csv += fmt::format("{},{},{},{}\n", label, d[i], d[i] / mean, double(i + 1) / static_cast<double>(d.size()));
+    plots += fmt::format(
+        "{}'{}' skip 1 using (strcol(1) eq {} ? $3 : NaN):4 with steps lw 2 lc rgb '{}' title {} noenhanced",
+        plots.empty() ? "" : ", \\\n     ", data, gnuplot_quoted(label), colours[k % 4],
+        gnuplot_quoted(fmt::format("{} ({} dwells, mean {:.0f})", label, d.size(), mean)));
+    ++k;
+  }
+  fs::create_directories(report_dir / kFigureDir);
+  write_file_atomic(report_dir / kFigureDir / data, csv);
+  std::string body =
+      "set datafile separator ','\nset grid\nset key right bottom\nset xrange [0:4]\nset yrange [0:1.05]\n"
+      "set xlabel 'dwell time / mean dwell time'\nset ylabel 'fraction of dwells shorter'\n"
+      "set samples 400\nplot ";
+  body += plots.empty() ? "1 - exp(-x) lw 1.5 dt 2 lc rgb 'gray40' title 'memoryless: 1 - exp(-x)'\n"
+                        : plots + ", \\\n     1 - exp(-x) lw 1.5 dt 2 lc rgb 'gray40' title 'memoryless: 1 - exp(-x)'\n";
+  draw_gnuplot(report_dir, stem,
+               "# Dwell-time distributions (empirical CDF of dwell / mean dwell) of the MD and the flux model.\n"
+               "# Data: " + data + ".\n",
+               body, 900, 560);
+  return files_of(stem);
+}
+
+}  // namespace granclock::report

@@ -1,0 +1,500 @@
+#include "report/ReproduceReport.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+#include "io/ConfigFile.hpp"
+#include "render/CellRender.hpp"
+#include "render/XyzSnapshot.hpp"
+#include "report/Figures.hpp"
+#include "report/FluxModelTest.hpp"
+
+namespace granclock::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string verdict_cell(Verdict v) {
+  return fmt::format("**{}**", to_string(v));
+}
+
+std::vector<int> steps_of(const RunResult& r) {
+  if (!r.complete || !r.summary.contains("steps")) return {};
+  return r.summary["steps"].get<std::vector<int>>();
+}
+
+std::vector<double> dwell_of(const RunResult& r) {
+  if (!r.complete || !r.summary.contains("dwell_times")) return {};
+  return r.summary["dwell_times"].get<std::vector<double>>();
+}
+
+std::string state_of(const RunResult& r) {
+  return r.complete ? r.summary.value("state", std::string("undecided")) : std::string("pending");
+}
+
+std::string sequence_text(const RunResult& r, std::size_t max_items = 40) {
+  if (!r.complete || !r.summary.contains("sequence") || r.summary["sequence"].empty()) return "–";
+  std::string s;
+  std::size_t n = 0;
+  for (const auto& c : r.summary["sequence"]) {
+    if (n++ == max_items) {
+      s += "-…";
+      break;
+    }
+    s += (s.empty() ? "" : "-") + std::to_string(c.get<int>());
+  }
+  return s;
+}
+
+std::string num_or_dash(const nlohmann::json& j, const char* key, const char* f = "{:.3g}") {
+  if (!j.contains(key) || j[key].is_null()) return "–";
+  return fmt::format(fmt::runtime(f), j[key].get<double>());
+}
+
+// The MD run of md_states that oscillates (the middle velocity of the spec), else the one with the most switches.
+const RunResult* oscillating_state_run(const ReproduceData& d) {
+  const RunResult* best = nullptr;
+  for (const auto& r : d.md_states) {
+    if (!r.complete) continue;
+    if (state_of(r) == "OSC") return &r;
+    if (!best || r.summary.value("switches", 0) > best->summary.value("switches", 0)) best = &r;
+  }
+  return best;
+}
+
+std::vector<StatePoint> points_at(const std::vector<StatePoint>& pts, double phi) {
+  std::vector<StatePoint> out;
+  for (const auto& p : pts)
+    if (std::abs(p.phi_h - phi) < 1e-9) out.push_back(p);
+  return out;
+}
+
+// Every complete MD run: states, the grid and the states sweep.
+std::vector<const RunResult*> all_md_runs(const ReproduceData& d) {
+  std::vector<const RunResult*> out;
+  for (const auto* set : {&d.md_states, &d.md_grid})
+    for (const auto& r : *set)
+      if (r.complete) out.push_back(&r);
+  return out;
+}
+
+StepStats md_step_stats(const ReproduceData& d) {
+  StepStats s;
+  for (const auto* r : all_md_runs(d))
+    if (state_of(*r) == "OSC") s += step_stats(steps_of(*r));
+  return s;
+}
+
+StepStats noisy_step_stats(const ReproduceData& d) {
+  StepStats s;
+  for (const auto& r : d.flux_noisy) s += step_stats(steps_of(r));
+  return s;
+}
+
+// ---- Fig. 2: snapshots of the oscillating run at its key moments.
+
+struct KeyMoment {
+  double t;
+  std::string what;
+};
+
+std::vector<KeyMoment> key_moments(const RunResult& r) {
+  std::vector<KeyMoment> m;
+  const auto& dis = r.summary.contains("dissolutions") ? r.summary["dissolutions"]["list"] : nlohmann::json::array();
+  const auto seq = r.summary.value("sequence", std::vector<int>{});
+  const auto num = [](const nlohmann::json& j, const char* k) {
+    return j.contains(k) && !j[k].is_null() ? j[k].get<double>() : std::nan("");
+  };
+  if (dis.size() >= 2 && seq.size() >= 3) {
+    const auto& d0 = dis[0];
+    const auto& d1 = dis[1];
+    m.push_back({num(d0, "t_full"), fmt::format("clustered in compartment {}", seq[0])});
+    m.push_back({num(d0, "t_light_half"), fmt::format("light spheres leaving compartment {}", seq[0])});
+    m.push_back({num(d1, "t_full"), fmt::format("the new cluster in compartment {}", seq[1])});
+    m.push_back({num(d1, "t_light_half"), fmt::format("light spheres leaving compartment {}", seq[1])});
+    m.push_back({dis.size() >= 3 ? num(dis[2], "t_full") : num(d1, "t_switch"),
+                 fmt::format("clustered in compartment {}", seq[2])});
+  } else {
+    const auto t = r.summary.value("t_analysed", std::vector<double>{0.0, 0.0});
+    for (int k = 0; k < 5; ++k)
+      m.push_back({t[0] + (t[1] - t[0]) * k / 4.0, "no switch in this run: evenly spaced moments"});
+  }
+  m.erase(std::remove_if(m.begin(), m.end(), [](const KeyMoment& k) { return std::isnan(k.t); }), m.end());
+  return m;
+}
+
+// The snapshot nearest to time t (snapshots every md.snapshot_every samples of run.dt_sample).
+fs::path nearest_snapshot(const RunResult& r, double t) {
+  const long long every = std::max<long long>(1, r.config.md.snapshot_every);
+  const double dt = r.config.run.dt_sample * static_cast<double>(every);
+  const long long n_last = static_cast<long long>(std::floor(r.config.run.t_end / dt + 1e-9));
+  const long long n = std::clamp<long long>(std::llround(t / dt), 0, n_last);
+  return r.out / "snapshots" / fmt::format("snapshot_{}.xyz", n * every);
+}
+
+void fig2_section(Document& doc, const fs::path& dir, const ReproduceData& d) {
+  doc.heading(2, "Fig. 2: snapshots of the oscillating state", "fig2");
+  const RunResult* r = oscillating_state_run(d);
+  if (!r || r->config.md.snapshot_every <= 0) {
+    doc.paragraph("No MD run of the three states is complete yet, so there are no snapshots to show.");
+    return;
+  }
+  const auto moments = key_moments(*r);
+  const auto geometry = render::cell_geometry(r->config);
+  const double Lx = r->config.cell.Lx;
+  const int K = r->config.cell.K;
+  doc.paragraph(fmt::format(
+      "The {} run ({}, state {}), rendered with POV-Ray: light spheres red, heavy blue; the partition walls are "
+      "the translucent panes, their window slots ({} ≤ z ≤ {}) the openings. The moments are taken from the "
+      "run's own analysis: when a cluster was fullest, when half of its light spheres had left, and the next "
+      "cluster.",
+      r->label, fmt::format("φ_h = {:g}, v' = {:g}", r->config.gas.phi_h, r->config.drive.v_prime), state_of(*r),
+      r->config.cell.window_h, r->config.cell.window_h + r->config.cell.window_H));
+  std::string csv = "frame,t,id,species,x,y,z\n";
+  char letter = 'a';
+  for (const auto& m : moments) {
+    const fs::path snap = nearest_snapshot(*r, m.t);
+    if (!fs::exists(snap)) {
+      doc.paragraph(fmt::format("({}) t ≈ {:.0f}: snapshot {} missing.", letter, m.t, snap.filename().string()));
+      ++letter;
+      continue;
+    }
+    const auto s = render::read_xyz_snapshot(snap);
+    std::vector<int> nl(static_cast<std::size_t>(K)), nh(static_cast<std::size_t>(K));
+    for (const auto& sp : s.spheres) {
+      const int c = std::clamp(static_cast<int>(std::floor(sp.position[0] / Lx)), 0, K - 1);
+      (sp.species == 0 ? nl : nh)[static_cast<std::size_t>(c)]++;
+      csv += fmt::format("{},{},{},{},{},{},{}\n", letter, s.time, sp.id, sp.species == 0 ? "light" : "heavy",
+                         sp.position[0], sp.position[1], sp.position[2]);
+    }
+    const std::string stem = fmt::format("fig2{}", letter);
+    render::RenderOptions opt;
+    opt.width = 1200;
+    opt.height = 560;
+    render::render_cell(geometry, s.spheres, opt, dir / kFigureDir / (stem + ".png"));
+    std::string counts;
+    for (int k = 0; k < K; ++k)
+      counts += fmt::format("{}{}: {} + {}", k ? ", " : "", k + 1, nl[std::size_t(k)], nh[std::size_t(k)]);
+    doc.figure({std::string(kFigureDir) + "/" + stem + ".png",
+                {std::string(kFigureDir) + "/" + stem + ".pov", std::string(kFigureDir) + "/fig2_spheres.csv"}},
+               fmt::format("Fig. 2({}). t = {:.0f}: {}. Light + heavy spheres per compartment: {}.", letter, s.time,
+                           m.what, counts));
+    ++letter;
+  }
+  write_file_atomic(dir / kFigureDir / "fig2_spheres.csv", csv);
+}
+
+// The oscillating v' of a set of points at phi_h ("none" when none oscillates).
+std::string osc_velocities(const std::vector<StatePoint>& pts, double phi) {
+  std::string s;
+  for (const auto& p : points_at(pts, phi))
+    if (p.state == "OSC") s += (s.empty() ? "" : ", ") + fmt::format("{:g}", p.v_prime);
+  return s.empty() ? "none" : s;
+}
+
+std::string range_text(std::vector<double> v, const char* f = "{:.2g}") {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  if (v.empty()) return "–";
+  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  return fmt::format(fmt::runtime(std::string(f) + " – " + f), *lo, *hi);
+}
+
+void beyond_section(Document& doc, const fs::path& dir, const ReproduceData& d) {
+  doc.heading(2, "Beyond the paper: the flux model against the MD", "beyond");
+  doc.paragraph(
+      "The flux model assumes that the flux out of a compartment through one window is F_i(N_l, N_h) of Eq. (2), "
+      "with one temperature for both species from the energy balance Eq. (3). The MD measures both: every window "
+      "crossing is in `crossings.csv`, and the content of each compartment changes only through them, so the "
+      "flux per sphere at a given content is the number of crossings out of compartments holding that content "
+      "divided by the time they held it (binned by N = N_l + N_h; errors: the larger of the Poisson and a "
+      "20-block error). The temperature of a compartment is the mean kinetic energy of all its spheres.");
+  std::vector<FluxComparison> runs;
+  for (const auto& r : d.md_states) {
+    if (!r.complete) continue;
+    runs.push_back(compare_flux_model(r.out, r.config,
+                                      fmt::format("v' = {:g} ({})", r.config.drive.v_prime, state_of(r))));
+  }
+  if (runs.empty()) {
+    doc.paragraph("No MD run of the three states is complete yet.");
+    return;
+  }
+  std::vector<std::vector<std::string>> rows;
+  std::vector<double> all_T;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const auto& fc = runs[k];
+    std::vector<double> light, heavy;
+    for (const auto& r : fc.rows) {
+      light.push_back(r.light / r.model_light);
+      heavy.push_back(r.heavy > 0 ? r.heavy / r.model_heavy : std::nan(""));
+    }
+    all_T.push_back(fc.T_ratio);
+    rows.push_back({fmt::format("{} {}", k, fc.label), std::to_string(fc.crossings), std::to_string(fc.rows.size()),
+                    fmt::format("{:.2f}", fc.T_ratio),
+                    fmt::format("{:.3g} / {:.3g}", fc.T_light_window, fc.T_heavy_window), range_text(light),
+                    range_text(heavy)});
+  }
+  doc.table({"run", "crossings", "N bins", "T_MD / T_Eq.3", "T_light / T_heavy at the window", "light flux MD / Eq. 2",
+             "heavy flux MD / Eq. 2"},
+            rows);
+  doc.figure(flux_comparison_figure(dir, "beyond_flux_model", runs),
+             "Window flux per sphere (light, heavy) and compartment temperature against the number of spheres in the "
+             "compartment: MD (points with errors), the flux model (solid: Eq. 2 with the temperature of Eq. 3) and "
+             "Eq. 2 at the temperature measured in the MD (dashed).");
+  // Sentences from the numbers, so that they say what this run found.
+  int hotter_heavy = 0, with_both = 0;
+  for (const auto& fc : runs) {
+    if (std::isnan(fc.T_light_window) || std::isnan(fc.T_heavy_window)) continue;
+    ++with_both;
+    hotter_heavy += fc.T_heavy_window > fc.T_light_window ? 1 : 0;
+  }
+  std::string found = fmt::format(
+      "In these runs the MD's compartment temperature is {} times the flux model's at the same content (1 would "
+      "be agreement).",
+      range_text(all_T, "{:.2f}"));
+  if (with_both > 0) {
+    found += fmt::format(
+        " At the window height the heavy spheres are {} than the light ones in {} of {} runs (per-species "
+        "temperatures from `profiles.csv`); the model assumes one temperature for both.",
+        hotter_heavy * 2 > with_both ? "hotter" : "not hotter", hotter_heavy * 2 > with_both ? hotter_heavy
+                                                                                             : with_both - hotter_heavy,
+        with_both);
+  }
+  doc.paragraph(found);
+  // A correction the data suggest: spheres of radius r pass a window of height H only with their centre in
+  // [h + r, h + H - r] (docs/MODEL.md): H -> H - 2r.
+  if (!d.flux_points_h4.empty()) {
+    doc.paragraph(fmt::format(
+        "A first correction: a sphere of radius r passes only with its centre in [h + r, h + H − r], i.e. H → H − 2r "
+        "in Eq. (2). Oscillating v' at φ_h = 0.2 (each on its own grid): flux model with H = 6: {}; with H = 4: {}; "
+        "MD: {}.",
+        osc_velocities(d.flux_points, 0.2), osc_velocities(d.flux_points_h4, 0.2),
+        osc_velocities([&] {
+          auto pts = state_points(d.md_grid);
+          const auto st = state_points(d.md_states);
+          pts.insert(pts.end(), st.begin(), st.end());
+          return pts;
+        }(), 0.2)));
+  }
+}
+
+std::string run_row_state(const RunResult& r) {
+  if (!r.complete) return "pending";
+  return fmt::format("{} ({} switches)", state_of(r), r.summary.value("switches", 0));
+}
+
+}  // namespace
+
+std::vector<StatePoint> state_points(const std::vector<RunResult>& runs) {
+  std::vector<StatePoint> pts;
+  for (const auto& r : runs) pts.push_back({r.config.drive.v_prime, r.config.gas.phi_h, state_of(r)});
+  return pts;
+}
+
+std::vector<ClaimRow> evaluate_claims(const ReproduceData& d) {
+  std::vector<ClaimRow> rows;
+  auto md_pts = state_points(d.md_grid);
+  auto states_pts = state_points(d.md_states);
+  std::vector<StatePoint> at_02 = points_at(md_pts, 0.2);
+  at_02.insert(at_02.end(), states_pts.begin(), states_pts.end());
+  rows.push_back({"MD: three states, ASY, HOM and OSC, at φ_h = 0.2 as v' varies (Fig. 1a–c)", three_states(at_02)});
+  rows.push_back({"MD: the OSC threshold in v' falls as φ_h grows over 0.1–0.3 (Fig. 1d)",
+                  threshold_falls(md_pts, {0.1, 0.2, 0.3})});
+  rows.push_back({"MD: no oscillation for φ_h > 0.5 (Fig. 1d)", no_oscillation_above(md_pts, 0.5)});
+  int light_first = 0, decided = 0;
+  for (const auto* r : all_md_runs(d)) {
+    if (!r->summary.contains("dissolutions")) continue;
+    light_first += r->summary["dissolutions"].value("light_half_first", 0);
+    decided += r->summary["dissolutions"].value("decided", 0);
+  }
+  rows.push_back({"MD: light spheres leave a cluster before the heavy ones (Fig. 2)",
+                  light_leave_first(light_first, decided)});
+  rows.push_back({"Flux model: deterministic, it oscillates in a fixed cyclic order (Fig. 3a)",
+                  deterministic_ordered(state_of(d.flux_det), step_stats(steps_of(d.flux_det)))});
+  rows.push_back({"Flux model: the direction of the cycle is set by the initial asymmetry",
+                  direction_from_asymmetry(steps_of(d.flux_det), steps_of(d.flux_reversed))});
+  rows.push_back({"Flux model: with noise (K = 2.8) the order becomes irregular like the MD's (Fig. 3b)",
+                  noise_irregular_like_md(noisy_step_stats(d), md_step_stats(d))});
+  rows.push_back({"Flux model: its OSC threshold falls with φ_h over 0.1–0.3 (the MD claim, on the model)",
+                  threshold_falls(d.flux_points, {0.1, 0.2, 0.3})});
+  rows.push_back({"Flux model: no oscillation for φ_h > 0.5 (the MD claim, on the model)",
+                  no_oscillation_above(d.flux_points, 0.5)});
+  return rows;
+}
+
+Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
+  fs::create_directories(dir / kFigureDir);
+  Document doc("Irregular oscillation of a bidisperse granular gas in three cyclic compartments: a reproduction");
+  const auto& base = d.md_states.empty() ? d.flux_det.config : d.md_states.front().config;
+  int md_done = 0;
+  for (const auto& r : d.md_grid) md_done += r.complete ? 1 : 0;
+  int states_done = 0;
+  for (const auto& r : d.md_states) states_done += r.complete ? 1 : 0;
+
+  doc.paragraph(
+      "This report re-runs the study *Irregular oscillation of bi-disperse granular gas in cyclic three "
+      "compartments* (Chinese Physics Letters): an event-driven molecular dynamics (MD) of inelastic hard "
+      "spheres under gravity in a cyclic cell of three compartments joined by windows, and the flux model that "
+      "is meant to explain it, deterministic and with noise. Each claim of the paper is checked against the data "
+      "below, figure by figure.");
+  doc.list({fmt::format("**Scale**: `{}`. {}", d.scale.name, d.scale.summary),
+            fmt::format("**MD runs complete**: the three states {} of {}, the phase diagram {} of {} points{}.",
+                        states_done, d.md_states.size(), md_done, d.md_grid.size(),
+                        d.md_note.empty() ? "" : " (" + d.md_note + ")"),
+            fmt::format("**Cell**: K = {} compartments on a ring, each {:g} × {:g} (units of the sphere radius r), "
+                        "windows at h = {:g}, H = {:g} over the full wall width; N0 = {} spheres, m_h/m_l = {:g}, "
+                        "e = e_w = {:g}, saw-tooth floor of speed 2 v' (units: r = m_l = g = 1).",
+                        base.cell.K, base.cell.Lx, base.cell.Ly, base.cell.window_h, base.cell.window_H, base.gas.N0,
+                        base.gas.mass_ratio, base.gas.e, base.gas.e_wall),
+            fmt::format("**Made by** granclock {} on {}, {} workers, started {} UTC, wall time {:.0f} s.", d.version,
+                        d.machine, d.jobs, d.started, d.wall_seconds),
+            fmt::format("**Re-run**: `{}` (the MD runs are sweeps under `sweeps/`: an interrupted report resumes "
+                        "where it stopped).",
+                        d.command)});
+
+  // ---- Claims.
+  doc.heading(2, "The paper's claims", "claims");
+  doc.paragraph(
+      "Each verdict follows from the data by a stated rule: **reproduced** when the data show it, **not "
+      "reproduced** when they contradict it, **not determined** when there are too few data (points pending or "
+      "undecided, too few switches, a grid too coarse).");
+  std::vector<std::vector<std::string>> claim_rows;
+  int k = 1;
+  for (const auto& c : evaluate_claims(d))
+    claim_rows.push_back({std::to_string(k++), c.claim, c.result.found, verdict_cell(c.result.verdict)});
+  doc.table({"#", "claim", "found here", "verdict"}, claim_rows);
+  doc.paragraph(
+      "Rules: the OSC threshold at a given φ_h lies between the highest ASY v' and the lowest OSC v' of the grid; "
+      "it falls when these intervals are strictly ordered. Light-first uses a sign test (p < 0.05) over every "
+      "cluster dissolution of every MD run. The order comparison pools the step pairs of all oscillating MD runs "
+      "and of all noisy flux-model seeds (two-proportion z test: |z| < 2 agree, |z| > 3 disagree).");
+
+  // ---- Fig. 1(a-c).
+  doc.heading(2, "Fig. 1(a–c): the three states of the MD", "fig1");
+  doc.paragraph(fmt::format(
+      "Number of light (top) and heavy (bottom) spheres per compartment (1 black, 2 red, 3 blue) at φ_h = 0.2, "
+      "all spheres starting in compartment 1; the analysis skips t < {:g}.",
+      d.scale.md_states.t_skip));
+  std::vector<std::vector<std::string>> state_rows;
+  const char* letters = "abc";
+  for (std::size_t i = 0; i < d.md_states.size(); ++i) {
+    const auto& r = d.md_states[i];
+    state_rows.push_back({r.label, run_row_state(r), r.complete ? num_or_dash(r.summary, "clustered_fraction") : "–",
+                          r.complete ? num_or_dash(r.summary, "mean_max_fraction") : "–", sequence_text(r)});
+    if (!r.complete) continue;
+    const std::string stem = fmt::format("fig1{}_md_v{:g}", letters[i % 3], r.config.drive.v_prime);
+    doc.figure(counts_figure(dir, r.out / "counts.csv", stem,
+                             fmt::format("MD, phi_h = {:g}, v' = {:g}: {}", r.config.gas.phi_h, r.config.drive.v_prime,
+                                         state_of(r)),
+                             r.config.cell.K),
+               fmt::format("Fig. 1({}). MD at v' = {:g}: {}.", letters[i % 3], r.config.drive.v_prime,
+                           run_row_state(r)));
+  }
+  doc.table({"run", "state", "clustered fraction", "mean largest share", "cluster sequence"}, state_rows);
+
+  // ---- Fig. 1(d).
+  doc.heading(2, "Fig. 1(d): phase diagram", "fig1d");
+  const auto md_pts = state_points(d.md_grid);
+  std::vector<StatePoint> md_done_pts;
+  for (const auto& p : md_pts)
+    if (p.state != "pending") md_done_pts.push_back(p);
+  doc.figure(phase_diagrams_figure(dir, "fig1d_phase_diagrams", md_done_pts, d.flux_points, d.stability_points,
+                                   fmt::format("MD: {} of {} points, t = {:g}", md_done, d.md_grid.size(),
+                                               d.scale.md_grid.t_end),
+                                   fmt::format("flux model (deterministic), v' step {:g}", d.flux_v_step)),
+             fmt::format("Fig. 1(d). States over the driving v' and the heavy fraction φ_h: the MD (left, {} of {} "
+                         "points complete, one run each, t_end = {:g}) and the deterministic flux model (right). "
+                         "Pale squares behind the flux model's states: where the homogeneous state is linearly "
+                         "unstable (grey: to clustering, orange: to oscillation).",
+                         md_done, d.md_grid.size(), d.scale.md_grid.t_end));
+
+  // ---- Fig. 2.
+  fig2_section(doc, dir, d);
+
+  // ---- Fig. 3.
+  doc.heading(2, "Fig. 3: the flux model, deterministic and with noise", "fig3");
+  doc.paragraph(d.fig3_choice);
+  if (d.flux_det.complete) {
+    doc.figure(counts_figure(dir, d.flux_det.out / "counts.csv", "fig3a_flux_deterministic",
+                             fmt::format("flux model, deterministic, v' = {:g}", d.flux_det.config.drive.v_prime),
+                             d.flux_det.config.cell.K),
+               fmt::format("Fig. 3(a). Deterministic flux model (RK4): {}; cluster sequence {}.",
+                           run_row_state(d.flux_det), sequence_text(d.flux_det)));
+  }
+  if (!d.flux_noisy.empty() && d.flux_noisy.front().complete) {
+    const auto& n = d.flux_noisy.front();
+    doc.figure(counts_figure(dir, n.out / "counts.csv", "fig3b_flux_noisy",
+                             fmt::format("flux model with noise K = {:g}, seed {}", n.config.flux.noise_K,
+                                         n.config.run.seed),
+                             n.config.cell.K),
+               fmt::format("Fig. 3(b). Flux model with white noise, K_i = {:g} (seed {}): {}; cluster sequence {}.",
+                           n.config.flux.noise_K, n.config.run.seed, run_row_state(n), sequence_text(n)));
+  }
+
+  // ---- Clustering order.
+  doc.heading(2, "Clustering order: MD, noisy and deterministic flux model", "order");
+  doc.paragraph(
+      "On a ring of three compartments each switch of the cluster is a step +1 or −1; a fixed cyclic order never "
+      "reverses, a random one reverses half of the time. Dwell time: the time between successive switches.");
+  std::vector<std::vector<std::string>> order_rows;
+  std::vector<DwellSeries> dwell;
+  const auto order_row = [&](const std::string& who, const RunResult& r) {
+    const auto s = step_stats(steps_of(r));
+    const auto dw = dwell_of(r);
+    order_rows.push_back({who, state_of(r), sequence_text(r, 30),
+                          s.pairs ? fmt::format("{}/{} = {:.2f}", s.reversals, s.pairs, double(s.reversals) / s.pairs)
+                                  : "–",
+                          dw.empty() ? "–" : fmt::format("{:.0f}", std::accumulate(dw.begin(), dw.end(), 0.0) /
+                                                                      static_cast<double>(dw.size()))});
+  };
+  DwellSeries md_dw{"MD (oscillating runs)", {}}, noisy_dw{"flux model with noise", {}},
+      det_dw{"deterministic flux model", {}};
+  for (const auto* r : all_md_runs(d)) {
+    if (state_of(*r) != "OSC") continue;
+    order_row(fmt::format("MD, φ_h = {:g}, v' = {:g}", r->config.gas.phi_h, r->config.drive.v_prime), *r);
+    const auto dw = dwell_of(*r);
+    md_dw.dwell.insert(md_dw.dwell.end(), dw.begin(), dw.end());
+  }
+  if (md_dw.dwell.empty() && oscillating_state_run(d)) order_row("MD (no run oscillates)", *oscillating_state_run(d));
+  for (const auto& r : d.flux_noisy) {
+    order_row(fmt::format("flux model, noise K = {:g}, seed {}", r.config.flux.noise_K, r.config.run.seed), r);
+    const auto dw = dwell_of(r);
+    noisy_dw.dwell.insert(noisy_dw.dwell.end(), dw.begin(), dw.end());
+  }
+  order_row("flux model, deterministic", d.flux_det);
+  order_row("flux model, deterministic, reversed asymmetry", d.flux_reversed);
+  det_dw.dwell = dwell_of(d.flux_det);
+  doc.table({"run", "state", "cluster sequence", "reversals / step pairs", "mean dwell"}, order_rows);
+  const auto ms = md_step_stats(d), ns = noisy_step_stats(d);
+  doc.paragraph(fmt::format(
+      "Pooled: MD {} reversals in {} step pairs, noisy flux model {} in {}. Dwell times are drawn as "
+      "distributions of dwell / mean dwell, with the exponential law of memoryless hopping for comparison.",
+      ms.reversals, ms.pairs, ns.reversals, ns.pairs));
+  doc.figure(dwell_figure(dir, "order_dwell_times", {md_dw, noisy_dw, det_dw}),
+             "Dwell-time distributions. A deterministic cycle has one dwell time (a step at 1); random hopping "
+             "between attractors gives a broad distribution.");
+
+  beyond_section(doc, dir, d);
+
+  // ---- Files.
+  doc.heading(2, "How this report was made", "files");
+  doc.list({"Every figure is a PNG with its SVG, its data (CSV) and the gnuplot script (or POV-Ray scene) that "
+            "drew it, in `figures/`; re-draw one with `cd figures && gnuplot NAME.gp`.",
+            "MD runs: `sweeps/md_states/` and `sweeps/md_phase_diagram/` (one directory per run, with its "
+            "`config.toml`, `counts.csv`, `crossings.csv`, `profiles.csv`, `summary.json`); the plans in `plans/`.",
+            "Flux-model runs: `flux/` (each with its `config.toml`; re-run one with `granclock flux "
+            "flux/NAME/config.toml --out NEW`).",
+            "Definitions (states, switches, dwell times, the cluster threshold f_c = " +
+                fmt::format("{:g}", base.analysis.f_c) +
+                "): the project's docs/MODEL.md and docs/RESULTS.md."});
+
+  write_file_atomic(dir / "report.md", doc.markdown());
+  write_file_atomic(dir / "index.html", doc.html());
+  return doc;
+}
+
+}  // namespace granclock::report

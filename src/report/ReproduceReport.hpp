@@ -1,0 +1,62 @@
+#pragma once
+// The report of `granclock reproduce`: from the runs it made (flux model, MD sweeps), the figures
+// of the paper, the claims table decided from the data, the clustering order, and tests of the
+// flux model against the MD, written as DIR/index.html and DIR/report.md (one Document).
+// Gathering (running things) is the command's job (cli/ReproduceCommand.cpp); this only reads.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/Config.hpp"
+#include "report/Claims.hpp"
+#include "report/Document.hpp"
+#include "report/ReproduceScale.hpp"
+
+namespace granclock::report {
+
+struct RunResult {
+  std::string label;          // e.g. "v' = 0.65"
+  std::filesystem::path out;  // the run's output directory (counts.csv, summary.json, ...)
+  bool complete = false;      // summary.json present (sweep runs: marked complete)
+  nlohmann::json summary;     // when complete
+  Config config;              // the run's resolved configuration
+};
+
+struct ReproduceData {
+  ReproduceScale scale;
+  std::string command;   // the command that re-runs this report
+  std::string version;   // granclock --version text
+  std::string machine;   // CPU and cores
+  std::string started;   // UTC time
+  double wall_seconds = 0;
+  int jobs = 1;
+  // Flux model.
+  std::vector<StatePoint> flux_points;       // deterministic scan
+  std::vector<StatePoint> stability_points;  // homogeneous-state prediction on the same grid
+  std::vector<StatePoint> flux_points_h4;    // the same scan at phi_h = 0.2 with the window H - 2r
+  double flux_v_step = 0.05;
+  std::string fig3_choice;                   // how Fig. 3's v' was chosen
+  RunResult flux_det, flux_reversed;
+  std::vector<RunResult> flux_noisy;         // seed 1 first (Fig. 3b)
+  // MD.
+  std::vector<RunResult> md_states;          // in the order of scale.md_states.v_prime
+  std::vector<RunResult> md_grid;            // every run of the phase-diagram sweep, complete or not
+  std::string md_note;                       // e.g. how the runs were executed (local, Slurm)
+};
+
+// The claims table rows (claim, what was found, verdict), in the report's order.
+struct ClaimRow {
+  std::string claim;
+  ClaimResult result;
+};
+[[nodiscard]] std::vector<ClaimRow> evaluate_claims(const ReproduceData& data);
+
+// Writes every figure into DIR/figures and DIR/index.html + DIR/report.md; returns the document
+// (its referenced_files() all exist below DIR afterwards).
+Document write_reproduce_report(const std::filesystem::path& dir, const ReproduceData& data);
+
+// Phase-diagram points of a set of runs (state "pending" for runs not complete).
+[[nodiscard]] std::vector<StatePoint> state_points(const std::vector<RunResult>& runs);
+
+}  // namespace granclock::report

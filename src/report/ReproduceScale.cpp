@@ -1,0 +1,101 @@
+#include "report/ReproduceScale.hpp"
+
+#include <fmt/format.h>
+
+#include "core/ConfigKeys.hpp"
+
+namespace granclock::report {
+
+namespace {
+
+// v' of the three MD states at phi_h = 0.2 (docs/RESULTS.md): ASY, OSC, HOM.
+const std::vector<double> kStateVelocities{0.6, 0.65, 0.8};
+
+std::string toml_list(const std::vector<double>& v) {
+  std::string s;
+  for (double x : v) s += fmt::format("{}{}", s.empty() ? "" : ", ", x);
+  return "[" + s + "]";
+}
+
+}  // namespace
+
+const std::vector<std::string>& scale_names() {
+  static const std::vector<std::string> names{"quick", "paper", "test"};
+  return names;
+}
+
+ReproduceScale reproduce_scale(const std::string& name) {
+  ReproduceScale s;
+  s.name = name;
+  s.md_states.name = "md_states";
+  s.md_states.description = "MD at phi_h = 0.2: ASY, OSC and HOM (Fig. 1a-c, Fig. 2)";
+  s.md_states.v_prime = kStateVelocities;
+  s.md_states.phi_h = {0.2};
+  s.md_grid.name = "md_phase_diagram";
+  s.md_grid.description = "MD phase diagram over v' and phi_h (Fig. 1d)";
+  if (name == "quick") {
+    s.summary =
+        "Quick scale: MD runs of 3e4 (phase diagram, 5 x 4 points) and 6e4 (the three states) time units "
+        "instead of the paper's 1e5 and more, a v' step of 0.05 for the flux model. States that need longer "
+        "runs to show (an oscillation with dwell times of 1e4 and more) may come out undecided here; "
+        "`--scale paper` runs the full lengths.";
+    s.md_states.t_end = 6e4;
+    s.md_states.t_skip = 5e3;
+    s.md_states.snapshot_every = 5;
+    s.md_grid.v_prime = {0.6, 0.65, 0.7, 0.8};
+    s.md_grid.phi_h = {0.1, 0.2, 0.3, 0.5, 0.6};
+    s.md_grid.t_end = 3e4;
+    s.md_grid.t_skip = 5e3;
+  } else if (name == "paper") {
+    s.summary =
+        "Paper scale: MD runs of 1e5 time units (the first 1e4 skipped) on a 9 x 6 grid of v' and phi_h, "
+        "a v' step of 0.025 for the flux model.";
+    s.flux_v_per_unit = 40;
+    s.md_states.t_end = 1e5;
+    s.md_states.t_skip = 1e4;
+    s.md_states.snapshot_every = 5;
+    // The oscillating window first, the dense and slow v' = 0.5 late: a sweep stopped early holds the
+    // most telling points.
+    s.md_grid.v_prime = {0.6, 0.65, 0.7, 0.8, 0.55, 0.9, 0.5, 0.75, 1.0};
+    s.md_grid.phi_h = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6};
+    s.md_grid.t_end = 1e5;
+    s.md_grid.t_skip = 1e4;
+  } else if (name == "test") {
+    s.summary =
+        "Test scale: a few seconds of everything (200 spheres, MD runs of 3000 time units, a coarse flux "
+        "grid); it checks the machinery, not the physics.";
+    s.flux_v_per_unit = 5;
+    s.flux_t_end = 3e4;
+    s.flux_t_skip = 5e3;
+    s.noisy_seeds = 2;
+    for (auto* m : {&s.md_states, &s.md_grid}) {
+      m->N0 = 200;
+      m->t_end = 3000;
+      m->t_skip = 500;
+    }
+    s.md_states.snapshot_every = 10;
+    s.md_grid.v_prime = {0.6, 0.8};
+    s.md_grid.phi_h = {0.2, 0.6};
+  } else {
+    throw ConfigError(fmt::format("--scale {}: unknown (known: quick, paper, test)", name));
+  }
+  return s;
+}
+
+std::string plan_text(const MdSweepSpec& spec) {
+  std::string t = fmt::format("# {} (written by granclock reproduce)\n[sweep]\nmodel = \"md\"\ndescription = \"{}\"\n",
+                              spec.name, spec.description);
+  t += fmt::format("axes.drive.v_prime = {}\n", toml_list(spec.v_prime));
+  if (spec.phi_h.size() > 1) t += fmt::format("axes.gas.phi_h = {}\n", toml_list(spec.phi_h));
+  if (spec.phi_h.size() == 1 || spec.N0 > 0) {
+    t += "\n[gas]\n";
+    if (spec.phi_h.size() == 1) t += fmt::format("phi_h = {}\n", spec.phi_h.front());
+    if (spec.N0 > 0) t += fmt::format("N0 = {}\n", spec.N0);
+  }
+  t += fmt::format("\n[run]\nt_end = {:.1f}\nt_skip = {:.1f}\ndt_sample = {:.1f}\n", spec.t_end, spec.t_skip,
+                   spec.dt_sample);
+  if (spec.snapshot_every > 0) t += fmt::format("\n[md]\nsnapshot_every = {}\n", spec.snapshot_every);
+  return t;
+}
+
+}  // namespace granclock::report

@@ -1,0 +1,98 @@
+// The claims table's rules: each verdict follows from the data, and flips when the data do.
+#include <gtest/gtest.h>
+
+#include "report/Claims.hpp"
+
+using namespace granclock::report;
+
+namespace {
+
+std::vector<StatePoint> grid(std::initializer_list<StatePoint> pts) {
+  return pts;
+}
+
+}  // namespace
+
+TEST(Claims, ThreeStatesNeedsAllThree) {
+  auto pts = grid({{0.6, 0.2, "ASY"}, {0.65, 0.2, "OSC"}, {0.8, 0.2, "HOM"}});
+  EXPECT_EQ(three_states(pts).verdict, Verdict::Reproduced);
+  pts[1].state = "HOM";  // every point decided, no OSC: contradicted
+  EXPECT_EQ(three_states(pts).verdict, Verdict::NotReproduced);
+  pts[1].state = "undecided";  // might have been OSC with a longer run
+  EXPECT_EQ(three_states(pts).verdict, Verdict::NotDetermined);
+  pts[1].state = "pending";
+  EXPECT_EQ(three_states(pts).verdict, Verdict::NotDetermined);
+  EXPECT_EQ(three_states({}).verdict, Verdict::NotDetermined);
+}
+
+TEST(Claims, ThresholdFallsFromOrderedIntervals) {
+  // phi 0.1: ASY up to 0.7, OSC at 0.8; phi 0.2: ASY 0.6, OSC 0.65; phi 0.3: OSC at 0.6.
+  auto pts = grid({{0.7, 0.1, "ASY"},
+                   {0.8, 0.1, "OSC"},
+                   {0.6, 0.2, "ASY"},
+                   {0.65, 0.2, "OSC"},
+                   {0.7, 0.2, "HOM"},
+                   {0.6, 0.3, "OSC"}});
+  const auto r = threshold_falls(pts, {0.1, 0.2, 0.3});
+  EXPECT_EQ(r.verdict, Verdict::Reproduced) << r.found;
+  // phi 0.3 ASY at 0.65 above phi 0.2's OSC at 0.65: the threshold at 0.3 is above 0.65 >= the one at 0.2.
+  pts.back() = {0.65, 0.3, "ASY"};
+  pts.push_back({0.7, 0.3, "OSC"});
+  EXPECT_EQ(threshold_falls(pts, {0.1, 0.2, 0.3}).verdict, Verdict::NotReproduced);
+  // Without an ASY point below phi 0.1's OSC, its threshold is only bounded above: not determined.
+  auto open = grid({{0.8, 0.1, "OSC"}, {0.6, 0.2, "ASY"}, {0.65, 0.2, "OSC"}, {0.6, 0.3, "OSC"}});
+  EXPECT_EQ(threshold_falls(open, {0.1, 0.2, 0.3}).verdict, Verdict::NotDetermined);
+  // No OSC at 0.1 but ASY up to 0.8: t(0.1) > 0.8 >= t(0.2).
+  auto lower = grid({{0.8, 0.1, "ASY"}, {0.6, 0.2, "ASY"}, {0.65, 0.2, "OSC"}, {0.6, 0.3, "OSC"}});
+  EXPECT_EQ(threshold_falls(lower, {0.1, 0.2, 0.3}).verdict, Verdict::Reproduced);
+  // A HOM point below phi 0.2's OSC is not an ASY point: it gives no lower bound.
+  auto hom = grid({{0.7, 0.1, "HOM"}, {0.8, 0.1, "OSC"}, {0.6, 0.2, "ASY"}, {0.65, 0.2, "OSC"}, {0.6, 0.3, "OSC"}});
+  EXPECT_EQ(threshold_falls(hom, {0.1, 0.2, 0.3}).verdict, Verdict::NotDetermined);
+}
+
+TEST(Claims, NoOscillationAbove) {
+  auto pts = grid({{0.6, 0.5, "OSC"}, {0.6, 0.6, "ASY"}, {0.8, 0.6, "HOM"}});
+  EXPECT_EQ(no_oscillation_above(pts, 0.5).verdict, Verdict::Reproduced);  // 0.5 itself is not above
+  pts[2].state = "OSC";
+  EXPECT_EQ(no_oscillation_above(pts, 0.5).verdict, Verdict::NotReproduced);
+  pts[2].state = "undecided";
+  EXPECT_EQ(no_oscillation_above(pts, 0.5).verdict, Verdict::NotDetermined);
+  EXPECT_EQ(no_oscillation_above(grid({{0.6, 0.2, "ASY"}}), 0.5).verdict, Verdict::NotDetermined);
+}
+
+TEST(Claims, LightFirstIsASignTest) {
+  EXPECT_EQ(light_leave_first(0, 0).verdict, Verdict::NotDetermined);
+  EXPECT_EQ(light_leave_first(5, 5).verdict, Verdict::Reproduced);     // p = 1/32
+  EXPECT_EQ(light_leave_first(4, 4).verdict, Verdict::NotDetermined);  // p = 1/16
+  EXPECT_EQ(light_leave_first(4, 5).verdict, Verdict::NotDetermined);  // p = 6/32 = 0.19
+  EXPECT_EQ(light_leave_first(3, 3).verdict, Verdict::NotDetermined);  // p = 1/8
+  EXPECT_EQ(light_leave_first(0, 5).verdict, Verdict::NotReproduced);  // p = 1/32 the other way
+  EXPECT_EQ(light_leave_first(9, 10).verdict, Verdict::Reproduced);    // p = 11/1024
+}
+
+TEST(Claims, StepStatsCountReversals) {
+  const auto s = step_stats({1, 1, -1, -1, 1});
+  EXPECT_EQ(s.steps, 5);
+  EXPECT_EQ(s.pairs, 4);
+  EXPECT_EQ(s.reversals, 2);
+  EXPECT_EQ(step_stats({}).pairs, 0);
+}
+
+TEST(Claims, DeterministicOrderAndDirection) {
+  EXPECT_EQ(deterministic_ordered("OSC", step_stats({1, 1, 1, 1})).verdict, Verdict::Reproduced);
+  EXPECT_EQ(deterministic_ordered("OSC", step_stats({1, 1, -1, 1})).verdict, Verdict::NotReproduced);
+  EXPECT_EQ(deterministic_ordered("OSC", step_stats({1, 1})).verdict, Verdict::NotDetermined);
+  EXPECT_EQ(deterministic_ordered("HOM", step_stats({})).verdict, Verdict::NotDetermined);
+  EXPECT_EQ(direction_from_asymmetry({1, 1, 1}, {-1, -1, -1}).verdict, Verdict::Reproduced);
+  EXPECT_EQ(direction_from_asymmetry({1, 1, 1}, {1, 1, 1}).verdict, Verdict::NotReproduced);
+  EXPECT_EQ(direction_from_asymmetry({1, 1, 1}, {-1}).verdict, Verdict::NotDetermined);
+}
+
+TEST(Claims, NoiseIrregularLikeMd) {
+  const StepStats md{21, 20, 10};  // half of the step pairs reverse
+  EXPECT_EQ(noise_irregular_like_md({41, 40, 19}, md).verdict, Verdict::Reproduced);
+  EXPECT_EQ(noise_irregular_like_md({41, 40, 0}, md).verdict, Verdict::NotReproduced);   // ordered model
+  EXPECT_EQ(noise_irregular_like_md({41, 40, 39}, md).verdict, Verdict::NotReproduced);  // z = 4.5
+  EXPECT_EQ(noise_irregular_like_md({41, 40, 19}, {3, 2, 1}).verdict, Verdict::NotDetermined);
+  EXPECT_EQ(noise_irregular_like_md({41, 40, 19}, {21, 20, 0}).verdict, Verdict::NotReproduced);  // ordered MD
+}

@@ -1,0 +1,212 @@
+// End-to-end: `granclock reproduce --scale test` writes a report whose every referenced file
+// exists, whose figure data parse, whose claims follow from the data (and change when the data
+// do), and which headless Chromium shows with every image loaded.
+#include <gtest/gtest.h>
+
+#include "ScratchDir.hpp"
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "io/ConfigFile.hpp"
+#include "io/Summary.hpp"
+
+using namespace granclock;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status;
+  std::string output;
+};
+
+Result shell(const std::string& cmd) {
+  const auto log = test::scratch_path("reproduce_log");
+  const int raw = std::system((cmd + " > " + log.string() + " 2>&1").c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, fs::exists(log) ? read_file(log) : ""};
+}
+
+Result reproduce(const fs::path& dir, const std::string& extra = "") {
+  return shell(std::string(GRANCLOCK_EXE) + " reproduce --scale test -j 2 --out " + dir.string() + " " + extra);
+}
+
+// The claims table of report.md: claim number -> verdict.
+std::map<int, std::string> verdicts(const fs::path& dir) {
+  std::map<int, std::string> v;
+  std::istringstream md(read_file(dir / "report.md"));
+  static const std::regex row(R"(^\| (\d+) \| .* \| \*\*(reproduced|not reproduced|not determined)\*\* \|$)");
+  for (std::string line; std::getline(md, line);) {
+    std::smatch m;
+    if (std::regex_match(line, m, row)) v[std::stoi(m[1])] = m[2];
+  }
+  return v;
+}
+
+// Every relative src= / href= of index.html and every ](link) of report.md.
+std::set<std::string> references(const fs::path& dir) {
+  std::set<std::string> refs;
+  const std::string html = read_file(dir / "index.html");
+  static const std::regex attr(R"re((?:src|href)="([^"#]+)")re");
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), attr); it != std::sregex_iterator(); ++it)
+    refs.insert((*it)[1]);
+  const std::string md = read_file(dir / "report.md");
+  static const std::regex link(R"(\]\(([^)#\s]+)\))");
+  for (auto it = std::sregex_iterator(md.begin(), md.end(), link); it != std::sregex_iterator(); ++it)
+    refs.insert((*it)[1]);
+  return refs;
+}
+
+// A CSV parses: a header, then rows with as many fields as it has; a column is numeric in every
+// row or in none.
+void expect_csv_parses(const fs::path& file) {
+  std::istringstream in(read_file(file));
+  std::string header;
+  ASSERT_TRUE(std::getline(in, header)) << file;
+  const auto split = [](const std::string& s) {
+    std::vector<std::string> f;
+    std::stringstream ss(s);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    if (!s.empty() && s.back() == ',') f.emplace_back();
+    return f;
+  };
+  const auto cols = split(header).size();
+  std::vector<int> numeric(cols, 0);
+  int rows = 0, line_no = 1;
+  for (std::string line; std::getline(in, line);) {
+    ++line_no;
+    const auto f = split(line);
+    ASSERT_EQ(f.size(), cols) << file << ":" << line_no;
+    for (std::size_t c = 0; c < cols; ++c) {
+      char* end = nullptr;
+      std::strtod(f[c].c_str(), &end);
+      numeric[c] += (!f[c].empty() && *end == '\0') || f[c] == "nan" ? 1 : 0;
+    }
+    ++rows;
+  }
+  EXPECT_GT(rows, 0) << file;
+  for (std::size_t c = 0; c < cols; ++c) EXPECT_TRUE(numeric[c] == 0 || numeric[c] == rows) << file << " column " << c;
+}
+
+std::string chromium(const std::string& args, const fs::path& profile) {
+  fs::remove_all(profile);
+  const auto r = shell(std::string(GRANCLOCK_CHROMIUM) +
+                       " --headless --no-sandbox --disable-gpu --no-first-run --disable-background-networking "
+                       "--disable-component-update --disable-sync --user-data-dir=" +
+                       profile.string() + " " + args);
+  EXPECT_EQ(r.status, 0) << "chromium (scripts/install-deps installs it): " << r.output;
+  return r.output;
+}
+
+// What the page's own check wrote on <body data-images="...">.
+std::string image_check(const fs::path& index, const fs::path& profile) {
+  const auto dom = chromium("--virtual-time-budget=20000 --dump-dom file://" + fs::absolute(index).string(), profile);
+  std::smatch m;
+  return std::regex_search(dom, m, std::regex(R"re(data-images="([^"]*)")re")) ? std::string(m[1]) : "no marker";
+}
+
+// Sets the state of every summary.json of a sweep's runs at phi_h (or all, phi < 0) and v' (or all).
+void set_states(const fs::path& sweep, double phi, double v, const std::string& state, int light_first = -1,
+                int decided = -1) {
+  for (const auto& run : fs::directory_iterator(sweep / "runs")) {
+    ConfigSource src;
+    src.file = run.path() / "config.toml";
+    const Config c = load_config(src);
+    if ((phi >= 0 && std::abs(c.gas.phi_h - phi) > 1e-9) || (v >= 0 && std::abs(c.drive.v_prime - v) > 1e-9)) continue;
+    const auto file = run.path() / "out" / "summary.json";
+    auto j = read_json(file);
+    j["state"] = state;
+    if (light_first >= 0) j["dissolutions"] = {{"list", nlohmann::json::array()}, {"light_half_first", light_first},
+                                               {"decided", decided}};
+    write_json(j, file);
+  }
+}
+
+}  // namespace
+
+TEST(ReproduceCli, TestScaleReportIsCompleteAndItsClaimsFollowTheData) {
+  const auto dir = test::fresh_scratch_dir("reproduce") / "report";
+  const auto r = reproduce(dir);
+  ASSERT_EQ(r.status, 0) << r.output;
+  // Progress: every stage announced on stderr.
+  for (int k = 1; k <= 5; ++k) EXPECT_NE(r.output.find("reproduce [" + std::to_string(k) + "/5]"), std::string::npos);
+
+  // Every file the report refers to exists; every figure has its PNG, SVG, data and script.
+  const auto refs = references(dir);
+  EXPECT_GT(refs.size(), 30u);
+  for (const auto& f : refs) EXPECT_TRUE(fs::exists(dir / f)) << f;
+  int figures = 0;
+  for (const auto& e : fs::directory_iterator(dir / "figures")) {
+    const auto p = e.path();
+    if (p.extension() == ".csv") expect_csv_parses(p);
+    if (p.extension() == ".png") {
+      ++figures;
+      EXPECT_EQ(read_file(p).substr(1, 3), "PNG") << p;
+    }
+    if (p.extension() == ".gp") {
+      const auto stem = p.parent_path() / p.stem();
+      EXPECT_TRUE(fs::exists(stem.string() + ".png") && fs::exists(stem.string() + ".svg")) << p;
+    }
+  }
+  EXPECT_GE(figures, 12);  // Fig. 1a-d, 2a-e, 3a-b, dwell times
+  const std::string html = read_file(dir / "index.html");
+  EXPECT_EQ(html.find("://"), std::string::npos) << "the page must not load anything from the network";
+  EXPECT_EQ(html.find("issue"), std::string::npos) << "no development notes in the report";
+  for (const char* s : {"Fig. 1(a)", "Fig. 1(d)", "Fig. 2(a)", "Fig. 3(a)", "Fig. 3(b)", "claims", "wall time"})
+    EXPECT_NE(html.find(s), std::string::npos) << s;
+
+  // The claims table: nine verdicts, read from the data.
+  auto v = verdicts(dir);
+  ASSERT_EQ(v.size(), 9u) << read_file(dir / "report.md");
+
+  // Change the data, redraw without running the MD, and see the verdicts follow. Claim 1: the three
+  // states at phi_h = 0.2; claim 4: light spheres first (a sign test over the dissolutions).
+  set_states(dir / "sweeps" / "md_states", -1, 0.6, "ASY", 5, 5);
+  set_states(dir / "sweeps" / "md_states", -1, 0.65, "OSC", 0, 0);
+  set_states(dir / "sweeps" / "md_states", -1, 0.8, "HOM", 0, 0);
+  set_states(dir / "sweeps" / "md_phase_diagram", 0.2, -1, "HOM", 0, 0);
+  ASSERT_EQ(reproduce(dir, "--no-run").status, 0);
+  v = verdicts(dir);
+  EXPECT_EQ(v[1], "reproduced");
+  EXPECT_EQ(v[4], "reproduced");  // 5 of 5, p = 1/32
+  set_states(dir / "sweeps" / "md_states", -1, 0.65, "HOM", 0, 0);  // no OSC left, every point decided
+  set_states(dir / "sweeps" / "md_states", -1, 0.6, "ASY", 0, 5);   // heavy first in 5 of 5
+  ASSERT_EQ(reproduce(dir, "--no-run").status, 0);
+  v = verdicts(dir);
+  EXPECT_EQ(v[1], "not reproduced");
+  EXPECT_EQ(v[4], "not reproduced");
+  set_states(dir / "sweeps" / "md_states", -1, 0.65, "undecided", 0, 0);
+  ASSERT_EQ(reproduce(dir, "--no-run").status, 0);
+  EXPECT_EQ(verdicts(dir)[1], "not determined");
+
+  // Headless Chromium: every image decodes, and the page is not blank.
+  const auto profile = test::scratch_path("reproduce_chromium");
+  const std::string check = image_check(dir / "index.html", profile);
+  long images = 0;
+  for (auto pos = html.find("<img "); pos != std::string::npos; pos = html.find("<img ", pos + 1)) ++images;
+  EXPECT_EQ(check, "ok " + std::to_string(images));
+  const auto shot = dir.parent_path() / "screenshot.png";
+  chromium("--screenshot=" + shot.string() + " --window-size=1200,4000 file://" + fs::absolute(dir / "index.html").string(),
+           profile);
+  const auto stats = shell(std::string(GRANCLOCK_PYTHON3) + " " + GRANCLOCK_SOURCE_DIR +
+                           "/tests/report/png_tools.py stats " + shot.string());
+  ASSERT_EQ(stats.status, 0) << stats.output;
+  std::istringstream s(stats.output);
+  int w = 0, h = 0, colours = 0;
+  double inked = 0;
+  s >> w >> h >> inked >> colours;
+  EXPECT_EQ(w, 1200);
+  EXPECT_EQ(h, 4000);
+  EXPECT_GT(inked, 0.05) << "the screenshot is (nearly) blank";
+  EXPECT_GT(colours, 200) << "the screenshot has too few colours to hold figures";
+  // The page's check can fail: a missing figure is reported as broken.
+  fs::remove(dir / "figures" / "fig3a_flux_deterministic.png");
+  EXPECT_EQ(image_check(dir / "index.html", profile).rfind("broken: figures/fig3a_flux_deterministic.png", 0), 0u);
+  fs::remove_all(profile);
+}
