@@ -149,11 +149,11 @@ void fig2_section(Document& doc, const fs::path& dir, const ReproduceData& d) {
   const double Lx = r->config.cell.Lx;
   const int K = r->config.cell.K;
   doc.paragraph(fmt::format(
-      "The {} run ({}, state {}), rendered with POV-Ray: light spheres red, heavy blue; the partition walls are "
-      "the translucent panes, their window slots ({} ≤ z ≤ {}) the openings. The moments are taken from the "
-      "run's own analysis: when a cluster was fullest, when half of its light spheres had left, and the next "
-      "cluster.",
-      r->label, fmt::format("φ_h = {:g}, v' = {:g}", r->config.gas.phi_h, r->config.drive.v_prime), state_of(*r),
+      "The MD run at φ_h = {:g}, v' = {:g} (state {}, {} switches), rendered with POV-Ray: light spheres red, heavy "
+      "blue; the partition walls are the translucent panes, their window slots ({:g} ≤ z ≤ {:g}) the openings. The "
+      "moments are taken from the run's own analysis: when a cluster was fullest, when half of its light spheres "
+      "had left, and the next cluster.",
+      r->config.gas.phi_h, r->config.drive.v_prime, state_of(*r), r->summary.value("switches", 0),
       r->config.cell.window_h, r->config.cell.window_h + r->config.cell.window_H));
   std::string csv = "frame,t,id,species,x,y,z\n";
   char letter = 'a';
@@ -235,7 +235,9 @@ void beyond_section(Document& doc, const fs::path& dir, const ReproduceData& d) 
     all_T.push_back(fc.T_ratio);
     rows.push_back({fmt::format("{} {}", k, fc.label), std::to_string(fc.crossings), std::to_string(fc.rows.size()),
                     fmt::format("{:.2f}", fc.T_ratio),
-                    fmt::format("{:.3g} / {:.3g}", fc.T_light_window, fc.T_heavy_window), range_text(light),
+                    fmt::format("{} / {}", std::isnan(fc.T_light_window) ? "–" : fmt::format("{:.3g}", fc.T_light_window),
+                                std::isnan(fc.T_heavy_window) ? "–" : fmt::format("{:.3g}", fc.T_heavy_window)),
+                    range_text(light),
                     range_text(heavy)});
   }
   doc.table({"run", "crossings", "N bins", "T_MD / T_Eq.3", "T_light / T_heavy at the window", "light flux MD / Eq. 2",
@@ -455,7 +457,9 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
       det_dw{"deterministic flux model", {}};
   for (const auto* r : all_md_runs(d)) {
     if (state_of(*r) != "OSC") continue;
-    order_row(fmt::format("MD, φ_h = {:g}, v' = {:g}", r->config.gas.phi_h, r->config.drive.v_prime), *r);
+    order_row(fmt::format("MD, φ_h = {:g}, v' = {:g}, t = {:g}", r->config.gas.phi_h, r->config.drive.v_prime,
+                          r->config.run.t_end),
+              *r);
     const auto dw = dwell_of(*r);
     md_dw.dwell.insert(md_dw.dwell.end(), dw.begin(), dw.end());
   }

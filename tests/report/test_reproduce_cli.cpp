@@ -210,3 +210,29 @@ TEST(ReproduceCli, TestScaleReportIsCompleteAndItsClaimsFollowTheData) {
   EXPECT_EQ(image_check(dir / "index.html", profile).rfind("broken: figures/fig3a_flux_deterministic.png", 0), 0u);
   fs::remove_all(profile);
 }
+
+TEST(ReproduceCli, SlurmSubmitsTheMdSweepsAndTheReportSaysWhatIsPending) {
+  // A stand-in sbatch that records its arguments and answers a job id, as `sbatch --parsable` does.
+  const auto root = test::fresh_scratch_dir("reproduce_slurm");
+  const auto bin = root / "bin";
+  fs::create_directories(bin);
+  write_file_atomic(bin / "sbatch", "#!/bin/sh\necho \"$@\" >> \"" + (root / "sbatch_calls").string() +
+                                        "\"\necho 4242\n");
+  fs::permissions(bin / "sbatch", fs::perms::owner_all);
+  const auto dir = root / "report";
+  const auto r = shell("PATH=" + bin.string() + ":$PATH " + GRANCLOCK_EXE + " reproduce --scale test -j 2 --slurm --out " +
+                       dir.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string calls = read_file(root / "sbatch_calls");
+  for (const char* sweep : {"md_states", "md_phase_diagram"}) {
+    EXPECT_TRUE(fs::exists(dir / "sweeps" / sweep / "sweep.sbatch")) << sweep;
+    EXPECT_NE(calls.find((dir / "sweeps" / sweep / "sweep.sbatch").string()), std::string::npos) << calls;
+  }
+  // Nothing has run: the MD claims cannot be decided, and the report says why.
+  const auto v = verdicts(dir);
+  for (int k : {1, 2, 3, 4}) EXPECT_EQ(v.at(k), "not determined") << k;
+  const std::string md = read_file(dir / "report.md");
+  EXPECT_NE(md.find("the three states 0 of 3, the phase diagram 0 of 4 points"), std::string::npos);
+  EXPECT_NE(md.find("submitted to Slurm"), std::string::npos);
+  for (const auto& f : references(dir)) EXPECT_TRUE(fs::exists(dir / f)) << f;
+}
