@@ -113,8 +113,8 @@ report::RunResult flux_run(const Config& c, const fs::path& dir, const std::stri
 
 // One MD sweep of the report: its plan written to DIR/plans, run (locally, or submitted to Slurm,
 // or not at all with --no-run), then read back: one RunResult per run, complete or not.
-std::vector<report::RunResult> md_sweep(const fs::path& dir, const report::MdSweepSpec& spec,
-                                        const ReproduceOptions& o, int jobs) {
+std::vector<report::RunResult> md_sweep(const fs::path& dir, const report::MdSweepSpec& spec, const ReproduceOptions& o,
+                                        int jobs) {
   const fs::path plan_file = dir / "plans" / (spec.name + ".toml");
   fs::create_directories(plan_file.parent_path());
   const std::string text = report::plan_text(spec);
@@ -130,9 +130,10 @@ std::vector<report::RunResult> md_sweep(const fs::path& dir, const report::MdSwe
     if (!o.time_limit.empty()) argv.insert(argv.end(), {"--time", o.time_limit});
     const auto res = sweep::run_capture(argv);
     fmt::print(stderr, "{}", res.output);
-    if (!WIFEXITED(res.status) || WEXITSTATUS(res.status) != 0)
-      throw std::runtime_error(fmt::format("submitting {} to Slurm failed ({})", spec.name,
-                                           sweep::describe_wait_status(res.status)));
+    if (!WIFEXITED(res.status) || WEXITSTATUS(res.status) != 0) {
+      throw std::runtime_error(
+          fmt::format("submitting {} to Slurm failed ({})", spec.name, sweep::describe_wait_status(res.status)));
+    }
   } else if (!o.no_run) {
     store.write_manifest(plan, runs);
     sweep::LocalOptions lo;
@@ -142,9 +143,10 @@ std::vector<report::RunResult> md_sweep(const fs::path& dir, const report::MdSwe
     lo.label = "reproduce: " + spec.name;
     const auto r = sweep::run_local(plan, runs, store, lo);
     if (r.signal) stopped(r.signal);
-    if (r.failed > 0 || r.failed_before > 0)
+    if (r.failed > 0 || r.failed_before > 0) {
       fmt::print(stderr, "reproduce: {} run(s) of {} failed (see {}); the report shows the others\n",
                  r.failed + r.failed_before, spec.name, store.dir().string());
+    }
   }
   std::vector<report::RunResult> out;
   for (const auto& run : runs) {
@@ -191,7 +193,7 @@ void reproduce(const ReproduceOptions& o) {
   d.started = sweep::utc_now();
   d.jobs = jobs;
   fmt::print(stderr, "reproduce: scale {} into {} on {} worker(s); {}\n", scale.name, dir.string(), jobs,
-             scale.name == "quick" ? "about 10 minutes on 2 cores"
+             scale.name == "quick"  ? "about 10 minutes on 2 cores"
              : scale.name == "test" ? "seconds"
                                     : "hours: the MD sweeps resume when run again");
 
@@ -231,8 +233,8 @@ void reproduce(const ReproduceOptions& o) {
         "compartment 2 as the initial asymmetry). Noise: Euler–Maruyama on each directed window flux.",
         lo, hi, det.drive.v_prime);
   } else {
-    d.fig3_choice = fmt::format(
-        "At φ_h = 0.2 no v' of this grid oscillates; Fig. 3 is run at the default v' = {:g}.", det.drive.v_prime);
+    d.fig3_choice = fmt::format("At φ_h = 0.2 no v' of this grid oscillates; Fig. 3 is run at the default v' = {:g}.",
+                                det.drive.v_prime);
   }
   stage(2, fmt::format("flux model runs at phi_h = 0.2, v' = {:g} (Fig. 3; {} noisy seeds)", det.drive.v_prime,
                        scale.noisy_seeds));
@@ -248,7 +250,7 @@ void reproduce(const ReproduceOptions& o) {
   }
 
   // [3], [4] MD sweeps.
-  const std::string how = o.no_run ? "not run (--no-run): the report shows the runs already complete"
+  const std::string how = o.no_run  ? "not run (--no-run): the report shows the runs already complete"
                           : o.slurm ? "submitted as Slurm job arrays"
                                     : fmt::format("run locally on {} worker(s)", jobs);
   stage(3, fmt::format("MD states at phi_h = 0.2, v' = 0.6 / 0.65 / 0.8, t = {:g} (Fig. 1a-c, Fig. 2): {}",
@@ -284,7 +286,8 @@ void register_reproduce_command(CLI::App& app) {
   auto* no_run = cmd->add_flag("--no-run", o->no_run,
                                "run no MD: draw the report from the MD runs already complete in DIR (e.g. while a "
                                "Slurm array is still going)");
-  auto* slurm = cmd->add_flag("--slurm", o->slurm, "submit the MD sweeps as Slurm job arrays (granclock sweep --slurm)");
+  auto* slurm =
+      cmd->add_flag("--slurm", o->slurm, "submit the MD sweeps as Slurm job arrays (granclock sweep --slurm)");
   cmd->add_option("--partition", o->partition, "--slurm: partition")->needs(slurm);
   cmd->add_option("--time", o->time_limit, "--slurm: time limit per run, e.g. 01:00:00")->needs(slurm);
   no_run->excludes(slurm);

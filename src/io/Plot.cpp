@@ -17,16 +17,15 @@ const char* colour(int k) {
   return c[k % 8];
 }
 
-std::string panel(const std::string& data, const std::string& prefix, int K, const std::string& ylabel,
-                  bool xlabel) {
+std::string panel(const std::string& data, const std::string& prefix, int K, const std::string& ylabel, bool xlabel) {
   // Columns: 1 = t, then Nl_1..Nl_K (2..K+1), Nh_1..Nh_K (K+2..2K+1).
   const int first = prefix == "Nl" ? 2 : K + 2;
   std::string s = fmt::format("set ylabel '{}'\n", ylabel);
   s += xlabel ? "set xlabel 'time t [sqrt(r/g)]'\nset format x '%g'\n" : "unset xlabel\nset format x ''\n";
   s += "plot ";
   for (int k = 0; k < K; ++k) {
-    s += fmt::format("{}'{}' using 1:{} with lines lw 1.5 lc rgb '{}' title 'compartment {}'",
-                     k ? ", \\\n     " : "", data, first + k, colour(k), k + 1);
+    s += fmt::format("{}'{}' using 1:{} with lines lw 1.5 lc rgb '{}' title 'compartment {}'", k ? ", \\\n     " : "",
+                     data, first + k, colour(k), k + 1);
   }
   return s + "\n";
 }
@@ -67,8 +66,8 @@ void plot_counts_file(const std::filesystem::path& dir, const std::string& data,
   std::string script = "# Paper Fig. 3 style: number of light (top) and heavy (bottom) spheres per compartment.\n";
   script += fmt::format("set terminal pngcairo size 1200,800 font 'Sans,11'\nset output '{}.png'\n", stem);
   script += body;
-  script += fmt::format("set terminal svg size 1200,800 font 'Sans,11' background rgb 'white'\nset output '{}.svg'\n",
-                        stem);
+  script +=
+      fmt::format("set terminal svg size 1200,800 font 'Sans,11' background rgb 'white'\nset output '{}.svg'\n", stem);
   script += body;
   const auto path = dir / (stem + ".gp");
   write_file_atomic(path, script);

@@ -55,9 +55,12 @@ Interval threshold_interval(const std::vector<StatePoint>& points, double phi) {
 
 const char* to_string(Verdict v) {
   switch (v) {
-    case Verdict::Reproduced: return "reproduced";
-    case Verdict::NotReproduced: return "not reproduced";
-    case Verdict::NotDetermined: return "not determined";
+    case Verdict::Reproduced:
+      return "reproduced";
+    case Verdict::NotReproduced:
+      return "not reproduced";
+    case Verdict::NotDetermined:
+      return "not determined";
   }
   return "?";
 }
@@ -145,10 +148,9 @@ ClaimResult no_oscillation_above(const std::vector<StatePoint>& points, double p
   }
   std::string ph;
   for (double p : phis) ph += (ph.empty() ? "" : ", ") + fmt::format("{:g}", p);
-  const std::string found =
-      above == 0 ? fmt::format("no points above phi_h = {:g}", phi_max)
-                 : fmt::format("phi_h = {}: {} point{}, {} OSC, {} pending or undecided", ph, above,
-                               above == 1 ? "" : "s", osc, open);
+  const std::string found = above == 0 ? fmt::format("no points above phi_h = {:g}", phi_max)
+                                       : fmt::format("phi_h = {}: {} point{}, {} OSC, {} pending or undecided", ph,
+                                                     above, above == 1 ? "" : "s", osc, open);
   if (osc > 0) return {Verdict::NotReproduced, found};
   if (above > 0 && open == 0) return {Verdict::Reproduced, found};
   return {Verdict::NotDetermined, found};

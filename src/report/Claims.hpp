@@ -61,7 +61,8 @@ StepStats& operator+=(StepStats& a, const StepStats& b);
 
 // The direction of the cycle is set by the initial asymmetry: both runs ordered, and in opposite
 // directions.
-[[nodiscard]] ClaimResult direction_from_asymmetry(const std::vector<int>& steps, const std::vector<int>& reversed_steps);
+[[nodiscard]] ClaimResult direction_from_asymmetry(const std::vector<int>& steps,
+                                                   const std::vector<int>& reversed_steps);
 
 // Noise makes the flux model's order irregular like the MD's: both have reversals, and their
 // reversal fractions agree (two-proportion z test on the pooled step pairs: |z| < 2 reproduced,

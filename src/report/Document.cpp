@@ -74,11 +74,20 @@ std::string html_escape(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -180,8 +189,12 @@ std::string Document::markdown() const {
   std::string md = "# " + title_ + "\n\n";
   for (const auto& b : blocks_) {
     switch (b.kind) {
-      case Block::Kind::Heading: md += std::string(static_cast<std::size_t>(b.level), '#') + " " + b.text + "\n\n"; break;
-      case Block::Kind::Paragraph: md += b.text + "\n\n"; break;
+      case Block::Kind::Heading:
+        md += std::string(static_cast<std::size_t>(b.level), '#') + " " + b.text + "\n\n";
+        break;
+      case Block::Kind::Paragraph:
+        md += b.text + "\n\n";
+        break;
       case Block::Kind::List:
         for (const auto& i : b.items) md += "- " + i + "\n";
         md += "\n";
@@ -205,12 +218,15 @@ std::string Document::markdown() const {
       case Block::Kind::Figure: {
         md += fmt::format("![{}]({})\n\n{}", b.text.substr(0, b.text.find('.')), b.figure.png, b.text);
         std::string files;
-        for (const auto& f : b.figure.more) files += fmt::format("{}[{}]({})", files.empty() ? "" : " · ", file_label(f), f);
+        for (const auto& f : b.figure.more)
+          files += fmt::format("{}[{}]({})", files.empty() ? "" : " · ", file_label(f), f);
         if (!files.empty()) md += " (" + files + ")";
         md += "\n\n";
         break;
       }
-      case Block::Kind::Code: md += "```\n" + b.text + "\n```\n\n"; break;
+      case Block::Kind::Code:
+        md += "```\n" + b.text + "\n```\n\n";
+        break;
     }
   }
   return md;
@@ -227,7 +243,9 @@ std::string Document::html() const {
         h += fmt::format("<h{0}{1}>{2}</h{0}>\n", b.level,
                          b.anchor.empty() ? "" : " id=\"" + html_escape(b.anchor) + "\"", inline_html(b.text));
         break;
-      case Block::Kind::Paragraph: h += "<p>" + inline_html(b.text) + "</p>\n"; break;
+      case Block::Kind::Paragraph:
+        h += "<p>" + inline_html(b.text) + "</p>\n";
+        break;
       case Block::Kind::List:
         h += "<ul>\n";
         for (const auto& i : b.items) h += "<li>" + inline_html(i) + "</li>\n";
@@ -248,12 +266,15 @@ std::string Document::html() const {
         std::string files;
         for (const auto& f : b.figure.more)
           files += fmt::format("{}<a href=\"{}\">{}</a>", files.empty() ? "" : " · ", html_escape(f), file_label(f));
-        h += fmt::format("<figure>\n<a href=\"{0}\"><img src=\"{0}\" alt=\"{1}\"></a>\n<figcaption>{2}{3}</figcaption>\n</figure>\n",
-                         html_escape(b.figure.png), html_escape(b.text.substr(0, b.text.find('.'))),
-                         inline_html(b.text), files.empty() ? "" : " <span class=\"files\">(" + files + ")</span>");
+        h += fmt::format(
+            "<figure>\n<a href=\"{0}\"><img src=\"{0}\" alt=\"{1}\"></a>\n<figcaption>{2}{3}</figcaption>\n</figure>\n",
+            html_escape(b.figure.png), html_escape(b.text.substr(0, b.text.find('.'))), inline_html(b.text),
+            files.empty() ? "" : " <span class=\"files\">(" + files + ")</span>");
         break;
       }
-      case Block::Kind::Code: h += "<pre><code>" + html_escape(b.text) + "</code></pre>\n"; break;
+      case Block::Kind::Code:
+        h += "<pre><code>" + html_escape(b.text) + "</code></pre>\n";
+        break;
     }
   }
   return h + "</body>\n</html>\n";

@@ -29,10 +29,8 @@ struct StateStyle {
   double size;
 };
 // The paper's three states and ours; HOM green, ASY black, OSC red, undecided grey.
-constexpr StateStyle kStates[] = {{"ASY", 5, "black", 1.8},
-                                  {"HOM", 7, "forest-green", 1.9},
-                                  {"OSC", 9, "red", 2.3},
-                                  {"undecided", 6, "gray50", 1.8}};
+constexpr StateStyle kStates[] = {
+    {"ASY", 5, "black", 1.8}, {"HOM", 7, "forest-green", 1.9}, {"OSC", 9, "red", 2.3}, {"undecided", 6, "gray50", 1.8}};
 // Linear stability of the homogeneous state, drawn as large pale squares behind the states.
 constexpr StateStyle kStability[] = {{"clustering", 5, "#d9d9d9", 3.6}, {"oscillation", 5, "#ffd8a8", 3.6}};
 
@@ -107,8 +105,9 @@ FigureFiles phase_diagrams_figure(const fs::path& report_dir, const std::string&
   std::string body = axes + "set multiplot layout 1,2\n";
   body += fmt::format("set title {} noenhanced\n", gnuplot_quoted(md_title));
   const std::string md_plots = layer_plots(data, "md", md, kStates, std::size(kStates), "");
-  body += md_plots.empty() ? "set label 1 'no MD point complete yet' at graph 0.3, 0.5\nplot NaN notitle\nunset label 1\n"
-                           : "plot " + md_plots + "\n";
+  body += md_plots.empty()
+              ? "set label 1 'no MD point complete yet' at graph 0.3, 0.5\nplot NaN notitle\nunset label 1\n"
+              : "plot " + md_plots + "\n";
   body += fmt::format("set title {} noenhanced\n", gnuplot_quoted(flux_title));
   std::string flux_plots = layer_plots(data, "stability", stability, kStability, std::size(kStability),
                                        "homogeneous state linearly unstable: ");
@@ -118,7 +117,8 @@ FigureFiles phase_diagrams_figure(const fs::path& report_dir, const std::string&
   body += "unset multiplot\n";
   draw_gnuplot(report_dir, stem,
                "# Fig. 1(d): MD phase diagram (left) and the deterministic flux model's (right), same axes.\n"
-               "# Data: " + data + " (model, v', phi_h, state).\n",
+               "# Data: " +
+                   data + " (model, v', phi_h, state).\n",
                body, 1400, 640);
   return files_of(stem);
 }
@@ -150,11 +150,13 @@ FigureFiles dwell_figure(const fs::path& report_dir, const std::string& stem, co
       "set datafile separator ','\nset grid\nset key right bottom\nset xrange [0:4]\nset yrange [0:1.05]\n"
       "set xlabel 'dwell time / mean dwell time'\nset ylabel 'fraction of dwells shorter'\n"
       "set samples 400\nplot ";
-  body += plots.empty() ? "1 - exp(-x) lw 1.5 dt 2 lc rgb 'gray40' title 'memoryless: 1 - exp(-x)'\n"
-                        : plots + ", \\\n     1 - exp(-x) lw 1.5 dt 2 lc rgb 'gray40' title 'memoryless: 1 - exp(-x)'\n";
+  body += plots.empty()
+              ? "1 - exp(-x) lw 1.5 dt 2 lc rgb 'gray40' title 'memoryless: 1 - exp(-x)'\n"
+              : plots + ", \\\n     1 - exp(-x) lw 1.5 dt 2 lc rgb 'gray40' title 'memoryless: 1 - exp(-x)'\n";
   draw_gnuplot(report_dir, stem,
                "# Dwell-time distributions (empirical CDF of dwell / mean dwell) of the MD and the flux model.\n"
-               "# Data: " + data + ".\n",
+               "# Data: " +
+                   data + ".\n",
                body, 900, 560);
   return files_of(stem);
 }

@@ -130,8 +130,9 @@ FigureFiles flux_comparison_figure(const fs::path& report_dir, const std::string
   static const char* colours[] = {"black", "red", "blue", "dark-green", "orange"};
   // Columns: 1 run, 2 N, 6 light, 7 err, 8 heavy, 9 err, 10 T, 11 err, 12-14 model, 15-16 Eq. (2) at T_MD.
   const auto panel = [&](int col, int err, int model, int at_T, const std::string& ylabel, bool log) {
-    std::string s = fmt::format("set ylabel '{}'\n{}", ylabel, log ? "set logscale y\nset format y '10^{%L}'\n"
-                                                                    : "unset logscale y\nset format y '%g'\n");
+    std::string s =
+        fmt::format("set ylabel '{}'\n{}", ylabel,
+                    log ? "set logscale y\nset format y '10^{%L}'\n" : "unset logscale y\nset format y '%g'\n");
     std::string plots;
     for (std::size_t k = 0; k < runs.size(); ++k) {
       if (runs[k].rows.empty()) continue;
@@ -142,23 +143,24 @@ FigureFiles flux_comparison_figure(const fs::path& report_dir, const std::string
                            gnuplot_quoted("MD " + runs[k].label));
       plots += fmt::format(", \\\n     '' skip 1 using {}:{} with lines lw 2 lc rgb '{}' title '{}'", sel, model, c,
                            k == 0 ? "flux model (Eq. 2 with Eq. 3)" : "");
-      if (at_T > 0)
+      if (at_T > 0) {
         plots += fmt::format(", \\\n     '' skip 1 using {}:{} with lines lw 1.5 dt 2 lc rgb '{}' title '{}'", sel,
                              at_T, c, k == 0 ? "Eq. 2 at the MD temperature" : "");
+      }
     }
     return s + (plots.empty() ? "plot NaN notitle\n" : "plot " + plots + "\n");
   };
   std::string body =
       "set datafile separator ','\nset grid\nset key outside right top\nset xlabel 'spheres in the compartment N'\n"
       "set multiplot layout 3,1\n";
-  body += "set yrange [1e-7:1e-1]\n" +
-          panel(6, 7, 12, 15, "light flux per sphere and window", true);
+  body += "set yrange [1e-7:1e-1]\n" + panel(6, 7, 12, 15, "light flux per sphere and window", true);
   body += panel(8, 9, 13, 16, "heavy flux per sphere and window", true);
   body += "set autoscale y\n" + panel(10, 11, 14, 0, "temperature T", false);
   body += "unset multiplot\n";
   draw_gnuplot(report_dir, stem,
                "# The flux model against the MD: window flux per sphere and compartment temperature vs N.\n"
-               "# Data: " + data + " (run index as in the report's table).\n",
+               "# Data: " +
+                   data + " (run index as in the report's table).\n",
                body, 1200, 1250);
   return {std::string(kFigureDir) + "/" + stem + ".png",
           {std::string(kFigureDir) + "/" + stem + ".svg", std::string(kFigureDir) + "/" + data,

@@ -14,19 +14,19 @@
 namespace granclock::report {
 
 struct FluxComparisonRow {
-  double N = 0, Nl = 0, Nh = 0;  // mean content of the bin
-  double exposure = 0;           // compartment-time in the bin
+  double N = 0, Nl = 0, Nh = 0;                               // mean content of the bin
+  double exposure = 0;                                        // compartment-time in the bin
   double light = 0, light_err = 0, heavy = 0, heavy_err = 0;  // MD flux per sphere per window
-  double T = 0, T_err = 0;                                     // MD compartment temperature
-  double model_light = 0, model_heavy = 0, model_T = 0;        // Eq. (2) with Eq. (3)
-  double eq2_light_at_T = 0, eq2_heavy_at_T = 0;               // Eq. (2) at the MD's T
+  double T = 0, T_err = 0;                                    // MD compartment temperature
+  double model_light = 0, model_heavy = 0, model_T = 0;       // Eq. (2) with Eq. (3)
+  double eq2_light_at_T = 0, eq2_heavy_at_T = 0;              // Eq. (2) at the MD's T
 };
 
 struct FluxComparison {
   std::string label;  // "v' = 0.65 (OSC)"
   Config config;
   std::vector<FluxComparisonRow> rows;
-  double T_ratio = 0;                     // exposure-weighted mean of T_MD / T_Eq3
+  double T_ratio = 0;                             // exposure-weighted mean of T_MD / T_Eq3
   double T_light_window = 0, T_heavy_window = 0;  // profiles.csv, h <= z < h + H, all compartments
   long long crossings = 0;
 };

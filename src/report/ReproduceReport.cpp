@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <set>
 
 #include "io/ConfigFile.hpp"
 #include "render/CellRender.hpp"
@@ -77,9 +78,11 @@ std::vector<StatePoint> points_at(const std::vector<StatePoint>& pts, double phi
 // Every complete MD run: states, the grid and the states sweep.
 std::vector<const RunResult*> all_md_runs(const ReproduceData& d) {
   std::vector<const RunResult*> out;
-  for (const auto* set : {&d.md_states, &d.md_grid})
-    for (const auto& r : *set)
+  for (const auto* set : {&d.md_states, &d.md_grid}) {
+    for (const auto& r : *set) {
       if (r.complete) out.push_back(&r);
+    }
+  }
   return out;
 }
 
@@ -132,7 +135,7 @@ std::vector<KeyMoment> key_moments(const RunResult& r) {
 fs::path nearest_snapshot(const RunResult& r, double t) {
   const long long every = std::max<long long>(1, r.config.md.snapshot_every);
   const double dt = r.config.run.dt_sample * static_cast<double>(every);
-  const long long n_last = static_cast<long long>(std::floor(r.config.run.t_end / dt + 1e-9));
+  const auto n_last = static_cast<long long>(std::floor(r.config.run.t_end / dt + 1e-9));
   const long long n = std::clamp<long long>(std::llround(t / dt), 0, n_last);
   return r.out / "snapshots" / fmt::format("snapshot_{}.xyz", n * every);
 }
@@ -191,9 +194,11 @@ void fig2_section(Document& doc, const fs::path& dir, const ReproduceData& d) {
 
 // The oscillating v' of a set of points at phi_h ("none" when none oscillates).
 std::string osc_velocities(const std::vector<StatePoint>& pts, double phi) {
-  std::string s;
+  std::set<double> v;
   for (const auto& p : points_at(pts, phi))
-    if (p.state == "OSC") s += (s.empty() ? "" : ", ") + fmt::format("{:g}", p.v_prime);
+    if (p.state == "OSC") v.insert(p.v_prime);
+  std::string s;
+  for (double x : v) s += (s.empty() ? "" : ", ") + fmt::format("{:g}", x);
   return s.empty() ? "none" : s;
 }
 
@@ -216,8 +221,8 @@ void beyond_section(Document& doc, const fs::path& dir, const ReproduceData& d) 
   std::vector<FluxComparison> runs;
   for (const auto& r : d.md_states) {
     if (!r.complete) continue;
-    runs.push_back(compare_flux_model(r.out, r.config,
-                                      fmt::format("v' = {:g} ({})", r.config.drive.v_prime, state_of(r))));
+    runs.push_back(
+        compare_flux_model(r.out, r.config, fmt::format("v' = {:g} ({})", r.config.drive.v_prime, state_of(r))));
   }
   if (runs.empty()) {
     doc.paragraph("No MD run of the three states is complete yet.");
@@ -233,12 +238,12 @@ void beyond_section(Document& doc, const fs::path& dir, const ReproduceData& d) 
       heavy.push_back(r.heavy > 0 ? r.heavy / r.model_heavy : std::nan(""));
     }
     all_T.push_back(fc.T_ratio);
-    rows.push_back({fmt::format("{} {}", k, fc.label), std::to_string(fc.crossings), std::to_string(fc.rows.size()),
-                    fmt::format("{:.2f}", fc.T_ratio),
-                    fmt::format("{} / {}", std::isnan(fc.T_light_window) ? "–" : fmt::format("{:.3g}", fc.T_light_window),
-                                std::isnan(fc.T_heavy_window) ? "–" : fmt::format("{:.3g}", fc.T_heavy_window)),
-                    range_text(light),
-                    range_text(heavy)});
+    rows.push_back(
+        {fmt::format("{} {}", k, fc.label), std::to_string(fc.crossings), std::to_string(fc.rows.size()),
+         fmt::format("{:.2f}", fc.T_ratio),
+         fmt::format("{} / {}", std::isnan(fc.T_light_window) ? "–" : fmt::format("{:.3g}", fc.T_light_window),
+                     std::isnan(fc.T_heavy_window) ? "–" : fmt::format("{:.3g}", fc.T_heavy_window)),
+         range_text(light), range_text(heavy)});
   }
   doc.table({"run", "crossings", "N bins", "T_MD / T_Eq.3", "T_light / T_heavy at the window", "light flux MD / Eq. 2",
              "heavy flux MD / Eq. 2"},
@@ -262,9 +267,8 @@ void beyond_section(Document& doc, const fs::path& dir, const ReproduceData& d) 
     found += fmt::format(
         " At the window height the heavy spheres are {} than the light ones in {} of {} runs (per-species "
         "temperatures from `profiles.csv`); the model assumes one temperature for both.",
-        hotter_heavy * 2 > with_both ? "hotter" : "not hotter", hotter_heavy * 2 > with_both ? hotter_heavy
-                                                                                             : with_both - hotter_heavy,
-        with_both);
+        hotter_heavy * 2 > with_both ? "hotter" : "not hotter",
+        hotter_heavy * 2 > with_both ? hotter_heavy : with_both - hotter_heavy, with_both);
   }
   doc.paragraph(found);
   // A correction the data suggest: spheres of radius r pass a window of height H only with their centre in
@@ -275,12 +279,14 @@ void beyond_section(Document& doc, const fs::path& dir, const ReproduceData& d) 
         "in Eq. (2). Oscillating v' at φ_h = 0.2 (each on its own grid): flux model with H = 6: {}; with H = 4: {}; "
         "MD: {}.",
         osc_velocities(d.flux_points, 0.2), osc_velocities(d.flux_points_h4, 0.2),
-        osc_velocities([&] {
-          auto pts = state_points(d.md_grid);
-          const auto st = state_points(d.md_states);
-          pts.insert(pts.end(), st.begin(), st.end());
-          return pts;
-        }(), 0.2)));
+        osc_velocities(
+            [&] {
+              auto pts = state_points(d.md_grid);
+              const auto st = state_points(d.md_states);
+              pts.insert(pts.end(), st.begin(), st.end());
+              return pts;
+            }(),
+            0.2)));
   }
 }
 
@@ -293,6 +299,7 @@ std::string run_row_state(const RunResult& r) {
 
 std::vector<StatePoint> state_points(const std::vector<RunResult>& runs) {
   std::vector<StatePoint> pts;
+  pts.reserve(runs.size());
   for (const auto& r : runs) pts.push_back({r.config.drive.v_prime, r.config.gas.phi_h, state_of(r)});
   return pts;
 }
@@ -313,8 +320,8 @@ std::vector<ClaimRow> evaluate_claims(const ReproduceData& d) {
     light_first += r->summary["dissolutions"].value("light_half_first", 0);
     decided += r->summary["dissolutions"].value("decided", 0);
   }
-  rows.push_back({"MD: light spheres leave a cluster before the heavy ones (Fig. 2)",
-                  light_leave_first(light_first, decided)});
+  rows.push_back(
+      {"MD: light spheres leave a cluster before the heavy ones (Fig. 2)", light_leave_first(light_first, decided)});
   rows.push_back({"Flux model: deterministic, it oscillates in a fixed cyclic order (Fig. 3a)",
                   deterministic_ordered(state_of(d.flux_det), step_stats(steps_of(d.flux_det)))});
   rows.push_back({"Flux model: the direction of the cycle is set by the initial asymmetry",
@@ -343,20 +350,20 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
       "spheres under gravity in a cyclic cell of three compartments joined by windows, and the flux model that "
       "is meant to explain it, deterministic and with noise. Each claim of the paper is checked against the data "
       "below, figure by figure.");
-  doc.list({fmt::format("**Scale**: `{}`. {}", d.scale.name, d.scale.summary),
-            fmt::format("**MD runs complete**: the three states {} of {}, the phase diagram {} of {} points{}.",
-                        states_done, d.md_states.size(), md_done, d.md_grid.size(),
-                        d.md_note.empty() ? "" : " (" + d.md_note + ")"),
-            fmt::format("**Cell**: K = {} compartments on a ring, each {:g} × {:g} (units of the sphere radius r), "
-                        "windows at h = {:g}, H = {:g} over the full wall width; N0 = {} spheres, m_h/m_l = {:g}, "
-                        "e = e_w = {:g}, saw-tooth floor of speed 2 v' (units: r = m_l = g = 1).",
-                        base.cell.K, base.cell.Lx, base.cell.Ly, base.cell.window_h, base.cell.window_H, base.gas.N0,
-                        base.gas.mass_ratio, base.gas.e, base.gas.e_wall),
-            fmt::format("**Made by** granclock {} on {}, {} workers, started {} UTC, wall time {:.0f} s.", d.version,
-                        d.machine, d.jobs, d.started, d.wall_seconds),
-            fmt::format("**Re-run**: `{}` (the MD runs are sweeps under `sweeps/`: an interrupted report resumes "
-                        "where it stopped).",
-                        d.command)});
+  doc.list(
+      {fmt::format("**Scale**: `{}`. {}", d.scale.name, d.scale.summary),
+       fmt::format("**MD runs complete**: the three states {} of {}, the phase diagram {} of {} points{}.", states_done,
+                   d.md_states.size(), md_done, d.md_grid.size(), d.md_note.empty() ? "" : " (" + d.md_note + ")"),
+       fmt::format("**Cell**: K = {} compartments on a ring, each {:g} × {:g} (units of the sphere radius r), "
+                   "windows at h = {:g}, H = {:g} over the full wall width; N0 = {} spheres, m_h/m_l = {:g}, "
+                   "e = e_w = {:g}, saw-tooth floor of speed 2 v' (units: r = m_l = g = 1).",
+                   base.cell.K, base.cell.Lx, base.cell.Ly, base.cell.window_h, base.cell.window_H, base.gas.N0,
+                   base.gas.mass_ratio, base.gas.e, base.gas.e_wall),
+       fmt::format("**Made by** granclock {} on {}, {} workers, started {} UTC, wall time {:.0f} s.", d.version,
+                   d.machine, d.jobs, d.started, d.wall_seconds),
+       fmt::format("**Re-run**: `{}` (the MD runs are sweeps under `sweeps/`: an interrupted report resumes "
+                   "where it stopped).",
+                   d.command)});
 
   // ---- Claims.
   doc.heading(2, "The paper's claims", "claims");
@@ -389,12 +396,12 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
                           r.complete ? num_or_dash(r.summary, "mean_max_fraction") : "–", sequence_text(r)});
     if (!r.complete) continue;
     const std::string stem = fmt::format("fig1{}_md_v{:g}", letters[i % 3], r.config.drive.v_prime);
-    doc.figure(counts_figure(dir, r.out / "counts.csv", stem,
-                             fmt::format("MD, phi_h = {:g}, v' = {:g}: {}", r.config.gas.phi_h, r.config.drive.v_prime,
-                                         state_of(r)),
-                             r.config.cell.K),
-               fmt::format("Fig. 1({}). MD at v' = {:g}: {}.", letters[i % 3], r.config.drive.v_prime,
-                           run_row_state(r)));
+    doc.figure(
+        counts_figure(
+            dir, r.out / "counts.csv", stem,
+            fmt::format("MD, phi_h = {:g}, v' = {:g}: {}", r.config.gas.phi_h, r.config.drive.v_prime, state_of(r)),
+            r.config.cell.K),
+        fmt::format("Fig. 1({}). MD at v' = {:g}: {}.", letters[i % 3], r.config.drive.v_prime, run_row_state(r)));
   }
   doc.table({"run", "state", "clustered fraction", "mean largest share", "cluster sequence"}, state_rows);
 
@@ -404,10 +411,10 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
   std::vector<StatePoint> md_done_pts;
   for (const auto& p : md_pts)
     if (p.state != "pending") md_done_pts.push_back(p);
-  doc.figure(phase_diagrams_figure(dir, "fig1d_phase_diagrams", md_done_pts, d.flux_points, d.stability_points,
-                                   fmt::format("MD: {} of {} points, t = {:g}", md_done, d.md_grid.size(),
-                                               d.scale.md_grid.t_end),
-                                   fmt::format("flux model (deterministic), v' step {:g}", d.flux_v_step)),
+  doc.figure(phase_diagrams_figure(
+                 dir, "fig1d_phase_diagrams", md_done_pts, d.flux_points, d.stability_points,
+                 fmt::format("MD: {} of {} points, t = {:g}", md_done, d.md_grid.size(), d.scale.md_grid.t_end),
+                 fmt::format("flux model (deterministic), v' step {:g}", d.flux_v_step)),
              fmt::format("Fig. 1(d). States over the driving v' and the heavy fraction φ_h: the MD (left, {} of {} "
                          "points complete, one run each, t_end = {:g}) and the deterministic flux model (right). "
                          "Pale squares behind the flux model's states: where the homogeneous state is linearly "
@@ -429,12 +436,12 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
   }
   if (!d.flux_noisy.empty() && d.flux_noisy.front().complete) {
     const auto& n = d.flux_noisy.front();
-    doc.figure(counts_figure(dir, n.out / "counts.csv", "fig3b_flux_noisy",
-                             fmt::format("flux model with noise K = {:g}, seed {}", n.config.flux.noise_K,
-                                         n.config.run.seed),
-                             n.config.cell.K),
-               fmt::format("Fig. 3(b). Flux model with white noise, K_i = {:g} (seed {}): {}; cluster sequence {}.",
-                           n.config.flux.noise_K, n.config.run.seed, run_row_state(n), sequence_text(n)));
+    doc.figure(
+        counts_figure(dir, n.out / "counts.csv", "fig3b_flux_noisy",
+                      fmt::format("flux model with noise K = {:g}, seed {}", n.config.flux.noise_K, n.config.run.seed),
+                      n.config.cell.K),
+        fmt::format("Fig. 3(b). Flux model with white noise, K_i = {:g} (seed {}): {}; cluster sequence {}.",
+                    n.config.flux.noise_K, n.config.run.seed, run_row_state(n), sequence_text(n)));
   }
 
   // ---- Clustering order.
@@ -447,11 +454,12 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
   const auto order_row = [&](const std::string& who, const RunResult& r) {
     const auto s = step_stats(steps_of(r));
     const auto dw = dwell_of(r);
-    order_rows.push_back({who, state_of(r), sequence_text(r, 30),
-                          s.pairs ? fmt::format("{}/{} = {:.2f}", s.reversals, s.pairs, double(s.reversals) / s.pairs)
-                                  : "–",
-                          dw.empty() ? "–" : fmt::format("{:.0f}", std::accumulate(dw.begin(), dw.end(), 0.0) /
-                                                                      static_cast<double>(dw.size()))});
+    order_rows.push_back(
+        {who, state_of(r), sequence_text(r, 30),
+         s.pairs ? fmt::format("{}/{} = {:.2f}", s.reversals, s.pairs, double(s.reversals) / s.pairs) : "–",
+         dw.empty()
+             ? "–"
+             : fmt::format("{:.0f}", std::accumulate(dw.begin(), dw.end(), 0.0) / static_cast<double>(dw.size()))});
   };
   DwellSeries md_dw{"MD (oscillating runs)", {}}, noisy_dw{"flux model with noise", {}},
       det_dw{"deterministic flux model", {}};
@@ -474,10 +482,10 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
   det_dw.dwell = dwell_of(d.flux_det);
   doc.table({"run", "state", "cluster sequence", "reversals / step pairs", "mean dwell"}, order_rows);
   const auto ms = md_step_stats(d), ns = noisy_step_stats(d);
-  doc.paragraph(fmt::format(
-      "Pooled: MD {} reversals in {} step pairs, noisy flux model {} in {}. Dwell times are drawn as "
-      "distributions of dwell / mean dwell, with the exponential law of memoryless hopping for comparison.",
-      ms.reversals, ms.pairs, ns.reversals, ns.pairs));
+  doc.paragraph(
+      fmt::format("Pooled: MD {} reversals in {} step pairs, noisy flux model {} in {}. Dwell times are drawn as "
+                  "distributions of dwell / mean dwell, with the exponential law of memoryless hopping for comparison.",
+                  ms.reversals, ms.pairs, ns.reversals, ns.pairs));
   doc.figure(dwell_figure(dir, "order_dwell_times", {md_dw, noisy_dw, det_dw}),
              "Dwell-time distributions. A deterministic cycle has one dwell time (a step at 1); random hopping "
              "between attractors gives a broad distribution.");
@@ -486,15 +494,15 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
 
   // ---- Files.
   doc.heading(2, "How this report was made", "files");
-  doc.list({"Every figure is a PNG with its SVG, its data (CSV) and the gnuplot script (or POV-Ray scene) that "
-            "drew it, in `figures/`; re-draw one with `cd figures && gnuplot NAME.gp`.",
-            "MD runs: `sweeps/md_states/` and `sweeps/md_phase_diagram/` (one directory per run, with its "
-            "`config.toml`, `counts.csv`, `crossings.csv`, `profiles.csv`, `summary.json`); the plans in `plans/`.",
-            "Flux-model runs: `flux/` (each with its `config.toml`; re-run one with `granclock flux "
-            "flux/NAME/config.toml --out NEW`).",
-            "Definitions (states, switches, dwell times, the cluster threshold f_c = " +
-                fmt::format("{:g}", base.analysis.f_c) +
-                "): the project's docs/MODEL.md and docs/RESULTS.md."});
+  doc.list(
+      {"Every figure is a PNG with its SVG, its data (CSV) and the gnuplot script (or POV-Ray scene) that "
+       "drew it, in `figures/`; re-draw one with `cd figures && gnuplot NAME.gp`.",
+       "MD runs: `sweeps/md_states/` and `sweeps/md_phase_diagram/` (one directory per run, with its "
+       "`config.toml`, `counts.csv`, `crossings.csv`, `profiles.csv`, `summary.json`); the plans in `plans/`.",
+       "Flux-model runs: `flux/` (each with its `config.toml`; re-run one with `granclock flux "
+       "flux/NAME/config.toml --out NEW`).",
+       "Definitions (states, switches, dwell times, the cluster threshold f_c = " +
+           fmt::format("{:g}", base.analysis.f_c) + "): the project's docs/MODEL.md and docs/RESULTS.md."});
 
   write_file_atomic(dir / "report.md", doc.markdown());
   write_file_atomic(dir / "index.html", doc.html());

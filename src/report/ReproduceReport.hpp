@@ -15,7 +15,7 @@
 
 namespace granclock::report {
 
-struct RunResult {
+struct RunResult {            // NOLINT(bugprone-exception-escape): a plain aggregate
   std::string label;          // e.g. "v' = 0.65"
   std::filesystem::path out;  // the run's output directory (counts.csv, summary.json, ...)
   bool complete = false;      // summary.json present (sweep runs: marked complete)
@@ -23,12 +23,12 @@ struct RunResult {
   Config config;              // the run's resolved configuration
 };
 
-struct ReproduceData {
+struct ReproduceData {  // NOLINT(bugprone-exception-escape): a plain aggregate
   ReproduceScale scale;
-  std::string command;   // the command that re-runs this report
-  std::string version;   // granclock --version text
-  std::string machine;   // CPU and cores
-  std::string started;   // UTC time
+  std::string command;  // the command that re-runs this report
+  std::string version;  // granclock --version text
+  std::string machine;  // CPU and cores
+  std::string started;  // UTC time
   double wall_seconds = 0;
   int jobs = 1;
   // Flux model.
@@ -36,13 +36,13 @@ struct ReproduceData {
   std::vector<StatePoint> stability_points;  // homogeneous-state prediction on the same grid
   std::vector<StatePoint> flux_points_h4;    // the same scan at phi_h = 0.2 with the window H - 2r
   double flux_v_step = 0.05;
-  std::string fig3_choice;                   // how Fig. 3's v' was chosen
+  std::string fig3_choice;  // how Fig. 3's v' was chosen
   RunResult flux_det, flux_reversed;
-  std::vector<RunResult> flux_noisy;         // seed 1 first (Fig. 3b)
+  std::vector<RunResult> flux_noisy;  // seed 1 first (Fig. 3b)
   // MD.
-  std::vector<RunResult> md_states;          // in the order of scale.md_states.v_prime
-  std::vector<RunResult> md_grid;            // every run of the phase-diagram sweep, complete or not
-  std::string md_note;                       // e.g. how the runs were executed (local, Slurm)
+  std::vector<RunResult> md_states;  // in the order of scale.md_states.v_prime
+  std::vector<RunResult> md_grid;    // every run of the phase-diagram sweep, complete or not
+  std::string md_note;               // e.g. how the runs were executed (local, Slurm)
 };
 
 // The claims table rows (claim, what was found, verdict), in the report's order.

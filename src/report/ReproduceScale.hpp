@@ -9,23 +9,23 @@
 namespace granclock::report {
 
 struct MdSweepSpec {
-  std::string name;                 // sweep directory DIR/sweeps/<name>, plan DIR/plans/<name>.toml
-  std::string description;          // sweep.description
-  std::vector<double> v_prime;      // axis drive.v_prime (listed order = run order)
-  std::vector<double> phi_h;        // axis gas.phi_h; a single value is set in the base instead
+  std::string name;             // sweep directory DIR/sweeps/<name>, plan DIR/plans/<name>.toml
+  std::string description;      // sweep.description
+  std::vector<double> v_prime;  // axis drive.v_prime (listed order = run order)
+  std::vector<double> phi_h;    // axis gas.phi_h; a single value is set in the base instead
   double t_end = 0, t_skip = 0, dt_sample = 50;
-  int N0 = 0;                       // 0: the default (1600)
-  long long snapshot_every = 0;     // md.snapshot_every (samples); 0: none
+  int N0 = 0;                    // 0: the default (1600)
+  long long snapshot_every = 0;  // md.snapshot_every (samples); 0: none
 };
 
 struct ReproduceScale {
   std::string name;
-  std::string summary;              // one sentence for the report's first page
-  int flux_v_per_unit = 20;         // flux scan: v' step 1 / flux_v_per_unit over 0.3 .. 1.5
+  std::string summary;                     // one sentence for the report's first page
+  int flux_v_per_unit = 20;                // flux scan: v' step 1 / flux_v_per_unit over 0.3 .. 1.5
   double flux_t_end = 0, flux_t_skip = 0;  // 0: the defaults (2e5, 2e4)
   int noisy_seeds = 5;
-  MdSweepSpec md_states;            // Fig. 1(a-c) and Fig. 2: ASY, OSC, HOM at phi_h = 0.2
-  MdSweepSpec md_grid;              // Fig. 1(d)
+  MdSweepSpec md_states;  // Fig. 1(a-c) and Fig. 2: ASY, OSC, HOM at phi_h = 0.2
+  MdSweepSpec md_grid;    // Fig. 1(d)
 };
 
 // Throws ConfigError for an unknown name.

@@ -223,9 +223,8 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
     if (finished_now > 0 && left > 0) eta = duration_text(elapsed / finished_now * left);
     if (left == 0) eta = "0:00:00";
     return fmt::format("{}: {}/{} complete, {} running, {} failed, {} to do | {} elapsed, ETA {}", opt.label, done,
-                       res.total,
-                       running.size(), res.failed + res.failed_before, left - static_cast<int>(running.size()),
-                       duration_text(elapsed), eta);
+                       res.total, running.size(), res.failed + res.failed_before,
+                       left - static_cast<int>(running.size()), duration_text(elapsed), eta);
   };
   auto show_progress = [&](bool force) {
     if (!opt.progress) return;
@@ -318,8 +317,8 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
       append_history(dir, "complete", fmt::format("pid={}", pid));
       ++res.completed;
       if (!opt.redraw) {
-        print(
-            fmt::format("{}: run {} [{}] {} complete in {:.1f} s\n", opt.label, run.index, axes_text(plan, run), run.id, wall));
+        print(fmt::format("{}: run {} [{}] {} complete in {:.1f} s\n", opt.label, run.index, axes_text(plan, run),
+                          run.id, wall));
       }
       return;
     }
@@ -345,8 +344,8 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
     append_history(dir, "failed", fmt::format("pid={} {}", pid, why));
     ++res.failed;
     res.failed_runs.push_back(a.position);
-    print(fmt::format("{}: run {} [{}] {} FAILED ({}); log: {}\n", opt.label, run.index, axes_text(plan, run), run.id, why,
-                      log.string()));
+    print(fmt::format("{}: run {} [{}] {} FAILED ({}); log: {}\n", opt.label, run.index, axes_text(plan, run), run.id,
+                      why, log.string()));
   };
 
   std::set<pid_t> told_to_stop;
@@ -377,8 +376,8 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
                                std::chrono::duration<double>(now - d.first_busy).count() > opt.busy_grace_s;
           if (give_up) {
             ++res.busy;
-            print(fmt::format("{}: run {} {} is being run by another process; left to it\n", opt.label, runs[d.position].index,
-                              runs[d.position].id));
+            print(fmt::format("{}: run {} {} is being run by another process; left to it\n", opt.label,
+                              runs[d.position].index, runs[d.position].id));
           } else {
             d.next_try = now + std::chrono::milliseconds(500);
             deferred.push_back(d);

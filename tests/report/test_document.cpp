@@ -33,8 +33,7 @@ TEST(Document, MarkdownAndHtmlCarryTheSameBlocks) {
   EXPECT_NE(html.find("<td>a|b</td>"), std::string::npos);
   EXPECT_NE(html.find("data-images"), std::string::npos);  // the load check for headless browsers
   EXPECT_EQ(html.find("http"), std::string::npos);         // self-contained: nothing fetched
-  const std::vector<std::string> files{"data/x.csv", "figures/f.png", "figures/f.svg", "figures/f.csv",
-                                       "figures/f.gp"};
+  const std::vector<std::string> files{"data/x.csv", "figures/f.png", "figures/f.svg", "figures/f.csv", "figures/f.gp"};
   auto refs = d.referenced_files();
   std::sort(refs.begin(), refs.end());
   auto want = files;

@@ -122,8 +122,8 @@ void set_states(const fs::path& sweep, double phi, double v, const std::string& 
     const auto file = run.path() / "out" / "summary.json";
     auto j = read_json(file);
     j["state"] = state;
-    if (light_first >= 0) j["dissolutions"] = {{"list", nlohmann::json::array()}, {"light_half_first", light_first},
-                                               {"decided", decided}};
+    if (light_first >= 0)
+      j["dissolutions"] = {{"list", nlohmann::json::array()}, {"light_half_first", light_first}, {"decided", decided}};
     write_json(j, file);
   }
 }
@@ -143,7 +143,7 @@ TEST(ReproduceCli, TestScaleReportIsCompleteAndItsClaimsFollowTheData) {
   for (const auto& f : refs) EXPECT_TRUE(fs::exists(dir / f)) << f;
   int figures = 0;
   for (const auto& e : fs::directory_iterator(dir / "figures")) {
-    const auto p = e.path();
+    const auto& p = e.path();
     if (p.extension() == ".csv") expect_csv_parses(p);
     if (p.extension() == ".png") {
       ++figures;
@@ -174,7 +174,7 @@ TEST(ReproduceCli, TestScaleReportIsCompleteAndItsClaimsFollowTheData) {
   ASSERT_EQ(reproduce(dir, "--no-run").status, 0);
   v = verdicts(dir);
   EXPECT_EQ(v[1], "reproduced");
-  EXPECT_EQ(v[4], "reproduced");  // 5 of 5, p = 1/32
+  EXPECT_EQ(v[4], "reproduced");                                    // 5 of 5, p = 1/32
   set_states(dir / "sweeps" / "md_states", -1, 0.65, "HOM", 0, 0);  // no OSC left, every point decided
   set_states(dir / "sweeps" / "md_states", -1, 0.6, "ASY", 0, 5);   // heavy first in 5 of 5
   ASSERT_EQ(reproduce(dir, "--no-run").status, 0);
@@ -192,8 +192,9 @@ TEST(ReproduceCli, TestScaleReportIsCompleteAndItsClaimsFollowTheData) {
   for (auto pos = html.find("<img "); pos != std::string::npos; pos = html.find("<img ", pos + 1)) ++images;
   EXPECT_EQ(check, "ok " + std::to_string(images));
   const auto shot = dir.parent_path() / "screenshot.png";
-  chromium("--screenshot=" + shot.string() + " --window-size=1200,4000 file://" + fs::absolute(dir / "index.html").string(),
-           profile);
+  chromium(
+      "--screenshot=" + shot.string() + " --window-size=1200,4000 file://" + fs::absolute(dir / "index.html").string(),
+      profile);
   const auto stats = shell(std::string(GRANCLOCK_PYTHON3) + " " + GRANCLOCK_SOURCE_DIR +
                            "/tests/report/png_tools.py stats " + shot.string());
   ASSERT_EQ(stats.status, 0) << stats.output;
@@ -216,12 +217,12 @@ TEST(ReproduceCli, SlurmSubmitsTheMdSweepsAndTheReportSaysWhatIsPending) {
   const auto root = test::fresh_scratch_dir("reproduce_slurm");
   const auto bin = root / "bin";
   fs::create_directories(bin);
-  write_file_atomic(bin / "sbatch", "#!/bin/sh\necho \"$@\" >> \"" + (root / "sbatch_calls").string() +
-                                        "\"\necho 4242\n");
+  write_file_atomic(bin / "sbatch",
+                    "#!/bin/sh\necho \"$@\" >> \"" + (root / "sbatch_calls").string() + "\"\necho 4242\n");
   fs::permissions(bin / "sbatch", fs::perms::owner_all);
   const auto dir = root / "report";
-  const auto r = shell("PATH=" + bin.string() + ":$PATH " + GRANCLOCK_EXE + " reproduce --scale test -j 2 --slurm --out " +
-                       dir.string());
+  const auto r = shell("PATH=" + bin.string() + ":$PATH " + GRANCLOCK_EXE +
+                       " reproduce --scale test -j 2 --slurm --out " + dir.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string calls = read_file(root / "sbatch_calls");
   for (const char* sweep : {"md_states", "md_phase_diagram"}) {
