@@ -19,6 +19,8 @@
 #include "flux/Stability.hpp"
 #include "io/ConfigFile.hpp"
 #include "io/Summary.hpp"
+#include "flux/FluxLaws.hpp"
+#include "report/FluxModelTest.hpp"
 #include "report/ReproduceReport.hpp"
 #include "sweep/LocalRunner.hpp"
 #include "sweep/Plan.hpp"
@@ -55,8 +57,10 @@ std::string hms(double s) {
 
 // Deterministic flux model over a (phi_h, v') grid on all cores (no files), with the
 // homogeneous state's linear-stability prediction at each point; progress on stderr.
+// temperature_scale != 1: the paper's law with its temperature scaled (no stability then).
 void flux_scan(const Config& base, const std::vector<double>& phis, const std::vector<double>& vs, unsigned workers,
-               std::vector<report::StatePoint>& states, std::vector<report::StatePoint>& stability) {
+               std::vector<report::StatePoint>& states, std::vector<report::StatePoint>& stability,
+               double temperature_scale = 1.0) {
   for (double p : phis)
     for (double v : vs) states.push_back({v, p, ""});
   stability = states;
@@ -66,9 +70,10 @@ void flux_scan(const Config& base, const std::vector<double>& phis, const std::v
       Config c = base;
       c.gas.phi_h = states[i].phi_h;
       c.drive.v_prime = states[i].v_prime;
-      const auto s = analysis::analyse_clustering(flux::run_flux_model(c).counts, clustering_params(c));
-      states[i].state = analysis::to_string(s.state);
-      stability[i].state = flux::homogeneous_stability(c).prediction;
+      const auto run = temperature_scale == 1.0 ? flux::run_flux_model(c)
+                                                : flux::run_flux_model(c, flux::PaperFluxLaw(c, temperature_scale));
+      states[i].state = analysis::to_string(analysis::analyse_clustering(run.counts, clustering_params(c)).state);
+      if (temperature_scale == 1.0) stability[i].state = flux::homogeneous_stability(c).prediction;
       ++done;
     }
   };
@@ -256,6 +261,18 @@ void reproduce(const ReproduceOptions& o) {
   stage(3, fmt::format("MD states at phi_h = 0.2, v' = 0.6 / 0.65 / 0.8, t = {:g} (Fig. 1a-c, Fig. 2): {}",
                        scale.md_states.t_end, how));
   d.md_states = md_sweep(dir, scale.md_states, o, jobs);
+  // The flux model with the temperature the MD measured (its T / Eq. (3) ratio in the oscillating run).
+  for (const auto& r : d.md_states) {
+    if (!r.complete || r.summary.value("state", "") != "OSC") continue;
+    const double ratio = report::compare_flux_model(r.out, r.config, r.label).T_ratio;
+    if (!std::isfinite(ratio)) break;
+    d.T_md_scale = ratio;
+    d.T_md_source = r.label;
+    std::vector<report::StatePoint> unused;
+    fmt::print(stderr, "reproduce: flux model with T x {:.3f} (measured in the MD run at {})\n", ratio, r.label);
+    flux_scan(base, {0.2}, vs, static_cast<unsigned>(jobs), d.flux_points_T_md, unused, ratio);
+    break;
+  }
   stage(4, fmt::format("MD phase diagram: {} x {} points, t = {:g} (Fig. 1d): {}", scale.md_grid.v_prime.size(),
                        scale.md_grid.phi_h.size(), scale.md_grid.t_end, how));
   d.md_grid = md_sweep(dir, scale.md_grid, o, jobs);

@@ -6,11 +6,12 @@ namespace granclock::flux {
 
 using std::numbers::pi;
 
-PaperFluxLaw::PaperFluxLaw(const Config& cfg)
+PaperFluxLaw::PaperFluxLaw(const Config& cfg, double temperature_scale)
     : balance_(EnergyBalance::from(cfg)),
       b_over_omega_(cfg.cell.window_b() / cfg.cell.area()),
       h_(cfg.cell.window_h),
-      H_(cfg.cell.window_H) {}
+      H_(cfg.cell.window_H),
+      temperature_scale_(temperature_scale) {}
 
 double PaperFluxLaw::per_sphere(double m, double T) const {
   const double g = balance_.g;
@@ -35,12 +36,12 @@ FluxJacobian PaperFluxLaw::jacobian(double Nl, double Nh) const {
   if (Nl + Nh <= 0.0) return {};
   const auto k = balance_.coefficients(Nl, Nh);
   const double x = solve_energy_cubic(k.alpha, k.beta1 + k.beta2, k.gamma);
-  const double T = x * x;
+  const double T = temperature_scale_ * x * x;
   // Implicit differentiation of f(x; N) = alpha x^3 + beta x - gamma = 0.
   const double fx = 3 * k.alpha * x * x + k.beta1 + k.beta2;
   auto dT = [&](const EnergyBalanceCoefficients& d) {
     const double dx = -(d.alpha * x * x * x + (d.beta1 + d.beta2) * x - d.gamma) / fx;
-    return 2 * x * dx;
+    return temperature_scale_ * 2 * x * dx;
   };
   const double dT_dNl = dT(balance_.d_dNl(Nl, Nh)), dT_dNh = dT(balance_.d_dNh(Nl, Nh));
   const double ml = balance_.m.m_l, mh = balance_.m.m_h;

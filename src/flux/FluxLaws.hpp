@@ -27,10 +27,14 @@ struct FluxJacobian {  // d[row]/d[col]: ll = dF_l/dN_l, lh = dF_l/dN_h, ...
 // F_i = (b N_i / Omega) sqrt(T / (2 pi m_i)) exp(-m_i g h / T) (1 - exp(-m_i g H / T)).
 class PaperFluxLaw {
  public:
-  explicit PaperFluxLaw(const Config& cfg);
+  // temperature_scale multiplies the temperature of Eq. (3): 1 is the paper's model; another value
+  // is the model with a temperature measured elsewhere (e.g. the MD's T / Eq. (3) ratio).
+  explicit PaperFluxLaw(const Config& cfg, double temperature_scale = 1.0);
   [[nodiscard]] SpeciesPair flux(double Nl, double Nh) const;
   [[nodiscard]] FluxJacobian jacobian(double Nl, double Nh) const;
-  [[nodiscard]] double temperature(double Nl, double Nh) const { return balance_.temperature(Nl, Nh); }
+  [[nodiscard]] double temperature(double Nl, double Nh) const {
+    return temperature_scale_ * balance_.temperature(Nl, Nh);
+  }
   [[nodiscard]] const EnergyBalance& balance() const { return balance_; }
   // Eq. (2) per sphere of mass m at a given temperature T (e.g. one measured in the MD).
   [[nodiscard]] double per_sphere(double m, double T) const;
@@ -39,6 +43,7 @@ class PaperFluxLaw {
   [[nodiscard]] double dlog_per_sphere_dT(double m, double T) const;  // d ln(per_sphere) / dT
   EnergyBalance balance_;
   double b_over_omega_, h_, H_;
+  double temperature_scale_;
 };
 
 // Eggers (1999): F(n) = A n^2 exp(-B n^2) per window, n = N / N0 the fraction of all spheres in

@@ -197,6 +197,10 @@ State initial_state(const Config& cfg) {
 }
 
 FluxRunResult run_flux_model(const Config& cfg) {
+  return run_flux_model(cfg, make_flux_law(cfg));
+}
+
+FluxRunResult run_flux_model(const Config& cfg, const FluxLaw& law) {
   FluxRunResult res;
   const auto t0 = std::chrono::steady_clock::now();
   std::visit(
@@ -211,7 +215,7 @@ FluxRunResult run_flux_model(const Config& cfg) {
           run_rk4(model, y0, cfg, res);
         }
       },
-      make_flux_law(cfg));
+      law);
   res.stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }

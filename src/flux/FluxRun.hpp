@@ -31,6 +31,9 @@ struct FluxRunResult {
 [[nodiscard]] State initial_state(const Config& cfg);
 
 [[nodiscard]] FluxRunResult run_flux_model(const Config& cfg);
+// The same with a given law instead of the one cfg.flux selects (e.g. a PaperFluxLaw with a
+// measured temperature scale); everything else from cfg.
+[[nodiscard]] FluxRunResult run_flux_model(const Config& cfg, const FluxLaw& law);
 
 // Moves net[2w + s] spheres of species s (0 light, 1 heavy) through window w from windows[w].a to
 // windows[w].b (a negative value: the other way). A compartment cannot give more than it holds:

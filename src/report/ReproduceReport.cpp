@@ -273,21 +273,22 @@ void beyond_section(Document& doc, const fs::path& dir, const ReproduceData& d) 
   doc.paragraph(found);
   // A correction the data suggest: spheres of radius r pass a window of height H only with their centre in
   // [h + r, h + H - r] (docs/MODEL.md): H -> H - 2r.
-  if (!d.flux_points_h4.empty()) {
-    doc.paragraph(fmt::format(
-        "A first correction: a sphere of radius r passes only with its centre in [h + r, h + H − r], i.e. H → H − 2r "
-        "in Eq. (2). Oscillating v' at φ_h = 0.2 (each on its own grid): flux model with H = 6: {}; with H = 4: {}; "
-        "MD: {}.",
-        osc_velocities(d.flux_points, 0.2), osc_velocities(d.flux_points_h4, 0.2),
-        osc_velocities(
-            [&] {
-              auto pts = state_points(d.md_grid);
-              const auto st = state_points(d.md_states);
-              pts.insert(pts.end(), st.begin(), st.end());
-              return pts;
-            }(),
-            0.2)));
-  }
+  auto md_pts = state_points(d.md_grid);
+  const auto st = state_points(d.md_states);
+  md_pts.insert(md_pts.end(), st.begin(), st.end());
+  doc.paragraph(
+      "Does a flux model with parameters measured in the MD do better? Two such models, each scanned over v' at "
+      "φ_h = 0.2 like the paper's: (1) the window a sphere's centre can pass, H → H − 2r in Eq. (2) (a sphere of "
+      "radius r crosses only with its centre in [h + r, h + H − r]); (2) the temperature of Eq. (3) multiplied by "
+      "the ratio T_MD / T_Eq.3 measured in the oscillating MD run.");
+  const std::vector<std::vector<std::string>> model_rows{
+      {"MD", osc_velocities(md_pts, 0.2)},
+      {"flux model, the paper's (H = 6)", osc_velocities(d.flux_points, 0.2)},
+      {"flux model, H − 2r = 4", d.flux_points_h4.empty() ? "not run" : osc_velocities(d.flux_points_h4, 0.2)},
+      {d.T_md_scale > 0 ? fmt::format("flux model, T × {:.2f} (measured at {})", d.T_md_scale, d.T_md_source)
+                        : std::string("flux model, T × the MD's ratio"),
+       d.T_md_scale > 0 ? osc_velocities(d.flux_points_T_md, 0.2) : "not run: no oscillating MD run to measure it"}};
+  doc.table({"model", "oscillating v' at φ_h = 0.2 (each on its own grid)"}, model_rows);
 }
 
 std::string run_row_state(const RunResult& r) {

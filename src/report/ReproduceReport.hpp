@@ -34,7 +34,10 @@ struct ReproduceData {  // NOLINT(bugprone-exception-escape): a plain aggregate
   // Flux model.
   std::vector<StatePoint> flux_points;       // deterministic scan
   std::vector<StatePoint> stability_points;  // homogeneous-state prediction on the same grid
-  std::vector<StatePoint> flux_points_h4;    // the same scan at phi_h = 0.2 with the window H - 2r
+  std::vector<StatePoint> flux_points_h4;  // the same scan at phi_h = 0.2 with the window H - 2r
+  std::vector<StatePoint> flux_points_T_md;  // ... with the temperature scaled by the MD's T / Eq. (3)
+  double T_md_scale = 0;                     // that ratio (0: no oscillating MD run to measure it)
+  std::string T_md_source;                   // the MD run it was measured in
   double flux_v_step = 0.05;
   std::string fig3_choice;  // how Fig. 3's v' was chosen
   RunResult flux_det, flux_reversed;

@@ -58,6 +58,20 @@ TEST(PaperFluxLaw, JacobianIncludesTemperatureDependence) {
   }
 }
 
+TEST(PaperFluxLaw, TemperatureScaleMultipliesTheTemperatureOnly) {
+  const Config c;
+  const PaperFluxLaw paper(c), hot(c, 1.5);
+  const double Nl = 426.7, Nh = 106.7;
+  EXPECT_DOUBLE_EQ(hot.temperature(Nl, Nh), 1.5 * paper.temperature(Nl, Nh));
+  // The flux is Eq. (2) at the scaled temperature, and the Jacobian follows (dT/dN scaled too).
+  const auto F = hot.flux(Nl, Nh);
+  EXPECT_DOUBLE_EQ(F.l, Nl * paper.per_sphere(paper.balance().m.m_l, 1.5 * paper.temperature(Nl, Nh)));
+  EXPECT_GT(F.l, paper.flux(Nl, Nh).l);  // hotter: more spheres reach the window
+  expect_jacobian_matches_fd(hot, Nl, Nh);
+  expect_jacobian_matches_fd(hot, 1200, 30);
+  expect_jacobian_matches_fd(hot, 5, 200);
+}
+
 TEST(EggersFluxLaw, IsEggersFormAndJacobianMatches) {
   const EggersFluxLaw law(2.0, 7.0, 1000);
   const double n = 0.4;
