@@ -4,10 +4,13 @@
 // (checkpoint.bin) every md.checkpoint_every re-basings from which --resume continues. Draws the
 // counts figure (counts.gp/.png/.svg) unless --no-plot is given (the sweep passes it).
 #include <fmt/format.h>
+#include <signal.h>  // NOLINT(modernize-deprecated-headers): POSIX sigaction, not <csignal>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
@@ -25,6 +28,42 @@
 namespace granclock::cli {
 
 namespace {
+
+// SIGINT / SIGTERM: the run stops at its next re-basing (the only moments where the engine's state
+// is complete), writes a checkpoint there and exits with 128 + signal; a second signal kills at once
+// (SA_RESETHAND), for a user who cannot wait.
+volatile std::sig_atomic_t g_md_signal = 0;
+extern "C" void on_md_signal(int sig) {
+  g_md_signal = sig;
+}
+class CheckpointOnSignal {
+ public:
+  CheckpointOnSignal() {
+    g_md_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = on_md_signal;
+    sa.sa_flags = SA_RESETHAND;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~CheckpointOnSignal() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  CheckpointOnSignal(const CheckpointOnSignal&) = delete;
+  CheckpointOnSignal& operator=(const CheckpointOnSignal&) = delete;
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+std::string hms(double s) {
+  if (!std::isfinite(s)) return "--";
+  const auto t = static_cast<long long>(std::max(0.0, s));
+  return fmt::format("{}:{:02}:{:02}", t / 3600, t / 60 % 60, t % 60);
+}
 
 // Crossings per wall and direction, and the light fraction (summary.json "crossings").
 nlohmann::json crossings_json(const md::CrossingTally& tally, const Config& cfg, const md::BoxShape& box) {
@@ -191,59 +230,99 @@ void register_md_command(CLI::App& app) {
     // resumed from one continues bit for bit. The samples taken so far travel with it.
     std::int64_t written = 0;
     const std::string config_text = resolved_toml(cfg);
-    if (cfg.md.checkpoint_every > 0) {
-      sim.set_rebase_hook([&](const md::Simulation& s) {
-        if (s.stats().rebases % static_cast<std::uint64_t>(cfg.md.checkpoint_every) != 0) return;
-        // The log first: the checkpoint records its length, which must be on disk.
-        const std::uint64_t log_bytes = crossing_log.flush();
-        const MdCheckpoint ck{config_text, elapsed(), s.state(), counts, tally, log_bytes, profiles};
-        if (written + 1 == *crash_in) write_md_checkpoint_and_die_half_way(checkpoint_file, ck);
-        write_md_checkpoint(checkpoint_file, ck);
-        if (++written == *exit_after) {
-          fmt::print(stderr, "md: exiting after checkpoint {} at t = {} (--exit-after-checkpoint)\n", written,
-                     s.time());
-          std::exit(3);
-        }
-      });
-    }
+    const CheckpointOnSignal signals;
+    const bool tty = ::isatty(STDERR_FILENO) != 0;
+    bool line_open = false;  // an updating progress line is on the terminal
+    sim.set_rebase_hook([&](const md::Simulation& s) {
+      const int sig = g_md_signal;
+      const bool due = cfg.md.checkpoint_every > 0 &&
+                       s.stats().rebases % static_cast<std::uint64_t>(cfg.md.checkpoint_every) == 0;
+      if (!due && sig == 0) return;
+      // The log first: the checkpoint records its length, which must be on disk.
+      const std::uint64_t log_bytes = crossing_log.flush();
+      const MdCheckpoint ck{config_text, elapsed(), s.state(), counts, tally, log_bytes, profiles};
+      if (written + 1 == *crash_in) write_md_checkpoint_and_die_half_way(checkpoint_file, ck);
+      write_md_checkpoint(checkpoint_file, ck);
+      if (sig != 0) {
+        fmt::print(stderr, "{}md: stopped by signal {} at t = {}; checkpoint written; continue with\n  granclock md --resume --out {}\n",
+                   line_open ? "\n" : "", sig, s.time(), dir.string());
+        std::fflush(nullptr);
+        std::_Exit(128 + sig);
+      }
+      if (++written == *exit_after) {
+        fmt::print(stderr, "md: exiting after checkpoint {} at t = {} (--exit-after-checkpoint)\n", written, s.time());
+        std::exit(3);
+      }
+    });
     auto last_print = start;
-    const double t_end = cfg.run.t_end, dt = cfg.run.dt_sample;
+    const double t_end = cfg.run.t_end, dt = cfg.run.dt_sample, interval = cfg.md.progress_interval;
     const auto n_samples = static_cast<std::int64_t>(std::floor(t_end / dt + 1e-9));
-    double step = dt;  // simulated time per slice, adapted so progress lines come on time
+    // Each engine call is bounded by events (not only by simulated time), with a budget adapted to
+    // take about a tenth of the progress interval, so progress lines come on time however slowly
+    // simulated time runs. Stopping the clock does not perturb the trajectory.
+    std::uint64_t budget = 20000;
+    const double t_first = sim.time();
+    const std::uint64_t events_first = sim.stats().total(), pairs_first = sim.stats().pairs();
+    bool estimated = false, told_signal = false;
+    auto progress = [&](clock::time_point now) {
+      const double wall = std::chrono::duration<double>(now - start).count();
+      const double t_done = sim.time() - t_first;
+      const double rate = static_cast<double>(sim.stats().total() - events_first) / std::max(wall, 1e-9);
+      // Collisions per sphere per unit time: each pair collision involves two spheres.
+      const double per_sphere = t_done > 0 ? 2.0 * static_cast<double>(sim.stats().pairs() - pairs_first) /
+                                                 (static_cast<double>(sim.size()) * t_done)
+                                           : std::nan("");
+      const double eta = t_done > 0 ? wall * (t_end - sim.time()) / t_done : std::nan("");
+      std::string n_text;
+      if (counts.size() > 0) {
+        for (int s = 0; s < box.K; ++s)
+          n_text += fmt::format("{}{:.0f}+{:.0f}", s ? " " : "", counts.Nl.back()[s], counts.Nh.back()[s]);
+      }
+      const std::string line = fmt::format(
+          "md: t = {:.6g} / {:.6g} ({:.1f}%), {:.3g} events/s, {:.3g} collisions per sphere per unit time, ETA {}, "
+          "N_l+N_h [{}]",
+          sim.time(), t_end, 100.0 * sim.time() / t_end, rate, per_sphere, hms(eta), n_text);
+      fmt::print(stderr, "{}{}{}", tty ? "\r\033[K" : "", line, tty ? "" : "\n");
+      std::fflush(stderr);
+      line_open = tty;
+      // The cost of the whole run, once, when it is long: so that a run of a day can be stopped now.
+      if (!estimated && wall >= 1.0 && t_done > 0) {
+        estimated = true;
+        if (eta > 600) {
+          fmt::print(stderr,
+                     "{}md: this run will take about {} more at the current rate ({:.3g} events/s); Ctrl-C stops it "
+                     "with a checkpoint, `granclock md --resume --out {}` continues it\n",
+                     tty ? "\n" : "", hms(eta), rate, dir.string());
+          line_open = false;
+        }
+      }
+    };
     // Sample k is taken at k dt (k = 0: the initial state), the last one at t_end.
     for (auto k = static_cast<std::int64_t>(counts.size()); k <= n_samples + 1; ++k) {
       const double t = k <= n_samples ? static_cast<double>(k) * dt : t_end;
       if (k > n_samples && t <= counts.t.back()) break;
-      while (sim.time() < t) {  // stopping the clock does not perturb the trajectory
+      while (sim.time() < t) {
         const auto slice_start = clock::now();
-        sim.run_until(std::min(t, sim.time() + step));
+        sim.run_until(t, interval > 0 || g_md_signal != 0 ? budget : UINT64_MAX);
         const auto now = clock::now();
         const double slice_wall = std::chrono::duration<double>(now - slice_start).count();
-        if (cfg.md.progress_interval > 0 && slice_wall > 0.25 * cfg.md.progress_interval) {
-          step *= 0.5;
-        } else if (slice_wall < 0.05 * cfg.md.progress_interval && step < dt) {
-          step *= 2.0;
+        const double target = interval > 0 ? 0.1 * interval : 0.2;
+        if (slice_wall > 2 * target && budget > 1000) budget /= 2;
+        if (slice_wall < 0.5 * target && budget < (std::uint64_t{1} << 40)) budget *= 2;
+        if (g_md_signal != 0 && !told_signal) {
+          told_signal = true;
+          fmt::print(stderr, "{}md: signal {}: stopping at the next re-basing (every md.rebase_interval = {:g})\n",
+                     line_open ? "\n" : "", static_cast<int>(g_md_signal), cfg.md.rebase_interval);
+          line_open = false;
         }
-        if (cfg.md.progress_interval > 0 &&
-            std::chrono::duration<double>(now - last_print).count() >= cfg.md.progress_interval) {
+        if (interval > 0 && std::chrono::duration<double>(now - last_print).count() >= interval) {
           last_print = now;
-          const double wall = std::chrono::duration<double>(now - start).count();
-          const double rate = static_cast<double>(sim.stats().total()) / (wall + wall_before);
-          const double eta = (wall + wall_before) * (t_end - sim.time()) / std::max(sim.time(), 1e-12);
-          std::string n_text;
-          if (counts.size() > 0) {
-            for (int s = 0; s < box.K; ++s)
-              n_text += fmt::format("{}{:.0f}+{:.0f}", s ? " " : "", counts.Nl.back()[s], counts.Nh.back()[s]);
-          }
-          fmt::print(stderr,
-                     "md: t = {:.6g} / {:.6g} ({:.1f}%), {:.3g} events/s, ETA {:.0f} s, pairs {}, TC {}, "
-                     "N_l+N_h [{}]\n",
-                     sim.time(), t_end, 100.0 * sim.time() / t_end, rate, eta, sim.stats().pairs(),
-                     sim.stats().tc_fired, n_text);
+          progress(now);
         }
       }
       sample();
     }
+    if (line_open) fmt::print(stderr, "\n");
     const double wall = elapsed();
     crossing_log.flush();
     write_profiles_csv(dir / layout::kProfiles.name, profiles, box.compartment_length * box.Y);

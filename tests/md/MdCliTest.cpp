@@ -2,6 +2,8 @@
 // prints its JSON; bad keys exit with status 2.
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 #include <sys/wait.h>
 #include <algorithm>
 #include <array>
@@ -175,6 +177,62 @@ TEST(MdCommand, KilledRunResumesFromItsLastCheckpoint) {
   expect_same_md_files(a, b);
   fs::remove_all(a);
   fs::remove_all(b);
+}
+
+// SIGINT and SIGTERM stop the run at its next re-basing with a checkpoint (exit 128 + signal); the
+// resumed run equals the uninterrupted one.
+TEST(MdCommand, SignalWritesACheckpointAndTheResumedRunIsTheSame) {
+  const fs::path a = granclock::test::scratch_path("md_sig_a");
+  fs::remove_all(a);
+  const std::string args =
+      "md --set gas.N0=1600 --set run.t_end=3000 --set run.dt_sample=10 --set run.t_skip=0 "
+      "--set md.checkpoint_every=0 --set md.progress_interval=0.2 --no-plot --out ";
+  ASSERT_EQ(run(args + a.string() + " > /dev/null 2>&1"), 0);
+  for (const char* sig : {"INT", "TERM"}) {
+    const fs::path b = granclock::test::scratch_path(std::string("md_sig_") + sig);
+    fs::remove_all(b);
+    // Signal once the run is under way (its first progress line), then wait for it.
+    const std::string script = "( " + std::string(GRANCLOCK_EXE) + " " + args + b.string() + " > /dev/null 2> " +
+                               b.string() + ".err & pid=$!; while ! grep -q events/s " + b.string() +
+                               ".err 2>/dev/null; do sleep 0.02; if ! kill -0 $pid 2>/dev/null; then exit 9; fi; "
+                               "done; kill -" + sig + " $pid; wait $pid; exit $? )";
+    const int status = exit_status(std::system(script.c_str()));
+    ASSERT_EQ(status, std::string(sig) == "INT" ? 130 : 143) << read_all(b.string() + ".err");
+    EXPECT_TRUE(fs::exists(b / "checkpoint.bin")) << "no checkpoint although md.checkpoint_every = 0";
+    EXPECT_NE(read_all(b.string() + ".err").find("granclock md --resume --out"), std::string::npos);
+    ASSERT_FALSE(fs::exists(b / "summary.json"));
+    ASSERT_EQ(run("md --resume --no-plot --out " + b.string() + " > /dev/null 2>&1"), 0);
+    EXPECT_EQ(read_all(a / "counts.csv"), read_all(b / "counts.csv"));
+    EXPECT_EQ(summary_without_timing(a), summary_without_timing(b));
+    expect_same_md_files(a, b);
+    fs::remove_all(b);
+    fs::remove(b.string() + ".err");
+  }
+  fs::remove_all(a);
+}
+
+// Progress lines come every md.progress_interval of wall time even when one sample interval of
+// simulated time takes far longer (the engine calls are bounded by events): here the whole run is
+// one sample interval.
+TEST(MdCommand, ProgressLinesComeOnTimeWhateverTheSampleInterval) {
+  const fs::path d = granclock::test::scratch_path("md_progress");
+  fs::remove_all(d);
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(run("md --set gas.N0=1600 --set run.t_end=4000 --set run.dt_sample=4000 --set run.t_skip=0 "
+                "--set md.progress_interval=0.25 --no-plot --out " +
+                d.string() + " > /dev/null 2> " + d.string() + ".err"),
+            0);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::string err = read_all(d.string() + ".err");
+  int lines = 0;
+  for (auto pos = err.find("md: t = "); pos != std::string::npos; pos = err.find("md: t = ", pos + 1)) ++lines;
+  ASSERT_GT(wall, 1.0) << "the run is too short to test progress";
+  // At least half the lines the wall time allows (one per 0.25 s), each with the rates and an ETA.
+  EXPECT_GE(lines, static_cast<int>(wall / 0.25 / 2)) << err;
+  for (const char* s : {"events/s", "collisions per sphere per unit time", "ETA"})
+    EXPECT_NE(err.find(s), std::string::npos) << s;
+  fs::remove_all(d);
+  fs::remove(d.string() + ".err");
 }
 
 TEST(MdCommand, ResumeRefusesWhatItCannotContinue) {
