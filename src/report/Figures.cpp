@@ -100,7 +100,7 @@ FigureFiles phase_diagrams_figure(const fs::path& report_dir, const std::string&
   const std::string axes = fmt::format(
       "set datafile separator ','\nset grid\nset xrange [{}:{}]\nset yrange [0.03:0.67]\n"
       "set xlabel \"driving velocity v'\"\nset ylabel 'heavy fraction {{/Symbol F}}_h'\n"
-      "set key outside below horizontal\n",
+      "set key outside below center horizontal maxrows 2 samplen 1 spacing 1.2 width 1\nset bmargin 8\n",
       vmin - 0.05, vmax + 0.05);
   std::string body = axes + "set multiplot layout 1,2\n";
   body += fmt::format("set title {} noenhanced\n", gnuplot_quoted(md_title));
@@ -110,7 +110,7 @@ FigureFiles phase_diagrams_figure(const fs::path& report_dir, const std::string&
               : "plot " + md_plots + "\n";
   body += fmt::format("set title {} noenhanced\n", gnuplot_quoted(flux_title));
   std::string flux_plots = layer_plots(data, "stability", stability, kStability, std::size(kStability),
-                                       "homogeneous state linearly unstable: ");
+                                       "linearly unstable: ");
   const std::string states = layer_plots(data, "flux", flux, kStates, std::size(kStates), "");
   if (!states.empty()) flux_plots += (flux_plots.empty() ? "" : ", \\\n     ") + states;
   body += flux_plots.empty() ? "plot NaN notitle\n" : "plot " + flux_plots + "\n";
