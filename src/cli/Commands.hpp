@@ -20,6 +20,10 @@ struct RunOptions {
   [[nodiscard]] ConfigSource source() const;
 };
 void add_run_options(CLI::App& cmd, RunOptions& opt, bool out_required = true);
+// A new run refuses an --out DIR that already holds a run's outputs (config.toml, counts.csv or
+// summary.json), unless --force: ConfigError naming --force (and, for the MD, --resume). The
+// message says whether they are this configuration's or another's.
+void refuse_used_out_dir(const std::filesystem::path& dir, const Config& cfg, bool force, bool can_resume);
 
 // Runs the flux model for cfg and writes DIR's outputs (and the plot if asked); returns summary.json.
 nlohmann::json run_flux_to_dir(const Config& cfg, const std::filesystem::path& dir, bool plot);

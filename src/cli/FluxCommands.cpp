@@ -36,9 +36,12 @@ void register_flux_command(CLI::App& app) {
   auto opt = std::make_shared<RunOptions>();
   auto no_plot = std::make_shared<bool>(false);
   add_run_options(*cmd, *opt);
+  auto force = std::make_shared<bool>(false);
   cmd->add_flag("--no-plot", *no_plot, "do not draw counts.png/svg");
-  cmd->callback([opt, no_plot] {
+  cmd->add_flag("--force", *force, "overwrite the outputs of a run already in --out DIR");
+  cmd->callback([opt, no_plot, force] {
     const Config cfg = load_config(opt->source());
+    refuse_used_out_dir(opt->out_dir, cfg, *force, false);
     const auto s = run_flux_to_dir(cfg, opt->out_dir, !*no_plot);
     fmt::print("{}: state {}, {} switches, sequence {}\n", opt->out_dir, s["state"].get<std::string>(),
                s["switches"].get<int>(), s["sequence"].dump());

@@ -129,6 +129,7 @@ void register_md_command(CLI::App& app) {
   auto opt = std::make_shared<RunOptions>();
   auto no_plot = std::make_shared<bool>(false);
   auto resume = std::make_shared<bool>(false);
+  auto force = std::make_shared<bool>(false);
   auto exit_after = std::make_shared<std::int64_t>(0);
   auto crash_in = std::make_shared<std::int64_t>(0);
   add_run_options(*cmd, *opt);
@@ -142,7 +143,8 @@ void register_md_command(CLI::App& app) {
   cmd->add_option("--crash-in-checkpoint", *crash_in,
                   "(testing) die (status 4) half way through writing checkpoint N, as a kill would")
       ->check(CLI::PositiveNumber);
-  cmd->callback([opt, no_plot, resume, exit_after, crash_in] {
+  cmd->add_flag("--force", *force, "start afresh even if --out DIR holds the outputs of a run (they are overwritten)");
+  cmd->callback([opt, no_plot, resume, force, exit_after, crash_in] {
     const std::filesystem::path dir = opt->out_dir;
     const std::filesystem::path config_file = dir / layout::kConfig.name,
                                 checkpoint_file = dir / layout::kCheckpoint.name,
@@ -177,6 +179,7 @@ void register_md_command(CLI::App& app) {
       } catch (const std::invalid_argument& e) {
         throw ConfigError(e.what());
       }
+      refuse_used_out_dir(dir, cfg, *force, true);
       std::filesystem::create_directories(dir);
       std::filesystem::remove(checkpoint_file);   // a fresh run: an old checkpoint is not ours,
       std::filesystem::remove_all(snapshot_dir);  // nor are old snapshots

@@ -110,3 +110,23 @@ TEST(CliFlux, StabilityPrintsPrediction) {
   const auto s = run("stability --set drive.v_prime=1.2");
   EXPECT_NE(s.output.find("prediction: stable"), std::string::npos) << s.output;
 }
+
+// A new run never overwrites another's outputs silently: --out DIR holding a run is refused (exit 2,
+// naming --force), whether its configuration is the same or not; --force overwrites.
+TEST(CliFlux, RefusesAnOutDirHoldingARunUnlessForced) {
+  const auto dir = fresh_dir("flux_used");
+  const std::string args = "flux --set run.t_end=3000 --set run.t_skip=0 --no-plot --out " + dir.string();
+  ASSERT_EQ(run(args).status, 0);
+  const std::string before = read_file(dir / "counts.csv");
+  auto r = run(args);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--force"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("this configuration's"), std::string::npos) << r.output;
+  r = run(args + " --set drive.v_prime=1.1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("another run's"), std::string::npos) << r.output;
+  EXPECT_EQ(read_file(dir / "counts.csv"), before) << "a refused run must not touch the outputs";
+  ASSERT_EQ(run(args + " --set drive.v_prime=1.1 --force").status, 0);
+  EXPECT_NE(read_file(dir / "counts.csv"), before);
+  fs::remove_all(dir);
+}

@@ -235,6 +235,28 @@ TEST(MdCommand, ProgressLinesComeOnTimeWhateverTheSampleInterval) {
   fs::remove(d.string() + ".err");
 }
 
+// A fresh MD run refuses an --out DIR that holds a run (naming --force and --resume), even the
+// same configuration's; --force starts afresh.
+TEST(MdCommand, RefusesAnOutDirHoldingARunUnlessForcedOrResumed) {
+  const fs::path d = granclock::test::scratch_path("md_used");
+  fs::remove_all(d);
+  const std::string args = "md --set gas.N0=100 --set run.t_end=200 --set run.dt_sample=10 --set run.t_skip=0 "
+                           "--set md.progress_interval=0 --no-plot --out " + d.string();
+  ASSERT_EQ(run(args + " > /dev/null"), 0);
+  const std::string before = read_all(d / "counts.csv");
+  const std::string err = d.string() + ".err";
+  EXPECT_EQ(run(args + " > /dev/null 2> " + err), 2);
+  for (const char* s : {"--force", "--resume", "this configuration's"})
+    EXPECT_NE(read_all(err).find(s), std::string::npos) << s << ": " << read_all(err);
+  EXPECT_EQ(run(args + " --set run.seed=5 > /dev/null 2> " + err), 2);
+  EXPECT_NE(read_all(err).find("another run's"), std::string::npos) << read_all(err);
+  EXPECT_EQ(read_all(d / "counts.csv"), before) << "a refused run must not touch the outputs";
+  EXPECT_EQ(run(args + " --set run.seed=5 --force > /dev/null"), 0);
+  EXPECT_NE(read_all(d / "counts.csv"), before);
+  fs::remove_all(d);
+  fs::remove(err);
+}
+
 TEST(MdCommand, ResumeRefusesWhatItCannotContinue) {
   const fs::path d = granclock::test::scratch_path("md_ck_bad");
   fs::remove_all(d);
