@@ -267,6 +267,14 @@ void register_md_command(CLI::App& app) {
     const double t_first = sim.time();
     const std::uint64_t events_first = sim.stats().total(), pairs_first = sim.stats().pairs();
     bool estimated = false, told_signal = false;
+    // Watchdog: simulated time must advance. A sequence of ever shorter collisions (a Zeno
+    // sequence) would otherwise keep the run busy for ever; 1e8 events in less than 1e-6 of
+    // simulated time never happen otherwise (1e8 events are of order one collision per sphere
+    // even for the largest allowed N0).
+    constexpr std::uint64_t kWatchEvents = 100'000'000;
+    constexpr double kWatchTime = 1e-6;
+    double t_watch = sim.time();
+    std::uint64_t events_watch = sim.stats().total();
     auto progress = [&](clock::time_point now) {
       const double wall = std::chrono::duration<double>(now - start).count();
       const double t_done = sim.time() - t_first;
@@ -306,12 +314,24 @@ void register_md_command(CLI::App& app) {
       if (k > n_samples && t <= counts.t.back()) break;
       while (sim.time() < t) {
         const auto slice_start = clock::now();
-        sim.run_until(t, interval > 0 || g_md_signal != 0 ? budget : UINT64_MAX);
+        const bool reached = sim.run_until(t, budget);
         const auto now = clock::now();
         const double slice_wall = std::chrono::duration<double>(now - slice_start).count();
         const double target = interval > 0 ? 0.1 * interval : 0.2;
+        // The budget grows only when it was what ended the slice: a fast stretch of reaching the
+        // sample times must not leave a budget too large for a slow stretch that follows.
         if (slice_wall > 2 * target && budget > 1000) budget /= 2;
-        if (slice_wall < 0.5 * target && budget < (std::uint64_t{1} << 40)) budget *= 2;
+        if (!reached && slice_wall < 0.5 * target && budget < (std::uint64_t{1} << 40)) budget *= 2;
+        if (sim.time() > t_watch + kWatchTime) {
+          t_watch = sim.time();
+          events_watch = sim.stats().total();
+        } else if (sim.stats().total() - events_watch > kWatchEvents) {
+          throw std::runtime_error(fmt::format(
+              "md: simulated time is stuck at t = {:.17g}: {} events advanced it by less than {:g} (a sequence of "
+              "ever shorter collisions, e.g. a sphere caught at a window rim); the run is stopped. The last "
+              "checkpoint, if any, is in {}; please report this with the run directory",
+              sim.time(), sim.stats().total() - events_watch, kWatchTime, checkpoint_file.string()));
+        }
         if (g_md_signal != 0 && !told_signal) {
           told_signal = true;
           fmt::print(stderr, "{}md: signal {}: stopping at the next re-basing (every md.rebase_interval = {:g})\n",

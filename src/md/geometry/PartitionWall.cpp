@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include "md/rules/WallRules.hpp"
 
@@ -45,11 +46,15 @@ double bisect(const H& h, double a, double b) {
 }
 
 // Sorted break points: the ends of an interval and, inside each piece between consecutive points,
-// the sign change of a function monotone on that piece.
+// the sign change of a function monotone on that piece. At most 9: lo, the apex and hi; a root of
+// f'' on either side of the apex (f''' = -6 g (uz - g t)); a root of f' in each of those 4 pieces.
 struct Breaks {
-  std::array<double, 8> t{};
+  std::array<double, 9> t{};
   int n = 0;
-  void push(double v) { t[static_cast<std::size_t>(n++)] = v; }
+  void push(double v) {
+    if (n == static_cast<int>(t.size())) throw std::logic_error("PartitionWall: more rim break points than possible");
+    t[static_cast<std::size_t>(n++)] = v;
+  }
   template <class H>
   [[nodiscard]] Breaks refined(const H& h) const {
     Breaks out;
