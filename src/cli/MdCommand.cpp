@@ -238,8 +238,8 @@ void register_md_command(CLI::App& app) {
     bool line_open = false;  // an updating progress line is on the terminal
     sim.set_rebase_hook([&](const md::Simulation& s) {
       const int sig = g_md_signal;
-      const bool due = cfg.md.checkpoint_every > 0 &&
-                       s.stats().rebases % static_cast<std::uint64_t>(cfg.md.checkpoint_every) == 0;
+      const bool due =
+          cfg.md.checkpoint_every > 0 && s.stats().rebases % static_cast<std::uint64_t>(cfg.md.checkpoint_every) == 0;
       if (!due && sig == 0) return;
       // The log first: the checkpoint records its length, which must be on disk.
       const std::uint64_t log_bytes = crossing_log.flush();
@@ -247,7 +247,9 @@ void register_md_command(CLI::App& app) {
       if (written + 1 == *crash_in) write_md_checkpoint_and_die_half_way(checkpoint_file, ck);
       write_md_checkpoint(checkpoint_file, ck);
       if (sig != 0) {
-        fmt::print(stderr, "{}md: stopped by signal {} at t = {}; checkpoint written; continue with\n  granclock md --resume --out {}\n",
+        fmt::print(stderr,
+                   "{}md: stopped by signal {} at t = {}; checkpoint written; continue with\n  granclock md --resume "
+                   "--out {}\n",
                    line_open ? "\n" : "", sig, s.time(), dir.string());
         std::fflush(nullptr);
         std::_Exit(128 + sig);

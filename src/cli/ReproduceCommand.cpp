@@ -15,11 +15,11 @@
 
 #include "cli/Commands.hpp"
 #include "cli/Version.hpp"
+#include "flux/FluxLaws.hpp"
 #include "flux/FluxRun.hpp"
 #include "flux/Stability.hpp"
 #include "io/ConfigFile.hpp"
 #include "io/Summary.hpp"
-#include "flux/FluxLaws.hpp"
 #include "report/FluxModelTest.hpp"
 #include "report/ReproduceReport.hpp"
 #include "sweep/LocalRunner.hpp"

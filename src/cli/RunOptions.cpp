@@ -17,10 +17,10 @@ void refuse_used_out_dir(const std::filesystem::path& dir, const Config& cfg, bo
     if (read_file(dir / layout::kConfig.name) == resolved_toml(cfg)) whose = "this configuration's";
   } catch (const std::exception&) {  // no or unreadable config.toml: not known to be ours
   }
-  throw ConfigError(fmt::format("--out {}: holds the outputs of a run ({}: {}); refused so that nothing is lost. "
-                                "--force overwrites them{}, or choose another --out",
-                                dir.string(), found, whose,
-                                can_resume ? ", --resume continues an interrupted MD run from its checkpoint" : ""));
+  throw ConfigError(fmt::format(
+      "--out {}: holds the outputs of a run ({}: {}); refused so that nothing is lost. "
+      "--force overwrites them{}, or choose another --out",
+      dir.string(), found, whose, can_resume ? ", --resume continues an interrupted MD run from its checkpoint" : ""));
 }
 
 ConfigSource RunOptions::source() const {

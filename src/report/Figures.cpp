@@ -109,8 +109,8 @@ FigureFiles phase_diagrams_figure(const fs::path& report_dir, const std::string&
               ? "set label 1 'no MD point complete yet' at graph 0.3, 0.5\nplot NaN notitle\nunset label 1\n"
               : "plot " + md_plots + "\n";
   body += fmt::format("set title {} noenhanced\n", gnuplot_quoted(flux_title));
-  std::string flux_plots = layer_plots(data, "stability", stability, kStability, std::size(kStability),
-                                       "linearly unstable: ");
+  std::string flux_plots =
+      layer_plots(data, "stability", stability, kStability, std::size(kStability), "linearly unstable: ");
   const std::string states = layer_plots(data, "flux", flux, kStates, std::size(kStates), "");
   if (!states.empty()) flux_plots += (flux_plots.empty() ? "" : ", \\\n     ") + states;
   body += flux_plots.empty() ? "plot NaN notitle\n" : "plot " + flux_plots + "\n";

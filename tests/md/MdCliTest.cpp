@@ -195,7 +195,8 @@ TEST(MdCommand, SignalWritesACheckpointAndTheResumedRunIsTheSame) {
     const std::string script = "( " + std::string(GRANCLOCK_EXE) + " " + args + b.string() + " > /dev/null 2> " +
                                b.string() + ".err & pid=$!; while ! grep -q events/s " + b.string() +
                                ".err 2>/dev/null; do sleep 0.02; if ! kill -0 $pid 2>/dev/null; then exit 9; fi; "
-                               "done; kill -" + sig + " $pid; wait $pid; exit $? )";
+                               "done; kill -" +
+                               sig + " $pid; wait $pid; exit $? )";
     const int status = exit_status(std::system(script.c_str()));
     ASSERT_EQ(status, std::string(sig) == "INT" ? 130 : 143) << read_all(b.string() + ".err");
     EXPECT_TRUE(fs::exists(b / "checkpoint.bin")) << "no checkpoint although md.checkpoint_every = 0";
@@ -240,8 +241,10 @@ TEST(MdCommand, ProgressLinesComeOnTimeWhateverTheSampleInterval) {
 TEST(MdCommand, RefusesAnOutDirHoldingARunUnlessForcedOrResumed) {
   const fs::path d = granclock::test::scratch_path("md_used");
   fs::remove_all(d);
-  const std::string args = "md --set gas.N0=100 --set run.t_end=200 --set run.dt_sample=10 --set run.t_skip=0 "
-                           "--set md.progress_interval=0 --no-plot --out " + d.string();
+  const std::string args =
+      "md --set gas.N0=100 --set run.t_end=200 --set run.dt_sample=10 --set run.t_skip=0 "
+      "--set md.progress_interval=0 --no-plot --out " +
+      d.string();
   ASSERT_EQ(run(args + " > /dev/null"), 0);
   const std::string before = read_all(d / "counts.csv");
   const std::string err = d.string() + ".err";

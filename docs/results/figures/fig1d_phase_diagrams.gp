@@ -1,0 +1,51 @@
+# Fig. 1(d): MD phase diagram (left) and the deterministic flux model's (right), same axes.
+# Data: fig1d_phase_diagrams.csv (model, v', phi_h, state).
+set terminal pngcairo size 1400,640 font 'Sans,11'
+set output 'fig1d_phase_diagrams.png'
+set datafile separator ','
+set grid
+set xrange [0.25:1.55]
+set yrange [0.03:0.67]
+set xlabel "driving velocity v'"
+set ylabel 'heavy fraction {/Symbol F}_h'
+set key outside below center horizontal maxrows 2 samplen 1 spacing 1.2 width 1
+set bmargin 8
+set multiplot layout 1,2
+set title "MD: 30 of 54 points, t = 100000" noenhanced
+plot 'fig1d_phase_diagrams.csv' skip 1 using (strcol(1) eq 'md' && strcol(4) eq 'ASY' ? $2 : NaN):3 with points pt 5 ps 1.8 lc rgb 'black' title 'ASY', \
+     'fig1d_phase_diagrams.csv' skip 1 using (strcol(1) eq 'md' && strcol(4) eq 'HOM' ? $2 : NaN):3 with points pt 7 ps 1.9 lc rgb 'forest-green' title 'HOM', \
+     'fig1d_phase_diagrams.csv' skip 1 using (strcol(1) eq 'md' && strcol(4) eq 'OSC' ? $2 : NaN):3 with points pt 9 ps 2.3 lc rgb 'red' title 'OSC', \
+     'fig1d_phase_diagrams.csv' skip 1 using (strcol(1) eq 'md' && strcol(4) eq 'undecided' ? $2 : NaN):3 with points pt 6 ps 1.8 lc rgb 'gray50' title 'undecided'
+set title "flux model (deterministic), v' step 0.025" noenhanced
+plot 'fig1d_phase_diagrams.csv' skip 1 using (strcol(1) eq 'stability' && strcol(4) eq 'clustering' ? $2 : NaN):3 with points pt 5 ps 3.6 lc rgb '#d9d9d9' title 'linearly unstable: clustering', \
+     'fig1d_phase_diagrams.csv' skip 1 using (strcol(1) eq 'flux' && strcol(4) eq 'ASY' ? $2 : NaN):3 with points pt 5 ps 1.8 lc rgb 'black' title 'ASY', \
+     'fig1d_phase_diagrams.csv' skip 1 using (strcol(1) eq 'flux' && strcol(4) eq 'HOM' ? $2 : NaN):3 with points pt 7 ps 1.9 lc rgb 'forest-green' title 'HOM', \
+     'fig1d_phase_diagrams.csv' skip 1 using (strcol(1) eq 'flux' && strcol(4) eq 'OSC' ? $2 : NaN):3 with points pt 9 ps 2.3 lc rgb 'red' title 'OSC', \
+     'fig1d_phase_diagrams.csv' skip 1 using (strcol(1) eq 'flux' && strcol(4) eq 'undecided' ? $2 : NaN):3 with points pt 6 ps 1.8 lc rgb 'gray50' title 'undecided'
+unset multiplot
+
+unset output
+set terminal svg size 1400,640 font 'Sans,11' background rgb 'white'
+set output 'fig1d_phase_diagrams.svg'
+set datafile separator ','
+set grid
+set xrange [0.25:1.55]
+set yrange [0.03:0.67]
+set xlabel "driving velocity v'"
+set ylabel 'heavy fraction {/Symbol F}_h'
+set key outside below center horizontal maxrows 2 samplen 1 spacing 1.2 width 1
+set bmargin 8
+set multiplot layout 1,2
+set title "MD: 30 of 54 points, t = 100000" noenhanced
+plot 'fig1d_phase_diagrams.csv' skip 1 using (strcol(1) eq 'md' && strcol(4) eq 'ASY' ? $2 : NaN):3 with points pt 5 ps 1.8 lc rgb 'black' title 'ASY', \
+     'fig1d_phase_diagrams.csv' skip 1 using (strcol(1) eq 'md' && strcol(4) eq 'HOM' ? $2 : NaN):3 with points pt 7 ps 1.9 lc rgb 'forest-green' title 'HOM', \
+     'fig1d_phase_diagrams.csv' skip 1 using (strcol(1) eq 'md' && strcol(4) eq 'OSC' ? $2 : NaN):3 with points pt 9 ps 2.3 lc rgb 'red' title 'OSC', \
+     'fig1d_phase_diagrams.csv' skip 1 using (strcol(1) eq 'md' && strcol(4) eq 'undecided' ? $2 : NaN):3 with points pt 6 ps 1.8 lc rgb 'gray50' title 'undecided'
+set title "flux model (deterministic), v' step 0.025" noenhanced
+plot 'fig1d_phase_diagrams.csv' skip 1 using (strcol(1) eq 'stability' && strcol(4) eq 'clustering' ? $2 : NaN):3 with points pt 5 ps 3.6 lc rgb '#d9d9d9' title 'linearly unstable: clustering', \
+     'fig1d_phase_diagrams.csv' skip 1 using (strcol(1) eq 'flux' && strcol(4) eq 'ASY' ? $2 : NaN):3 with points pt 5 ps 1.8 lc rgb 'black' title 'ASY', \
+     'fig1d_phase_diagrams.csv' skip 1 using (strcol(1) eq 'flux' && strcol(4) eq 'HOM' ? $2 : NaN):3 with points pt 7 ps 1.9 lc rgb 'forest-green' title 'HOM', \
+     'fig1d_phase_diagrams.csv' skip 1 using (strcol(1) eq 'flux' && strcol(4) eq 'OSC' ? $2 : NaN):3 with points pt 9 ps 2.3 lc rgb 'red' title 'OSC', \
+     'fig1d_phase_diagrams.csv' skip 1 using (strcol(1) eq 'flux' && strcol(4) eq 'undecided' ? $2 : NaN):3 with points pt 6 ps 1.8 lc rgb 'gray50' title 'undecided'
+unset multiplot
+
