@@ -24,6 +24,7 @@
 #include "io/Plot.hpp"
 #include "io/RunOutput.hpp"
 #include "md/MdSystem.hpp"
+#include "sweep/LocalRunner.hpp"
 
 namespace granclock::cli {
 
@@ -58,12 +59,6 @@ class CheckpointOnSignal {
   struct sigaction old_int_ {};
   struct sigaction old_term_ {};
 };
-
-std::string hms(double s) {
-  if (!std::isfinite(s)) return "--";
-  const auto t = static_cast<long long>(std::max(0.0, s));
-  return fmt::format("{}:{:02}:{:02}", t / 3600, t / 60 % 60, t % 60);
-}
 
 // Crossings per wall and direction, and the light fraction (summary.json "crossings").
 nlohmann::json crossings_json(const md::CrossingTally& tally, const Config& cfg, const md::BoxShape& box) {
@@ -294,7 +289,7 @@ void register_md_command(CLI::App& app) {
       const std::string line = fmt::format(
           "md: t = {:.6g} / {:.6g} ({:.1f}%), {:.3g} events/s, {:.3g} collisions per sphere per unit time, ETA {}, "
           "N_l+N_h [{}]",
-          sim.time(), t_end, 100.0 * sim.time() / t_end, rate, per_sphere, hms(eta), n_text);
+          sim.time(), t_end, 100.0 * sim.time() / t_end, rate, per_sphere, sweep::duration_text(eta), n_text);
       fmt::print(stderr, "{}{}{}", tty ? "\r\033[K" : "", line, tty ? "" : "\n");
       std::fflush(stderr);
       line_open = tty;
@@ -305,7 +300,7 @@ void register_md_command(CLI::App& app) {
           fmt::print(stderr,
                      "{}md: this run will take about {} more at the current rate ({:.3g} events/s); Ctrl-C stops it "
                      "with a checkpoint, `granclock md --resume --out {}` continues it\n",
-                     tty ? "\n" : "", hms(eta), rate, dir.string());
+                     tty ? "\n" : "", sweep::duration_text(eta), rate, dir.string());
           line_open = false;
         }
       }

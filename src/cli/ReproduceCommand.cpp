@@ -50,11 +50,6 @@ void stage(int k, const std::string& what) {
   std::fflush(stderr);
 }
 
-std::string hms(double s) {
-  const auto t = static_cast<long long>(std::max(0.0, s));
-  return fmt::format("{}:{:02}:{:02}", t / 3600, t / 60 % 60, t % 60);
-}
-
 // Deterministic flux model over a (phi_h, v') grid on all cores (no files), with the
 // homogeneous state's linear-stability prediction at each point; progress on stderr.
 // temperature_scale != 1: the paper's law with its temperature scaled (no stability then).
@@ -89,15 +84,15 @@ void flux_scan(const Config& base, const std::vector<double>& phis, const std::v
     last = now;
     const double el = std::chrono::duration<double>(now - t0).count();
     const std::size_t d = done;
-    const std::string eta = d ? hms(el / double(d) * double(states.size() - d)) : "--";
+    const std::string eta = d ? sweep::duration_text(el / double(d) * double(states.size() - d)) : "--";
     fmt::print(stderr, "{}reproduce: flux scan {}/{} points | {} elapsed, ETA {}{}", tty ? "\r\033[K" : "", d,
-               states.size(), hms(el), eta, tty ? "" : "\n");
+               states.size(), sweep::duration_text(el), eta, tty ? "" : "\n");
     std::fflush(stderr);
   }
   for (auto& t : pool) t.join();
   if (tty) fmt::print(stderr, "\r\033[K");
   fmt::print(stderr, "reproduce: flux scan {} points in {}\n", states.size(),
-             hms(std::chrono::duration<double>(Clock::now() - t0).count()));
+             sweep::duration_text(std::chrono::duration<double>(Clock::now() - t0).count()));
 }
 
 report::RunResult flux_run(const Config& c, const fs::path& dir, const std::string& label) {
@@ -261,17 +256,20 @@ void reproduce(const ReproduceOptions& o) {
   stage(3, fmt::format("MD states at phi_h = 0.2, v' = 0.6 / 0.65 / 0.8, t = {:g} (Fig. 1a-c, Fig. 2): {}",
                        scale.md_states.t_end, how));
   d.md_states = md_sweep(dir, scale.md_states, o, jobs);
-  // The flux model with the temperature the MD measured (its T / Eq. (3) ratio in the oscillating run).
+  // Window flux and temperature measured in each state run (read once: the report draws them), and
+  // the flux model with the temperature the MD measured (its T / Eq. (3) ratio in the oscillating run).
   for (const auto& r : d.md_states) {
-    if (!r.complete || r.summary.value("state", "") != "OSC") continue;
-    const double ratio = report::compare_flux_model(r.out, r.config, r.label).T_ratio;
-    if (!std::isfinite(ratio)) break;
+    if (!r.complete) continue;
+    const std::string state = r.summary.value("state", std::string("undecided"));
+    d.flux_comparisons.push_back(
+        report::compare_flux_model(r.out, r.config, fmt::format("v' = {:g} ({})", r.config.drive.v_prime, state)));
+    const double ratio = d.flux_comparisons.back().T_ratio;
+    if (state != "OSC" || d.T_md_scale > 0 || !std::isfinite(ratio)) continue;
     d.T_md_scale = ratio;
     d.T_md_source = r.label;
     std::vector<report::StatePoint> unused;
     fmt::print(stderr, "reproduce: flux model with T x {:.3f} (measured in the MD run at {})\n", ratio, r.label);
     flux_scan(base, {0.2}, vs, static_cast<unsigned>(jobs), d.flux_points_T_md, unused, ratio);
-    break;
   }
   stage(4, fmt::format("MD phase diagram: {} x {} points, t = {:g} (Fig. 1d): {}", scale.md_grid.v_prime.size(),
                        scale.md_grid.phi_h.size(), scale.md_grid.t_end, how));
@@ -283,7 +281,7 @@ void reproduce(const ReproduceOptions& o) {
   d.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   report::write_reproduce_report(dir, d);
   fmt::print("reproduce: wrote {} and {} ({})\n", (dir / "index.html").string(), (dir / "report.md").string(),
-             hms(std::chrono::duration<double>(Clock::now() - t0).count()));
+             sweep::duration_text(std::chrono::duration<double>(Clock::now() - t0).count()));
 }
 
 }  // namespace

@@ -218,12 +218,7 @@ void beyond_section(Document& doc, const fs::path& dir, const ReproduceData& d) 
       "flux per sphere at a given content is the number of crossings out of compartments holding that content "
       "divided by the time they held it (binned by N = N_l + N_h; errors: the larger of the Poisson and a "
       "20-block error). The temperature of a compartment is the mean kinetic energy of all its spheres.");
-  std::vector<FluxComparison> runs;
-  for (const auto& r : d.md_states) {
-    if (!r.complete) continue;
-    runs.push_back(
-        compare_flux_model(r.out, r.config, fmt::format("v' = {:g} ({})", r.config.drive.v_prime, state_of(r))));
-  }
+  const auto& runs = d.flux_comparisons;
   if (runs.empty()) {
     doc.paragraph("No MD run of the three states is complete yet.");
     return;

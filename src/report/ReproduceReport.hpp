@@ -11,6 +11,7 @@
 #include "core/Config.hpp"
 #include "report/Claims.hpp"
 #include "report/Document.hpp"
+#include "report/FluxModelTest.hpp"
 #include "report/ReproduceScale.hpp"
 
 namespace granclock::report {
@@ -34,7 +35,7 @@ struct ReproduceData {  // NOLINT(bugprone-exception-escape): a plain aggregate
   // Flux model.
   std::vector<StatePoint> flux_points;       // deterministic scan
   std::vector<StatePoint> stability_points;  // homogeneous-state prediction on the same grid
-  std::vector<StatePoint> flux_points_h4;  // the same scan at phi_h = 0.2 with the window H - 2r
+  std::vector<StatePoint> flux_points_h4;    // the same scan at phi_h = 0.2 with the window H - 2r
   std::vector<StatePoint> flux_points_T_md;  // ... with the temperature scaled by the MD's T / Eq. (3)
   double T_md_scale = 0;                     // that ratio (0: no oscillating MD run to measure it)
   std::string T_md_source;                   // the MD run it was measured in
@@ -43,9 +44,10 @@ struct ReproduceData {  // NOLINT(bugprone-exception-escape): a plain aggregate
   RunResult flux_det, flux_reversed;
   std::vector<RunResult> flux_noisy;  // seed 1 first (Fig. 3b)
   // MD.
-  std::vector<RunResult> md_states;  // in the order of scale.md_states.v_prime
-  std::vector<RunResult> md_grid;    // every run of the phase-diagram sweep, complete or not
-  std::string md_note;               // e.g. how the runs were executed (local, Slurm)
+  std::vector<RunResult> md_states;              // in the order of scale.md_states.v_prime
+  std::vector<RunResult> md_grid;                // every run of the phase-diagram sweep, complete or not
+  std::vector<FluxComparison> flux_comparisons;  // one per complete md_states run, in their order
+  std::string md_note;                           // e.g. how the runs were executed (local, Slurm)
 };
 
 // The claims table rows (claim, what was found, verdict), in the report's order.

@@ -50,6 +50,9 @@ struct LocalResult {
 LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, const RunStore& store,
                       const LocalOptions& options);
 
+// "1:02:03" (hours:minutes:seconds, rounded) for progress lines and ETAs; "--" when not finite.
+[[nodiscard]] std::string duration_text(double seconds);
+
 // "exit status 3" / "killed by signal 9 (Killed)" from a waitpid status.
 [[nodiscard]] std::string describe_wait_status(int status);
 // The usable CPUs of this process (its affinity mask), at least 1.

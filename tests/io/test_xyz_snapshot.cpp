@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "ScratchDir.hpp"
+#include "SmallMdRun.hpp"
 #include "core/Config.hpp"
 #include "io/ConfigFile.hpp"
 #include "io/MdCheckpoint.hpp"
@@ -60,19 +61,8 @@ double from_hex(const std::string& s) {
   return ::testing::AssertionFailure() << o.str();
 }
 
-md::Simulation small_run() {
-  Config cfg;
-  cfg.cell.K = 2;
-  cfg.gas.N0 = 200;
-  cfg.gas.mass_ratio = 8.0 / 3.0;  // a heavy mass that needs all 17 digits
-  cfg.run.seed = 7;
-  md::Simulation sim(md::make_setup(cfg), md::initial_state(cfg));
-  sim.run_until(16.0 / 3.0);  // a time that needs all 17 digits
-  return sim;
-}
-
 TEST(XyzSnapshot, AseReadsEverySphereBitForBit) {
-  const md::Simulation sim = small_run();
+  const md::Simulation sim = test::small_snapshot_run();
   const fs::path dir = test::fresh_scratch_dir("xyz_snapshot");
   const fs::path file = dir / layout::snapshot_name(3);
   ASSERT_EQ(file.filename(), "snapshot_3.xyz");

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "ScratchDir.hpp"
+#include "SmallMdRun.hpp"
 #include "core/Config.hpp"
 #include "io/ConfigFile.hpp"
 #include "io/MdCheckpoint.hpp"
@@ -29,19 +30,8 @@ namespace fs = std::filesystem;
   return ::testing::AssertionFailure() << "expected " << expected << ", read " << actual << " (bits differ)";
 }
 
-md::Simulation small_run() {
-  Config cfg;
-  cfg.cell.K = 2;
-  cfg.gas.N0 = 200;
-  cfg.gas.mass_ratio = 8.0 / 3.0;  // a heavy mass that needs all 17 digits
-  cfg.run.seed = 7;
-  md::Simulation sim(md::make_setup(cfg), md::initial_state(cfg));
-  sim.run_until(16.0 / 3.0);  // a time that needs all 17 digits
-  return sim;
-}
-
 TEST(XyzSnapshotReader, ReadsTheWritersSnapshotBitForBit) {
-  const md::Simulation sim = small_run();
+  const md::Simulation sim = test::small_snapshot_run();
   const fs::path dir = test::fresh_scratch_dir("xyz_reader");
   const fs::path file = dir / layout::snapshot_name(5);
   write_md_snapshot(file, sim);
