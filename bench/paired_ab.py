@@ -9,7 +9,8 @@ and B then A by turns, all pinned to one core, and prints the median ratio B/A, 
 how many pairs B won.
 
 A side is a path to a granclock binary, optionally preceded by environment settings for that run
-("VAR=value,VAR2=value:path"), for experiments that read the environment.
+("VAR=value,VAR2=value:path"), for experiments that read the environment, and optionally followed
+by arguments for `granclock bench` ("path --set md.max_cell_factor=2"), to compare settings.
 
   python3 bench/paired_ab.py 12 bilayer_n1600_v0.85 /tmp/base/granclock build/release/src/cli/granclock
 
@@ -29,18 +30,19 @@ import sys
 
 def parse_side(side):
     env = dict(os.environ)
+    side, *extra = side.split()
     path = side
     if ":" in side:
         settings, path = side.split(":", 1)
         for kv in settings.split(","):
             key, value = kv.split("=", 1)
             env[key] = value
-    return path, env
+    return path, env, extra
 
 
 def rate(side, case, core, quick):
-    path, env = parse_side(side)
-    args = ["taskset", "-c", str(core), path, "bench", "--case", case, "--json"]
+    path, env, extra = parse_side(side)
+    args = ["taskset", "-c", str(core), path, "bench", "--case", case, "--json"] + extra
     args += ["--quick", "--repeat", "3"] if quick else ["--repeat", "1"]
     out = subprocess.run(args, capture_output=True, text=True, env=env, check=True).stdout
     cases = json.loads(out)["cases"]

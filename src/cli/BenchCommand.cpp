@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/Commands.hpp"
+#include "core/ConfigKeys.hpp"
 #include "md/MdSystem.hpp"
 
 namespace granclock::cli {
@@ -46,9 +47,9 @@ Config driven_bilayer(double v_prime) {
   return c;
 }
 
-Config compartment_cell(double v_prime) {
+Config compartment_cell(double v_prime, int n = 1600) {
   Config c;  // docs/MODEL.md defaults: the paper's cell, K = 3 ring of 60 x 60, windows h = 65, H = 6
-  c.gas.N0 = 1600;
+  c.gas.N0 = n;
   c.drive.v_prime = v_prime;
   return c;
 }
@@ -70,11 +71,24 @@ std::vector<BenchCase> bench_cases(bool quick) {
        "the paper's cell: K = 3 ring of 60 x 60 compartments, windows h = 65, H = 6 open, N0 = 1600, "
        "phi_h = 0.2, v' = 0.85; timed after t = 4000, when the gas has spread through the windows",
        compartment_cell(0.85), 4000.0, 1'000'000 / f},
+      {"cell3_asy_n1600_v0.6",
+       "the paper's cell at v' = 0.6, phi_h = 0.2: the ASY state (the cluster in compartment 1, where the gas "
+       "starts); timed after t = 3000, when the cluster has formed",
+       compartment_cell(0.6), 3000.0, 2'000'000 / f},
+      {"cell3_hom_n1600_v0.8",
+       "the paper's cell at v' = 0.8, phi_h = 0.2: the HOM state (the gas spread over the three compartments); "
+       "timed after t = 3000",
+       compartment_cell(0.8), 3000.0, 500'000 / f},
+      {"cell3_n100000_v0.85",
+       "the paper's cell with N0 = 100000 (a column about 580 radii tall at the start), v' = 0.85, the rest "
+       "as (c); timed from t = 20, while the column expands",
+       compartment_cell(0.85, 100000), 20.0, 2'000'000 / f},
   };
 }
 
 struct Measurement {
   double collisions_per_s, events_per_s;
+  double transit_share;  // cell transits / all events timed (docs/PERFORMANCE.md: the events the physics does not need)
 };
 
 Measurement measure(const BenchCase& bc, bool quick) {
@@ -87,7 +101,10 @@ Measurement measure(const BenchCase& bc, bool quick) {
   const double slice = 0.05 / std::sqrt(std::max(T, 1e-12)) * 20.0;
   while (sim.stats().pairs() < bc.collisions) sim.run_until(sim.time() + slice);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return {static_cast<double>(sim.stats().pairs()) / wall, static_cast<double>(sim.stats().total()) / wall};
+  const auto& st = sim.stats();
+  const auto total = static_cast<double>(st.total());
+  return {static_cast<double>(st.pairs()) / wall, total / wall,
+          static_cast<double>(st.events[static_cast<int>(md::EventKind::CellTransit)]) / total};
 }
 
 }  // namespace
@@ -98,13 +115,21 @@ void register_bench_command(CLI::App& app) {
   auto quick = std::make_shared<bool>(false);
   auto repeat = std::make_shared<int>(3);
   auto only = std::make_shared<std::vector<std::string>>();
+  auto overrides = std::make_shared<std::vector<std::string>>();
   cmd->add_flag("--json", *json, "print one JSON object {cases: [{name, n, collisions_per_s, events_per_s}]}");
   cmd->add_flag("--quick", *quick, "time 20x fewer collisions (a smoke test, not a measurement)");
   cmd->add_option("--repeat", *repeat, "runs per case; the median is reported")->check(CLI::Range(1, 100));
   cmd->add_option("--case", *only, "run only these cases (repeatable)");
-  cmd->callback([json, quick, repeat, only] {
+  cmd->add_option("--set,-s", *overrides,
+                  "override a key in every case, e.g. md.max_cell_factor=4 (repeatable; speed knobs: the cases "
+                  "stay the documented ones otherwise)");
+  cmd->callback([json, quick, repeat, only, overrides] {
     nlohmann::json out{{"cases", nlohmann::json::array()}};
-    const auto cases = bench_cases(*quick);
+    auto cases = bench_cases(*quick);
+    for (auto& bc : cases) {
+      for (const auto& o : *overrides) apply_override(bc.cfg, o);
+      validate(bc.cfg);
+    }
     for (const auto& name : *only) {
       if (std::none_of(cases.begin(), cases.end(), [&](const BenchCase& bc) { return bc.name == name; })) {
         std::string known;
@@ -125,16 +150,18 @@ void register_bench_command(CLI::App& app) {
         return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
       };
       const double cps = median(&Measurement::collisions_per_s), eps = median(&Measurement::events_per_s);
+      const double share = median(&Measurement::transit_share);
       out["cases"].push_back({{"name", bc.name},
                               {"n", bc.cfg.gas.N0},
                               {"collisions_per_s", cps},
                               {"events_per_s", eps},
+                              {"transit_share", share},
                               {"description", bc.description},
                               {"collisions_timed", bc.collisions},
                               {"repeats", *repeat}});
       if (!*json) {
-        fmt::print("{:<22} N = {:>6}  {:>10.4g} collisions/s  {:>10.4g} events/s  (median of {})\n", bc.name,
-                   bc.cfg.gas.N0, cps, eps, *repeat);
+        fmt::print("{:<22} N = {:>6}  {:>10.4g} collisions/s  {:>10.4g} events/s  {:>5.1f} % cell transits  (median of {})\n",
+                   bc.name, bc.cfg.gas.N0, cps, eps, 100.0 * share, *repeat);
       }
     }
     if (*json) fmt::print("{}\n", out.dump(2));

@@ -112,6 +112,7 @@ nlohmann::json md_stats_json(const md::Simulation& sim, double wall_seconds) {
           {"events_total", s.total()},
           {"invariant_checks", s.checks},
           {"rebases", s.rebases},
+          {"syncs", s.syncs},
           {"wall_seconds", wall_seconds},
           {"events_per_s", wall_seconds > 0 ? total / wall_seconds : 0.0},
           {"collisions_per_s", wall_seconds > 0 ? pairs / wall_seconds : 0.0},
@@ -245,10 +246,13 @@ void register_md_command(CLI::App& app) {
     const std::string config_text = resolved_toml(cfg);
     const CheckpointOnSignal signals;
     ProgressLine line;
+    std::uint64_t rebases_seen = sim.stats().rebases;  // a sync (a re-basing at an event count) leaves it
     sim.set_rebase_hook([&](const md::Simulation& s) {
       const int sig = g_md_signal;
-      const bool due =
-          cfg.md.checkpoint_every > 0 && s.stats().rebases % static_cast<std::uint64_t>(cfg.md.checkpoint_every) == 0;
+      const bool origin = s.stats().rebases != rebases_seen;
+      rebases_seen = s.stats().rebases;
+      const bool due = origin && cfg.md.checkpoint_every > 0 &&
+                       s.stats().rebases % static_cast<std::uint64_t>(cfg.md.checkpoint_every) == 0;
       if (!due && sig == 0) return;
       // The log first: the checkpoint records its length, which must be on disk.
       const std::uint64_t log_bytes = crossing_log.flush();
@@ -340,8 +344,10 @@ void register_md_command(CLI::App& app) {
         }
         if (g_md_signal != 0 && !told_signal) {
           told_signal = true;
-          line.note(fmt::format("md: signal {}: stopping at the next re-basing (every md.rebase_interval = {:g})\n",
-                                static_cast<int>(g_md_signal), cfg.md.rebase_interval));
+          line.note(fmt::format(
+              "md: signal {}: stopping at the next re-basing (every md.rebase_events = {} events, or "
+              "md.rebase_interval = {:g})\n",
+              static_cast<int>(g_md_signal), cfg.md.rebase_events, cfg.md.rebase_interval));
         }
         if (interval > 0 && std::chrono::duration<double>(now - last_print).count() >= interval) {
           last_print = now;

@@ -26,7 +26,9 @@ std::vector<KeySpec> md_config_keys() {
                    "cell: packing fraction of the slab at the floor of compartment 1 where spheres start",
                    {0.0, 0.35, true, false}));
   k.push_back(real("md.grid_height", &C::md, &MdConfig::grid_height, "r",
-                   "cell: height covered by the cell grid; higher spheres share wrapped cells", closed(6.0, 1e6)));
+                   "cell: height covered by the cell grid (higher spheres share wrapped cells); 0 = up to the "
+                   "highest sphere, re-planned at every re-basing as the gas moves; else at least 6",
+                   closed(0.0, 1e6)));
   k.push_back(real("md.cell_size", &C::md, &MdConfig::cell_size, "r",
                    "smallest side of a neighbour-search cell (>= sigma = 2); larger cells mean fewer cell "
                    "transits and more neighbours per prediction (a speed knob only)",
@@ -35,11 +37,21 @@ std::vector<KeySpec> md_config_keys() {
                      "cell: neighbour-search cells coarsened where the gas is dilute (planned from the density "
                      "profile at every re-basing) or md.cell_size everywhere (a speed knob only)",
                      {"density", "uniform"}, {CellGrading::Density, CellGrading::Uniform}));
+  k.push_back(integer("md.max_cell_factor", &C::md, &MdConfig::max_cell_factor, "cells",
+                      "graded grid: the coarsest neighbour-search cells are this many base cells wide and thick "
+                      "(the largest power of two not above it is used; 1 = no coarsening; a speed knob only)",
+                      closed(1, 16)));
   k.push_back(integer("md.check_every", &C::md, &MdConfig::check_every, "events",
                       "check every invariant (overlaps, walls, cells, queue) every this many events; 0 = never",
                       closed(0, 9e18)));
   k.push_back(real("md.rebase_interval", &C::md, &MdConfig::rebase_interval, "sqrt(r/g)",
                    "shift the time origin this often so long runs keep their time resolution", closed(1e-3, 1e6)));
+  k.push_back(integer("md.rebase_events", &C::md, &MdConfig::rebase_events, "events",
+                      "also re-base (every sphere synchronised, every event predicted afresh; the time origin "
+                      "stays) every this many events: a stop (Ctrl-C, SIGTERM) takes effect at the next one, "
+                      "within about a second however slowly simulated time runs; 0 = only every "
+                      "md.rebase_interval",
+                      closed(0, 9e18)));
   k.push_back(real("md.progress_interval", &C::md, &MdConfig::progress_interval, "s",
                    "wall-clock seconds between progress lines of 'granclock md' and 'granclock flux'; 0 = none",
                    non_negative()));

@@ -19,8 +19,10 @@ namespace {
 // The file: a header (magic, format version, layout tag, payload length), the payload, and an
 // xxHash64 of header and payload, so a damaged file (a flipped bit, a cut) is refused before any of
 // it is read. Version 2: the crossing tally, the length of crossings.csv and the profile sums.
+// Version 3: the engine state's local time and event count at its last sync (a re-basing at an
+// event count), and the count of syncs in the statistics.
 constexpr char kMagic[8] = {'G', 'C', 'M', 'D', 'C', 'K', 'P', 'T'};
-constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kVersion = 3;
 struct Header {
   char magic[8];
   std::uint32_t version;
@@ -129,8 +131,10 @@ std::string checkpoint_bytes(const MdCheckpoint& ck) {
   w.put(ck.wall_seconds);
   const auto& e = ck.engine;
   w.put(e.epoch);
+  w.put(e.now);
   w.put(e.processed);
   w.put(e.processed_at_rebase);
+  w.put(e.processed_at_sync);
   w.put(e.stats);
   w.put_vector(e.spheres);
   w.put_vector(e.id);
@@ -215,8 +219,10 @@ MdCheckpoint read_md_checkpoint(const std::filesystem::path& file) {
   ck.wall_seconds = r.get<double>();
   auto& e = ck.engine;
   e.epoch = r.get<double>();
+  e.now = r.get<double>();
   e.processed = r.get<std::uint64_t>();
   e.processed_at_rebase = r.get<std::uint64_t>();
+  e.processed_at_sync = r.get<std::uint64_t>();
   e.stats = r.get<md::EventStats>();
   e.spheres = r.get_vector<md::SphereInit>();
   e.id = r.get_vector<std::uint32_t>();

@@ -18,6 +18,8 @@ namespace granclock::md {
 namespace {
 constexpr double kRadius = 1.0;  // MODEL.md §1: lengths in sphere radii
 constexpr std::uint64_t kStreamPositions = 1, kStreamSpecies = 2, kStreamVelocities = 3;
+// md.grid_height = 0: the grid covers at least this height, and the gas (SimulationSetup::grid_covers_gas).
+constexpr double kMinCoveredHeight = 32.0;
 }  // namespace
 
 BoxShape box_shape(const Config& cfg) {
@@ -36,7 +38,8 @@ BoxShape box_shape(const Config& cfg) {
   } else {
     b.X = cfg.cell.K * cfg.cell.Lx;
     b.Y = cfg.cell.Ly;
-    b.Z = cfg.md.grid_height;
+    // 0: the grid follows the gas (SimulationSetup::grid_covers_gas) from a low minimum up.
+    b.Z = cfg.md.grid_height > 0.0 ? cfg.md.grid_height : kMinCoveredHeight;
   }
   b.compartment_length = b.X / b.K;
   return b;
@@ -65,6 +68,10 @@ void check_md_config(const Config& cfg) {
   const bool periodic = cfg.md.geometry == MdGeometry::Periodic;
   const bool cube = periodic && cfg.md.phi > 0.0;  // the box follows from gas.N0 and md.phi
   if (!periodic) {
+    if (cfg.md.grid_height > 0.0 && cfg.md.grid_height < 3.0 * sigma) {
+      refuse("md.grid_height", "a grid needs three layers of one sphere diameter at least",
+             fmt::format("0 (the gas's height) or [{}, 1e6]", 3.0 * sigma), cfg.md.grid_height);
+    }
     if (cfg.cell.window_H <= sigma) {
       refuse("cell.window_H", fmt::format("a sphere of diameter {} passes only a taller window", sigma),
              fmt::format("({}, inf)", sigma), cfg.cell.window_H);
@@ -138,8 +145,11 @@ SimulationSetup make_setup(const Config& cfg) {
   s.pair_rule = InelasticSpheres{cfg.gas.e, cfg.md.t_c};
   s.check_every = cfg.md.check_every;
   s.rebase_interval = cfg.md.rebase_interval;
+  s.sync_events = static_cast<std::uint64_t>(cfg.md.rebase_events);
+  s.grid_covers_gas = cfg.md.grid_height == 0.0;
   s.min_cell = cfg.md.cell_size;
   s.graded_grid = cfg.md.cell_grading == CellGrading::Density;
+  s.max_cell_factor = static_cast<int>(cfg.md.max_cell_factor);
   s.extent = {b.X, b.Y, b.Z};
   s.compartments = b.K;
   if (cfg.md.geometry == MdGeometry::Periodic) {

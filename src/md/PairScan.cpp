@@ -93,6 +93,14 @@ struct Avx512Group {
 };
 struct Avx512Lanes {
   __m512d now, g, half_g, kx, ky, kz, kvx, kvy, kvz, sigma2, zero;
+  __m512d L[3], h[3], minus_h[3];  // box lengths and half lengths, for the axes with minimum images
+  // The minimum image along one axis, as PairScan::consider makes it: r + (r < -h ? L : 0), then
+  // r - (r > h ? L : 0) (the same additions, so the same rounding, as the scalar step).
+  [[nodiscard]] __attribute__((target("avx512f,avx512vl"))) __m512d image(__m512d r, int a) const {
+    r = _mm512_add_pd(r, _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(r, minus_h[a], _CMP_LT_OQ), L[a]));
+    return _mm512_sub_pd(r, _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(r, h[a], _CMP_GT_OQ), L[a]));
+  }
+  template <int kImages>
   [[nodiscard]] __attribute__((target("avx512f,avx512vl"))) Avx512Group group(const Kinematics* kin,
                                                                               const std::uint32_t* j, __m512d inv_best,
                                                                               __mmask8 valid) const {
@@ -117,10 +125,13 @@ struct Avx512Lanes {
     const __m512d T = _mm512_shuffle_f64x2(tp03, tp47, kEven);
 
     const __m512d dtj = _mm512_sub_pd(now, T);
-    const __m512d rx = _mm512_sub_pd(_mm512_add_pd(X, _mm512_mul_pd(VX, dtj)), kx);
-    const __m512d ry = _mm512_sub_pd(_mm512_add_pd(Y, _mm512_mul_pd(VY, dtj)), ky);
-    const __m512d rz =
+    __m512d rx = _mm512_sub_pd(_mm512_add_pd(X, _mm512_mul_pd(VX, dtj)), kx);
+    __m512d ry = _mm512_sub_pd(_mm512_add_pd(Y, _mm512_mul_pd(VY, dtj)), ky);
+    __m512d rz =
         _mm512_sub_pd(_mm512_add_pd(Z, _mm512_mul_pd(_mm512_sub_pd(VZ, _mm512_mul_pd(half_g, dtj)), dtj)), kz);
+    if constexpr ((kImages & 1) != 0) rx = image(rx, 0);
+    if constexpr ((kImages & 2) != 0) ry = image(ry, 1);
+    if constexpr ((kImages & 4) != 0) rz = image(rz, 2);
     const __m512d vx = _mm512_sub_pd(VX, kvx), vy = _mm512_sub_pd(VY, kvy);
     const __m512d vz = _mm512_sub_pd(_mm512_sub_pd(VZ, _mm512_mul_pd(g, dtj)), kvz);
     const __m512d b = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(rx, vx), _mm512_mul_pd(ry, vy)), _mm512_mul_pd(rz, vz));
@@ -158,22 +169,31 @@ __attribute__((target("avx512f,avx512vl"))) void redecide(PairScan& s, const Avx
 }
 #pragma GCC diagnostic pop
 
-}  // namespace
-
 // As scan_pairs_avx2, eight candidates at a time, and the last (partial) group too: its missing
 // lanes read the scanning sphere's own record and are masked off, so no candidate goes to the
 // scalar loop unexamined.
-__attribute__((target("avx512f,avx512vl"))) PairBest scan_pairs_avx512(const PairScan& scan, const Kinematics* kin,
-                                                                       const std::uint32_t* cand, std::size_t m,
-                                                                       std::uint32_t self) {
+template <int kImages>
+__attribute__((target("avx512f,avx512vl"))) PairBest scan_avx512(const PairScan& scan, const Kinematics* kin,
+                                                                 const std::uint32_t* cand, std::size_t m,
+                                                                 std::uint32_t self) {
   PairScan s = scan;  // a copy of its own, which the compiler can keep in registers
-  const Avx512Lanes lanes{_mm512_set1_pd(s.now),    _mm512_set1_pd(s.g),    _mm512_set1_pd(0.5 * s.g),
-                          _mm512_set1_pd(s.k.x),    _mm512_set1_pd(s.k.y),  _mm512_set1_pd(s.k.z),
-                          _mm512_set1_pd(s.k.vx),   _mm512_set1_pd(s.k.vy), _mm512_set1_pd(s.k.vz),
-                          _mm512_set1_pd(s.sigma2), _mm512_setzero_pd()};
+  const Avx512Lanes lanes{_mm512_set1_pd(s.now),
+                          _mm512_set1_pd(s.g),
+                          _mm512_set1_pd(0.5 * s.g),
+                          _mm512_set1_pd(s.k.x),
+                          _mm512_set1_pd(s.k.y),
+                          _mm512_set1_pd(s.k.z),
+                          _mm512_set1_pd(s.k.vx),
+                          _mm512_set1_pd(s.k.vy),
+                          _mm512_set1_pd(s.k.vz),
+                          _mm512_set1_pd(s.sigma2),
+                          _mm512_setzero_pd(),
+                          {_mm512_set1_pd(s.Lx), _mm512_set1_pd(s.Ly), _mm512_set1_pd(s.Lz)},
+                          {_mm512_set1_pd(s.hx), _mm512_set1_pd(s.hy), _mm512_set1_pd(s.hz)},
+                          {_mm512_set1_pd(-s.hx), _mm512_set1_pd(-s.hy), _mm512_set1_pd(-s.hz)}};
   std::size_t jj = 0;
   for (; jj + 8 <= m; jj += 8) {
-    const Avx512Group gr = lanes.group(kin, cand + jj, _mm512_set1_pd(s.inv_best), 0xFF);
+    const Avx512Group gr = lanes.group<kImages>(kin, cand + jj, _mm512_set1_pd(s.inv_best), 0xFF);
     if (gr.keep != 0) redecide(s, gr, cand + jj, self);  // rare: candidates that may beat the current best
   }
   if (jj < m) {
@@ -181,10 +201,34 @@ __attribute__((target("avx512f,avx512vl"))) PairBest scan_pairs_avx512(const Pai
     alignas(32) std::uint32_t j[8];
     _mm256_store_si256(reinterpret_cast<__m256i*>(j),
                        _mm256_mask_loadu_epi32(_mm256_set1_epi32(static_cast<int>(self)), valid, cand + jj));
-    const Avx512Group gr = lanes.group(kin, j, _mm512_set1_pd(s.inv_best), valid);
+    const Avx512Group gr = lanes.group<kImages>(kin, j, _mm512_set1_pd(s.inv_best), valid);
     if (gr.keep != 0) redecide(s, gr, j, self);
   }
   return {s.best_dt, s.inv_best, s.best_j};
+}
+
+}  // namespace
+
+PairBest scan_pairs_avx512(const PairScan& scan, const Kinematics* kin, const std::uint32_t* cand, std::size_t m,
+                           std::uint32_t self, int images) {
+  switch (images) {
+    case 0:
+      return scan_avx512<0>(scan, kin, cand, m, self);
+    case 1:
+      return scan_avx512<1>(scan, kin, cand, m, self);
+    case 2:
+      return scan_avx512<2>(scan, kin, cand, m, self);
+    case 3:
+      return scan_avx512<3>(scan, kin, cand, m, self);
+    case 4:
+      return scan_avx512<4>(scan, kin, cand, m, self);
+    case 5:
+      return scan_avx512<5>(scan, kin, cand, m, self);
+    case 6:
+      return scan_avx512<6>(scan, kin, cand, m, self);
+    default:
+      return scan_avx512<7>(scan, kin, cand, m, self);
+  }
 }
 
 #else
@@ -202,8 +246,10 @@ bool cpu_has_avx512() {
   return false;
 }
 PairBest scan_pairs_avx512(const PairScan& scan, const Kinematics* kin, const std::uint32_t* cand, std::size_t m,
-                           std::uint32_t self) {
-  return scan_pairs_avx2(scan, kin, cand, m, self);
+                           std::uint32_t self, int images) {
+  PairScan s = scan;
+  with_scan_images(images, [&]<int kImages>() { scan_pairs_scalar<kImages>(s, kin, cand, m, self); });
+  return {s.best_dt, s.inv_best, s.best_j};
 }
 
 #endif

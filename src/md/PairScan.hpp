@@ -86,6 +86,30 @@ template <int kImages>
   s.best_j = l.best_j;
 }
 
+// Calls f.template operator()<kImages>() with the mask as a constant: each combination of
+// minimum-image axes gets its own instantiation of a scan.
+template <typename F>
+void with_scan_images(int mask, F&& f) {
+  switch (mask) {
+    case 0:
+      return f.template operator()<0>();
+    case 1:
+      return f.template operator()<1>();
+    case 2:
+      return f.template operator()<2>();
+    case 3:
+      return f.template operator()<3>();
+    case 4:
+      return f.template operator()<4>();
+    case 5:
+      return f.template operator()<5>();
+    case 6:
+      return f.template operator()<6>();
+    default:
+      return f.template operator()<7>();
+  }
+}
+
 // The best contact of a scan.
 struct PairBest {
   double dt, inv;
@@ -96,10 +120,11 @@ struct PairBest {
 [[nodiscard]] PairBest scan_pairs_avx2(const PairScan& s, const Kinematics* kin, const std::uint32_t* cand,
                                        std::size_t m, std::uint32_t self);
 [[nodiscard]] bool cpu_has_avx2();
-// The same, eight candidates at a time and the last partial group too (masked lanes). Call only
-// where cpu_has_avx512() says so (AVX-512 F and VL).
+// The same as scan_pairs_scalar<images>, eight candidates at a time and the last partial group too
+// (masked lanes), minimum images included (bit a of `images`: along axis a, with s.Lx .. s.hz
+// set). Call only where cpu_has_avx512() says so (AVX-512 F and VL).
 [[nodiscard]] PairBest scan_pairs_avx512(const PairScan& s, const Kinematics* kin, const std::uint32_t* cand,
-                                         std::size_t m, std::uint32_t self);
+                                         std::size_t m, std::uint32_t self, int images = 0);
 [[nodiscard]] bool cpu_has_avx512();
 
 // Which of the loops above a scan uses; all give the same result, bit for bit.

@@ -74,6 +74,7 @@ Simulation::Simulation(SimulationSetup setup, const std::vector<SphereInit>& sph
   allocate(spheres);
   for (std::uint32_t i = 0; i < spheres.size(); ++i) id_[i] = i;
   start();
+  push_system(setup_.rebase_interval, SystemEventKind::Rebase);
   queue_.tune_from_keys(now_);  // bucket width from the first predictions; re-tuned at each re-basing
 }
 
@@ -85,11 +86,17 @@ Simulation::Simulation(SimulationSetup setup, const EngineState& state) : setup_
   id_ = state.id;
   count_ = state.count;
   last_contact_ = state.last_contact;
+  if (!(state.now >= 0.0 && state.now <= setup_.rebase_interval))
+    throw std::invalid_argument("MD: engine state with a local time outside [0, md.rebase_interval]");
   epoch_ = state.epoch;
+  now_ = state.now;
+  for (auto& k : kin_) k.t = now_;
   processed_ = state.processed;
   processed_at_rebase_ = state.processed_at_rebase;
+  processed_at_sync_ = state.processed_at_sync;
   stats_ = state.stats;
   start();
+  push_system(setup_.rebase_interval, SystemEventKind::Rebase);  // the origin's re-basing (local time)
   queue_.tune_from_keys(now_);
 }
 
@@ -131,24 +138,24 @@ void Simulation::start() {
   plan_grid();
   grid_.clear();
   for (std::uint32_t i = 0; i < n; ++i) grid_.insert(i, grid_.locate(kin_[i].x, kin_[i].y, kin_[i].z));
-  system_ = {};
-  system_seq_ = 0;
   for (auto& p : pred_) p = Prediction{};
   queue_.reset(n + 1);
   reorder_by_cell();
   count_compartments();
   for (std::uint32_t i = 0; i < n; ++i) predict(i);
-  push_system(now_ + setup_.rebase_interval, SystemEventKind::Rebase);
+  queue_.set(system_leaf_, system_.empty() ? kNever : system_.top().t);  // pending system events stay
   at_rebase_ = true;
 }
 
 EngineState Simulation::state() const {
-  if (!at_rebase_ || now_ != 0.0)
+  if (!at_rebase_)
     throw std::logic_error("MD: the engine state is defined at a re-basing only (see Simulation::state)");
   EngineState st;
   st.epoch = epoch_;
+  st.now = now_;
   st.processed = processed_;
   st.processed_at_rebase = processed_at_rebase_;
+  st.processed_at_sync = processed_at_sync_;
   st.stats = stats_;
   const std::size_t n = kin_.size();
   st.spheres.resize(n);
@@ -216,31 +223,6 @@ Kinematics Simulation::state(std::uint32_t i) const {
   return k;
 }
 
-namespace {
-// Calls f.template operator()<kImages>() with the mask as a constant: each combination of
-// minimum-image axes gets its own instantiation of the scan, so most scans pay for no correction.
-template <typename F>
-void with_images(int mask, F&& f) {
-  switch (mask) {
-    case 0:
-      return f.template operator()<0>();
-    case 1:
-      return f.template operator()<1>();
-    case 2:
-      return f.template operator()<2>();
-    case 3:
-      return f.template operator()<3>();
-    case 4:
-      return f.template operator()<4>();
-    case 5:
-      return f.template operator()<5>();
-    case 6:
-      return f.template operator()<6>();
-    default:
-      return f.template operator()<7>();
-  }
-}
-}  // namespace
 
 // Earliest contact of sphere i (at now_) with the spheres of the given cells, folded into its pair
 // cache. Contacts are computed without any time limit, so the cache is the minimum over every
@@ -250,7 +232,7 @@ void with_images(int mask, F&& f) {
 // than half the box.
 void Simulation::scan_cells(std::uint32_t i, const std::uint32_t* cells, CellGrid::CellSet set) {
   const std::size_t m = gather_candidates(cells, set.n);
-  with_images(set.images, [&]<int kImages>() { scan_candidates<kImages>(i, m); });
+  with_scan_images(set.images, [&]<int kImages>() { scan_candidates<kImages>(i, m); });
 }
 
 std::size_t Simulation::gather_candidates(const std::uint32_t* cells, int nc) {
@@ -273,8 +255,8 @@ void Simulation::scan_candidates(std::uint32_t i, std::size_t m) {
   scan.best_dt = pc.pair_t - now_;
   scan.inv_best = 1.0 / scan.best_dt;  // 0 when there is no contact yet
   const std::uint32_t* const candidates = scan_buffer_.data();
-  if (kImages == 0 && scan_kernel_ == ScanKernel::Avx512 && m > 0) {
-    const PairBest best = scan_pairs_avx512(scan, kin_.data(), candidates, m, i);
+  if (scan_kernel_ == ScanKernel::Avx512 && m > 0) {
+    const PairBest best = scan_pairs_avx512(scan, kin_.data(), candidates, m, i, kImages);
     scan.best_dt = best.dt, scan.inv_best = best.inv, scan.best_j = best.j;
   } else if (kImages == 0 && scan_kernel_ == ScanKernel::Avx2 && m >= 4) {  // at least one group of four
     const PairBest best = scan_pairs_avx2(scan, kin_.data(), candidates, m, i);
@@ -324,7 +306,7 @@ void Simulation::predict_pair(std::uint32_t i, std::uint32_t j) {
   std::uint32_t cells[CellGrid::kMaxCells];
   const CellGrid::CellSet set = grid_.neighbourhood(grid_.coord(i), cells);
   const std::size_t m = gather_candidates(cells, set.n);
-  with_images(set.images, [&]<int kImages>() {
+  with_scan_images(set.images, [&]<int kImages>() {
     scan_candidates<kImages>(i, m);
     scan_candidates<kImages>(j, m);
   });
@@ -476,18 +458,30 @@ void Simulation::file_boundaries() {
 // of GridPlan.hpp (a deterministic function of the state, so a run continued from a re-basing
 // gets the same grid); a uniform grid otherwise. Rebuilt only when the plan changes.
 void Simulation::plan_grid() {
-  if (!setup_.graded_grid || setup_.periodic[2]) return;
-  GridPlanShape shape;
-  shape.area = grid_.extent(0) * grid_.extent(1);
-  shape.base_height = grid_.base_height();
-  shape.base_layers = static_cast<int>(std::lround(grid_.extent(2) / shape.base_height));
-  shape.sigma = 2.0 * setup_.radius;
-  std::vector<double> heights(kin_.size());
-  for (std::size_t i = 0; i < kin_.size(); ++i) heights[i] = kin_[i].z;
-  std::vector<int> plan = plan_layers(heights, shape);
-  if (plan == grid_plan_) return;
-  grid_ = CellGrid(setup_.extent, setup_.periodic, std::max(2.0 * setup_.radius, setup_.min_cell), kin_.size(), plan,
-                   setup_.compartments);
+  if (setup_.periodic[2]) return;
+  const double cell = std::max(2.0 * setup_.radius, setup_.min_cell);
+  std::array<double, 3> extent = setup_.extent;
+  if (setup_.grid_covers_gas) {  // up to the highest sphere, in steps of the thickest layer
+    double top = 0.0;
+    for (const Kinematics& k : kin_) top = std::max(top, k.z);
+    const double step = 16.0 * cell;
+    extent[2] = std::max(extent[2], step * std::ceil((top + cell) / step));
+  }
+  std::vector<int> plan;
+  if (setup_.graded_grid) {
+    GridPlanShape shape;
+    shape.area = extent[0] * extent[1];
+    const double layers = std::max(1.0, std::floor(extent[2] / cell));  // CellGrid's base layers
+    shape.base_height = std::max(cell, extent[2] / layers);
+    shape.base_layers = static_cast<int>(layers);
+    shape.sigma = 2.0 * setup_.radius;
+    shape.max_factor = setup_.max_cell_factor;
+    std::vector<double> heights(kin_.size());
+    for (std::size_t i = 0; i < kin_.size(); ++i) heights[i] = kin_[i].z;
+    plan = plan_layers(heights, shape);
+  }
+  if (plan == grid_plan_ && extent[2] == grid_.extent(2)) return;
+  grid_ = CellGrid(extent, setup_.periodic, cell, kin_.size(), plan, setup_.compartments);
   grid_plan_ = std::move(plan);
   file_boundaries();
   tabulate_compartments();
@@ -649,12 +643,26 @@ void Simulation::rebase() {
   epoch_ += shift;
   now_ = 0.0;
   ++stats_.rebases;
+  system_ = {};
+  system_seq_ = 0;
   start();
+  push_system(setup_.rebase_interval, SystemEventKind::Rebase);
   for (const auto& e : pending) push_system(e.t, e.kind);
   // The queue's bucket width follows the event rate of the last interval (speed only: the queue
   // is exact whatever the width, so this does not touch the trajectory).
   if (shift > 0.0) queue_.tune(static_cast<double>(processed_ - processed_at_rebase_) / shift);
-  processed_at_rebase_ = processed_;
+  processed_at_rebase_ = processed_at_sync_ = processed_;
+  if (rebase_hook_) rebase_hook_(*this);
+}
+
+// A re-basing at an event count (setup_.sync_events since the last one): the state becomes complete
+// (EngineState, with its local time) without waiting for simulated time, which a dense or large
+// gas may take minutes to cover. The time origin and the pending system events stay.
+void Simulation::sync() {
+  for (std::uint32_t i = 0; i < kin_.size(); ++i) advance(i);
+  ++stats_.syncs;
+  start();
+  processed_at_sync_ = processed_;
   if (rebase_hook_) rebase_hook_(*this);
 }
 
@@ -729,6 +737,7 @@ bool Simulation::run_until(double t_abs, std::uint64_t max_events) {
       if (!err.empty())
         throw std::logic_error(fmt::format("MD invariant violated after {} events: {}", processed_, err));
     }
+    if (setup_.sync_events != 0 && processed_ - processed_at_sync_ >= setup_.sync_events) sync();
   }
 }
 

@@ -31,8 +31,16 @@ struct SimulationSetup {
   double min_lift = 1e-10;
   std::int64_t check_every = 0;  // invariant checks every this many events (0: never)
   double rebase_interval = 64.0;
+  // Also re-base (synchronise every sphere and predict afresh, without moving the time origin)
+  // every this many events: a deterministic moment, reached within about a second of wall time
+  // however slowly simulated time runs, where the state is complete (a stop, a checkpoint). 0 = never.
+  std::uint64_t sync_events = std::uint64_t{1} << 20;
+  // Non-periodic z: the grid covers at least extent[2] and, when this is set, the highest sphere at
+  // each re-basing (in steps of the coarsest layer), so that no sphere shares wrapped cells.
+  bool grid_covers_gas = false;
   double min_cell = 0.0;    // smallest cell side; 0 (or anything below sigma) means sigma
   bool graded_grid = true;  // non-periodic z: cells coarsen where the gas is dilute (GridPlan.hpp)
+  int max_cell_factor = 16;  // graded grid: the coarsest cells, in base cells (GridPlanShape::max_factor)
   // The widest pair-scan loop to use, where the CPU has it (all give the same results, bit for bit).
   ScanKernel scan_kernel = ScanKernel::Avx512;
   // x is cut into this many equal compartments (the cell's, or the periodic box's slabs): the grid's
@@ -55,6 +63,7 @@ struct EventStats {
   std::uint64_t lifts = 0;          // spheres lifted off a wall that gravity pressed them onto
   std::uint64_t checks = 0;         // invariant checks run
   std::uint64_t rebases = 0;
+  std::uint64_t syncs = 0;  // re-basings at an event count (SimulationSetup::sync_events)
   double virial = 0.0;            // sum over pair collisions of r_ij . Delta p_j (pressure)
   double pair_energy_loss = 0.0;  // kinetic energy removed by pair collisions
   [[nodiscard]] std::uint64_t pairs() const { return events[static_cast<int>(EventKind::Pair)]; }
@@ -65,10 +74,11 @@ struct EventStats {
 // engine re-predicts every event from scratch at each re-basing, so the spheres, their counters and
 // the statistics are the whole state there.
 struct EngineState {
-  double epoch = 0.0;  // absolute time of the re-basing
-  std::uint64_t processed = 0, processed_at_rebase = 0;
+  double epoch = 0.0;  // absolute time of the last re-basing of the time origin
+  double now = 0.0;    // local time of this state (0 at a re-basing of the origin, > 0 at a sync)
+  std::uint64_t processed = 0, processed_at_rebase = 0, processed_at_sync = 0;
   EventStats stats;
-  std::vector<SphereInit> spheres;  // at time epoch, in the engine's (cell) order
+  std::vector<SphereInit> spheres;  // at time epoch + now, in the engine's (cell) order
   std::vector<std::uint32_t> id;    // original index of each
   std::vector<std::uint32_t> count;
   std::vector<double> last_contact;  // relative to epoch (TC model)
@@ -105,8 +115,9 @@ class Simulation {
   // At a re-basing (inside the hook below, or right after a run_until that stopped there), the
   // state from which Simulation(setup, state) continues; throws std::logic_error elsewhere.
   [[nodiscard]] EngineState state() const;
-  // Called at the end of every re-basing (every setup.rebase_interval of simulated time), when
-  // state() is available: checkpoints hook in here. The engine does no I/O itself.
+  // Called at the end of every re-basing (every setup.rebase_interval of simulated time, and every
+  // setup.sync_events events), when state() is available: checkpoints and stops hook in here. The
+  // engine does no I/O itself.
   void set_rebase_hook(std::function<void(const Simulation&)> f) { rebase_hook_ = std::move(f); }
 
   // Processes every event up to absolute time t, then stops the clock at t (spheres stay lazy).
@@ -171,7 +182,8 @@ class Simulation {
   void push_system(double t, SystemEventKind kind);
   void allocate(const std::vector<SphereInit>& spheres);  // arrays and per-sphere constants
   void rebase();
-  void start();  // from the spheres' state: grid, renumbering, every prediction, the re-basing timer
+  void sync();   // a re-basing at an event count: every sphere synchronised, every event predicted afresh
+  void start();  // from the spheres' state at now_: grid, renumbering, every prediction
   void drop_stop_events();
   void reorder_by_cell();
   void predict_boundaries_and_faces(std::uint32_t i);
@@ -215,6 +227,7 @@ class Simulation {
   double now_ = 0.0, epoch_ = 0.0;
   std::uint64_t processed_ = 0;
   std::uint64_t processed_at_rebase_ = 0;
+  std::uint64_t processed_at_sync_ = 0;  // events processed at the last re-basing or sync
   EventStats stats_;
   std::function<void(const EventInfo&)> observer_;
   std::function<void(const Simulation&)> rebase_hook_;

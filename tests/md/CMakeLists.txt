@@ -11,6 +11,9 @@ granclock_add_test(test_invariant_checker SOURCES test_invariant_checker.cpp LIB
 granclock_add_test(test_physics SOURCES test_physics.cpp LIBS granclock::md LABELS md)
 granclock_add_test(test_md_cli SOURCES test_md_cli.cpp LIBS nlohmann_json::nlohmann_json LABELS md)
 add_dependencies(test_md_cli granclock)
+# A stop within 2 s of a dense run, then its resume (label e2e: it times a release build).
+granclock_add_test(test_md_stop SOURCES test_md_stop.cpp LIBS nlohmann_json::nlohmann_json LABELS md e2e)
+add_dependencies(test_md_stop granclock)
 granclock_add_test(test_partition_wall SOURCES test_partition_wall.cpp LIBS granclock::md LABELS md)
 granclock_add_test(test_compartment_cell SOURCES test_compartment_cell.cpp LIBS granclock::md LABELS md physics)
 # The three states of the paper's MD, one short `granclock md` run each (about 1.5 min in all).

@@ -1,5 +1,8 @@
 #pragma once
 // Reading a `granclock md` run directory in the end-to-end tests.
+#include <gtest/gtest.h>
+
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -19,6 +22,17 @@ inline nlohmann::json summary_without_timing(const std::filesystem::path& dir) {
   auto j = nlohmann::json::parse(in);
   for (const char* k : {"wall_seconds", "events_per_s", "collisions_per_s"}) j["run"].erase(k);
   return j;
+}
+
+// crossings.csv and profiles.csv of two runs are the same, byte for byte (and not trivially so).
+inline void expect_same_md_files(const std::filesystem::path& a, const std::filesystem::path& b) {
+  const std::string crossings = read_all(a / "crossings.csv");
+  EXPECT_GT(std::count(crossings.begin(), crossings.end(), '\n'), 10) << "the run should see window crossings";
+  EXPECT_EQ(crossings.rfind("t,id,species,from,to,y,z\n", 0), 0u);
+  EXPECT_EQ(crossings, read_all(b / "crossings.csv"));
+  const std::string profiles = read_all(a / "profiles.csv");
+  EXPECT_GT(std::count(profiles.begin(), profiles.end(), '\n'), 10);
+  EXPECT_EQ(profiles, read_all(b / "profiles.csv"));
 }
 
 }  // namespace granclock::test

@@ -128,33 +128,51 @@ TEST(Engine, AnotherSeedRedrawsEveryRandomPartOfTheInitialState) {
 // collision 500, ~1e-12 at 900, ~1e-9 at 1050), so the comparison covers the first 800 collisions
 // (t < 8, while the gas rises from its slab through fine and coarse layers).
 TEST(Engine, GradedGridGivesTheCollisionsOfTheUniformGrid) {
+  // A hot gas rising from its starting slab, re-planned often, through every coarsening the layer
+  // plan has (md.max_cell_factor from 1, no coarsening, to 16, the coarsest), with a grid of fixed
+  // height (spheres above it wrap) and one that follows the gas: the same first collisions as the
+  // uniform grid, pairs and times.
   Config c = cell_config(1, 400, 5);
-  c.drive.v_prime = 0.85;      // a hot gas rising from its starting slab
-  c.md.rebase_interval = 2.0;  // re-planned often
+  c.drive.v_prime = 0.85;
+  c.md.rebase_interval = 2.0;
+  c.md.rebase_events = 0;  // syncs come at event counts, which differ with the grid: left out here
   struct Hit {
     std::uint32_t i, j;
     double t;
   };
-  std::vector<Hit> hits[2];
-  std::size_t planes_seen = 0;
-  for (int graded = 0; graded < 2; ++graded) {
-    c.md.cell_grading = graded != 0 ? CellGrading::Density : CellGrading::Uniform;
-    Simulation sim = make_simulation(c);  // a dense slab at the floor, empty above
-    if (graded != 0) planes_seen = sim.grid().planes();
-    auto& h = hits[graded];
+  const auto first_collisions = [&](const Config& cfg, std::size_t* planes) {
+    Simulation sim = make_simulation(cfg);  // a dense slab at the floor, empty above
+    std::vector<Hit> h;
     sim.set_observer([&](const EventInfo& e) {
       if (e.kind != EventKind::Pair || h.size() >= 800) return;
       const std::uint32_t a = sim.original_index(e.i), b = sim.original_index(e.j);
       h.push_back({std::min(a, b), std::max(a, b), e.t});
     });
+    sim.set_rebase_hook([&](const Simulation& s) { *planes = std::max(*planes, s.grid().planes()); });
     while (h.size() < 800) sim.run_until(sim.time() + 1.0);
     EXPECT_EQ(sim.check_invariants(), "");
-  }
-  EXPECT_EQ(planes_seen, 2u) << "the graded run should have fine and coarse layers";
-  for (std::size_t k = 0; k < hits[0].size(); ++k) {
-    ASSERT_EQ(hits[0][k].i, hits[1][k].i) << "collision " << k;
-    ASSERT_EQ(hits[0][k].j, hits[1][k].j) << "collision " << k;
-    ASSERT_NEAR(hits[0][k].t, hits[1][k].t, 1e-9) << "collision " << k;
+    return h;
+  };
+  c.md.cell_grading = CellGrading::Uniform;
+  c.md.grid_height = 128.0;
+  std::size_t planes = 0;
+  const std::vector<Hit> uniform = first_collisions(c, &planes);
+  c.md.cell_grading = CellGrading::Density;
+  for (int factor : {1, 2, 16}) {
+    for (double height : {128.0, 0.0}) {
+      c.md.max_cell_factor = factor;
+      c.md.grid_height = height;
+      planes = 0;
+      const std::vector<Hit> graded = first_collisions(c, &planes);
+      const std::string setting = "max_cell_factor " + std::to_string(factor) + ", grid_height " + std::to_string(height);
+      if (factor == 16) EXPECT_GE(planes, 4u) << setting << ": the plan should use cells of 4 sizes at least";
+      if (factor == 1) EXPECT_EQ(planes, 1u) << setting;
+      for (std::size_t k = 0; k < uniform.size(); ++k) {
+        ASSERT_EQ(uniform[k].i, graded[k].i) << setting << ", collision " << k;
+        ASSERT_EQ(uniform[k].j, graded[k].j) << setting << ", collision " << k;
+        ASSERT_NEAR(uniform[k].t, graded[k].t, 1e-9) << setting << ", collision " << k;
+      }
+    }
   }
 }
 

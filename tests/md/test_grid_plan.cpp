@@ -4,6 +4,7 @@
 #include <numeric>
 #include <vector>
 
+#include "md/cells/CellGrid.hpp"
 #include "md/cells/GridPlan.hpp"
 
 namespace granclock::md {
@@ -49,6 +50,35 @@ TEST(GridPlan, StratifiedGasHasFineLayersAtTheFloorAndCoarseOnesAbove) {
   }
   // An empty box: the coarsest cells everywhere.
   for (int f : plan_layers({}, s)) EXPECT_EQ(f, s.max_factor);
+}
+
+// Whatever the heights, the plan's factors are powers of two up to max_factor, adjacent layers
+// differ by a factor of two at most (the cross-plane neighbourhoods stay a few cells per axis), and
+// the grid takes it: the paper's cell (a ring of three 60 x 60 compartments) is built from each plan.
+TEST(GridPlan, EveryPlanIsGradualAndMakesAGrid) {
+  for (int max_factor : {1, 2, 4, 8, 16}) {
+    GridPlanShape s = shape();
+    s.base_layers = 300;
+    s.max_factor = max_factor;
+    for (int gas = 0; gas < 6; ++gas) {
+      std::vector<double> z;
+      // A dense layer at the floor, a dense cluster high up, a sparse atmosphere, or nothing.
+      const int n = gas == 5 ? 0 : 400 * (gas + 1);
+      for (int i = 0; i < n; ++i) z.push_back(1.0 + (gas % 2 == 0 ? 6.0 : 400.0) * i / n);
+      if (gas == 3)
+        for (int i = 0; i < 2000; ++i) z.push_back(200.0 + 4.0 * i / 2000.0);  // dense, above dilute layers
+      const std::vector<int> plan = plan_layers(z, s);
+      ASSERT_FALSE(plan.empty());
+      for (std::size_t k = 0; k < plan.size(); ++k) {
+        const int f = plan[k];
+        EXPECT_TRUE(f >= 1 && f <= max_factor && (f & (f - 1)) == 0) << "factor " << f;
+        if (k > 0) EXPECT_TRUE(f == plan[k - 1] || f == 2 * plan[k - 1] || 2 * f == plan[k - 1]) << "layer " << k;
+      }
+      EXPECT_GE(std::accumulate(plan.begin(), plan.end(), 0), s.base_layers);
+      EXPECT_NO_THROW(CellGrid({180.0, 60.0, 600.0}, {true, false, false}, 2.0, 1000, plan, 3))
+          << "max_factor " << max_factor << ", gas " << gas;
+    }
+  }
 }
 
 }  // namespace

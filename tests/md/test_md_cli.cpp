@@ -24,6 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 
 using granclock::test::exit_status;
+using granclock::test::expect_same_md_files;
 
 int run(const std::string& args) {
   return exit_status(std::system((std::string(GRANCLOCK_EXE) + " " + args).c_str()));
@@ -91,16 +92,6 @@ using granclock::test::summary_without_timing;
 
 // crossings.csv (appended during the run, cut back to the checkpoint's length on resume) and
 // profiles.csv are byte for byte those of the uninterrupted run, and not empty.
-void expect_same_md_files(const fs::path& a, const fs::path& b) {
-  const std::string crossings = read_all(a / "crossings.csv");
-  EXPECT_GT(std::count(crossings.begin(), crossings.end(), '\n'), 10) << "the run should see window crossings";
-  EXPECT_EQ(crossings.rfind("t,id,species,from,to,y,z\n", 0), 0u);
-  EXPECT_EQ(crossings, read_all(b / "crossings.csv"));
-  const std::string profiles = read_all(a / "profiles.csv");
-  EXPECT_GT(std::count(profiles.begin(), profiles.end(), '\n'), 10);
-  EXPECT_EQ(profiles, read_all(b / "profiles.csv"));
-}
-
 const std::string kCheckpointed =
     "md --set gas.N0=600 --set run.t_end=300 --set run.dt_sample=8 --set run.t_skip=0 --set md.rebase_interval=16 "
     "--set md.checkpoint_every=2 --set md.progress_interval=0 --no-plot ";

@@ -145,14 +145,21 @@ void CellGrid::build_reach(double range) {
   const auto np = planes_.size();
   if (np == 0) return;
   reach_.assign(2 * np * np, {});
-  const auto push = [](Reach& r, int w, bool image) {
+  // Planes of layers that are not adjacent are never asked about: a table that overflows only
+  // matters (and is refused, below) when its two planes meet.
+  std::vector<char> overflow(np * np, 0);
+  bool* full = nullptr;  // the flag of the table being built
+  const auto push = [&full](Reach& r, int w, bool image) {
     for (int k = 0; k < r.n; ++k) {
       if (r.v[static_cast<std::size_t>(k)] == w) {
         r.images = static_cast<std::uint8_t>(r.images | (image ? 1 : 0));
         return;
       }
     }
-    if (r.n == kMaxReach) throw std::invalid_argument("cell grid: layer factors too unequal (reach list overflow)");
+    if (r.n == kMaxReach) {
+      *full = true;
+      return;
+    }
     r.v[r.n++] = static_cast<std::int16_t>(w);
     r.images = static_cast<std::uint8_t>(r.images | (image ? 1 : 0));
   };
@@ -164,6 +171,8 @@ void CellGrid::build_reach(double range) {
       const int n = planes_[p].n[ax];
       // Same plane: c - 1 .. c + 1, cut at the ends of a bounded axis, wrapped on a periodic one.
       auto& same = reach_[(ax * np + p) * np + p];
+      bool same_full = false;  // (three entries at most: never)
+      full = &same_full;
       same.assign(static_cast<std::size_t>(n), Reach{});
       for (int c = 0; c < n; ++c) {
         for (int x = c - 1; x <= c + 1; ++x) {
@@ -174,6 +183,7 @@ void CellGrid::build_reach(double range) {
           }
         }
       }
+      if (same_full) overflow[p * np + p] = 1;
       for (std::size_t q = p + 1; q < np; ++q) {
         const int nq = planes_[q].n[ax];
         const double ap = planes_[p].a[ax], aq = planes_[q].a[ax];
@@ -181,6 +191,8 @@ void CellGrid::build_reach(double range) {
         auto& rev = reach_[(ax * np + q) * np + p];
         fwd.assign(static_cast<std::size_t>(n), Reach{});
         rev.assign(static_cast<std::size_t>(nq), Reach{});
+        bool pq_full = false;
+        full = &pq_full;
         // The cells of q whose gap to cell c of p is below the range (images on a periodic axis);
         // a cell exactly one range away is included (round-off margin).
         for (int c = 0; c < n; ++c) {
@@ -203,6 +215,7 @@ void CellGrid::build_reach(double range) {
             push(rev[static_cast<std::size_t>(w)], c, image);  // the transpose: symmetric by construction
           }
         }
+        if (pq_full) overflow[p * np + q] = overflow[q * np + p] = 1;
       }
     }
   }
@@ -245,6 +258,8 @@ void CellGrid::build_reach(double range) {
     const Plane& P = plane(l);
     int count = 0;
     for (int k = 0; k < nls; ++k) {
+      if (overflow[static_cast<std::size_t>(plane_of(l)) * np + static_cast<std::size_t>(plane_of(ls[k]))] != 0)
+        throw std::invalid_argument("cell grid: adjacent layer factors too unequal (reach list overflow)");
       std::array<int, 2> longest{0, 0};
       for (std::size_t a = 0; a < 2; ++a) {
         for (int c = 0; c < P.n[a]; ++c)

@@ -16,7 +16,7 @@ double cell_cost(int k, double n, const GridPlanShape& s) {
 
 int best_factor(double n, const GridPlanShape& s) {
   int best = 1;
-  for (int k = 2; k <= s.max_factor; ++k)
+  for (int k = 2; k <= s.max_factor; k *= 2)
     if (cell_cost(k, n, s) < s.coarsen_below * cell_cost(best, n, s)) best = k;
   return best;
 }
@@ -27,11 +27,15 @@ std::vector<int> plan_layers(const std::vector<double>& heights, const GridPlanS
     const double b = std::floor(z / s.base_height);
     if (b >= 0.0 && b < static_cast<double>(count.size())) count[static_cast<std::size_t>(b)] += 1.0;
   }
+  int top = 1;  // the largest power of two <= max_factor
+  while (2 * top <= s.max_factor) top *= 2;
   std::vector<int> factors;
   const int nb = static_cast<int>(count.size());
   for (int b = 0; b < nb;) {
-    int k = s.max_factor;  // the last layer may reach above the covered height
-    for (; k > 1; --k) {   // the thickest layer whose densest base layer still asks for cells that large
+    const int below = factors.empty() ? 0 : factors.back();
+    const int hi = below == 0 ? top : std::min(top, 2 * below), lo = std::max(1, below / 2);
+    int k = hi;         // the last layer may reach above the covered height
+    for (; k > lo; k /= 2) {  // the thickest layer whose densest base layer still asks for cells that large
       double c = 0.0;
       for (int j = b; j < std::min(b + k, nb); ++j) c = std::max(c, count[static_cast<std::size_t>(j)]);
       if (best_factor(c / (s.area * s.base_height), s) >= k) break;

@@ -25,7 +25,10 @@ struct GridPlanShape {
   int base_layers = 1;     // base layers covered (the grid height)
   double sigma = 2.0;      // sphere diameter
   double rho = 200.0;      // fixed cost of a cell transit in units of one candidate examined
-  int max_factor = 2;      // coarsest cells: this many base cells wide
+  // Coarsest cells: this many base cells wide (a power of two). Factors are powers of two, and two
+  // adjacent layers differ by at most a factor of two: a neighbourhood across planes then names at
+  // most a few cells per axis (CellGrid's reach tables), and the grading is gradual.
+  int max_factor = 16;
   // Coarser cells are taken where the model makes them cheaper by this factor at least: a change
   // of plane costs the layers next to it (their neighbourhoods take the slower cross-plane path).
   double coarsen_below = 0.8;
@@ -33,11 +36,12 @@ struct GridPlanShape {
 
 // Cost per unit path (units of one candidate) of cells k base layers wide at number density n.
 [[nodiscard]] double cell_cost(int k, double n, const GridPlanShape& s);
-// The factor in [1, max_factor] that minimises cell_cost at number density n (a coarser one only
-// where it costs less than coarsen_below times the finer one).
+// The power of two in [1, max_factor] that minimises cell_cost at number density n (a coarser one
+// only where it costs less than coarsen_below times the finer one).
 [[nodiscard]] int best_factor(double n, const GridPlanShape& s);
 // Layer factors from the sphere heights (their sum covers s.base_layers): from the floor up, each
-// layer as thick as the best factor for the densest base layer inside it allows.
+// layer as thick as the best factor for the densest base layer inside it allows, at most twice and
+// at least half the layer below.
 [[nodiscard]] std::vector<int> plan_layers(const std::vector<double>& heights, const GridPlanShape& s);
 
 }  // namespace granclock::md
