@@ -109,6 +109,20 @@ Measurement measure(const BenchCase& bc, bool quick) {
 
 }  // namespace
 
+double calibrate_hs_periodic_rate(double seconds) {
+  const BenchCase bc = bench_cases(false).front();  // hs_periodic_n1600
+  md::Simulation sim(md::make_setup(bc.cfg), md::initial_state(bc.cfg));
+  sim.run_until(bc.warmup_time);
+  sim.reset_stats();
+  const auto start = std::chrono::steady_clock::now();
+  double wall = 0.0;
+  while (wall < seconds) {
+    sim.run_until(sim.time() + 0.5);
+    wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  return static_cast<double>(sim.stats().pairs()) / wall;
+}
+
 void register_bench_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench", "MD engine throughput on fixed cases (collisions/s, events/s)");
   auto json = std::make_shared<bool>(false);

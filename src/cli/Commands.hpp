@@ -37,6 +37,9 @@ void register_reproduce_command(CLI::App& app);
 void register_sweep_command(CLI::App& app);
 void register_md_command(CLI::App& app);     // cli/MdCommand.cpp
 void register_bench_command(CLI::App& app);  // cli/BenchCommand.cpp
+// Collisions/s of `granclock bench`'s case hs_periodic_n1600 (its reference figure for a host) from
+// about `seconds` of wall time (after its warm-up): the calibration behind reproduce's estimate.
+double calibrate_hs_periodic_rate(double seconds);
 void register_config_command(CLI::App& app);
 
 }  // namespace granclock::cli

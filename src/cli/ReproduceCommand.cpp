@@ -179,6 +179,23 @@ std::string command_text(const ReproduceOptions& o) {
   return c;
 }
 
+// The opening line's estimate: the reference duration of the scale, scaled by a 2 s calibration of
+// this host against the host that measured it (granclock bench's hs_periodic_n1600 figure), and by
+// the workers (the MD is most of the time, and its runs outnumber the workers).
+std::string duration_estimate(const report::ReproduceScale& scale, int jobs, const ReproduceOptions& o) {
+  if (scale.name == "test") return "seconds";
+  if (o.no_run || o.slurm) return "the MD runs are not run here";
+  if (scale.reference_seconds <= 0 || scale.reference_rate <= 0)
+    return "hours: the MD sweeps print their ETA as runs complete, and resume when run again";
+  const double rate = calibrate_hs_periodic_rate(2.0);
+  const double estimate = scale.reference_seconds * (scale.reference_rate / rate) * 2.0 / std::min(jobs, 2);
+  return fmt::format(
+      "estimated {} on this host (a 2 s calibration: {:.3g} collisions/s in granclock bench's hs_periodic_n1600, "
+      "against {:.3g} on the host where this scale took {} on 2 workers); the MD sweeps print their ETA as runs "
+      "complete",
+      sweep::duration_text(estimate), rate, scale.reference_rate, sweep::duration_text(scale.reference_seconds));
+}
+
 void reproduce(const ReproduceOptions& o) {
   const auto t0 = Clock::now();
   const auto scale = report::reproduce_scale(o.scale);
@@ -193,9 +210,7 @@ void reproduce(const ReproduceOptions& o) {
   d.started = sweep::utc_now();
   d.jobs = jobs;
   fmt::print(stderr, "reproduce: scale {} into {} on {} worker(s); {}\n", scale.name, dir.string(), jobs,
-             scale.name == "quick"  ? "about 10 minutes on 2 cores"
-             : scale.name == "test" ? "seconds"
-                                    : "hours: the MD sweeps resume when run again");
+             duration_estimate(scale, jobs, o));
 
   // [1] Flux model phase diagram: docs/MODEL.md defaults (K = 3 ring, N0 = 1600, e = e_w = 0.9, m_h/m_l = 8).
   Config base;
@@ -292,7 +307,7 @@ void register_reproduce_command(CLI::App& app) {
   auto o = std::make_shared<ReproduceOptions>();
   cmd->add_option("--out,-o", o->out, "report directory")->capture_default_str();
   cmd->add_option("--scale", o->scale,
-                  "quick: about 10 minutes on 2 cores (short MD runs, coarse grid); paper: the paper's run lengths "
+                  "quick: minutes (short MD runs, coarse grid; the first line estimates it for this host); paper: the paper's run lengths "
                   "(hours, resumable; --slurm for a cluster); test: seconds, for the end-to-end test")
       ->check(CLI::IsMember(report::scale_names()))
       ->capture_default_str();

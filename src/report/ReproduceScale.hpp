@@ -26,6 +26,10 @@ struct ReproduceScale {
   int noisy_seeds = 5;
   MdSweepSpec md_states;  // Fig. 1(a-c) and Fig. 2: ASY, OSC, HOM at phi_h = 0.2
   MdSweepSpec md_grid;    // Fig. 1(d)
+  // How long the whole report took once, on 2 workers, on a host whose `granclock bench --case
+  // hs_periodic_n1600` gave reference_rate collisions/s (measured the same hour): `reproduce`
+  // scales it by a short calibration of the host. 0: not measured.
+  double reference_seconds = 0, reference_rate = 0;
 };
 
 // Throws ConfigError for an unknown name.
