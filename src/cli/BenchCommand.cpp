@@ -81,8 +81,8 @@ std::vector<BenchCase> bench_cases(bool quick) {
        compartment_cell(0.8), 3000.0, 500'000 / f},
       {"cell3_n100000_v0.85",
        "the paper's cell with N0 = 100000 (a column about 580 radii tall at the start), v' = 0.85, the rest "
-       "as (c); timed from t = 20, while the column expands",
-       compartment_cell(0.85, 100000), 20.0, 2'000'000 / f},
+       "as (c); timed from t = 5, while the column settles",
+       compartment_cell(0.85, 100000), 5.0, 2'000'000 / f},
   };
 }
 

@@ -476,9 +476,15 @@ void Simulation::plan_grid() {
     shape.base_layers = static_cast<int>(layers);
     shape.sigma = 2.0 * setup_.radius;
     shape.max_factor = setup_.max_cell_factor;
+    shape.compartments = setup_.compartments;
+    const double width = extent[0] / setup_.compartments;
     std::vector<double> heights(kin_.size());
-    for (std::size_t i = 0; i < kin_.size(); ++i) heights[i] = kin_[i].z;
-    plan = plan_layers(heights, shape);
+    std::vector<int> compartment(kin_.size());
+    for (std::size_t i = 0; i < kin_.size(); ++i) {
+      heights[i] = kin_[i].z;
+      compartment[i] = std::clamp(static_cast<int>(std::floor(kin_[i].x / width)), 0, setup_.compartments - 1);
+    }
+    plan = plan_layers(heights, shape, compartment);
   }
   if (plan == grid_plan_ && extent[2] == grid_.extent(2)) return;
   grid_ = CellGrid(extent, setup_.periodic, cell, kin_.size(), plan, setup_.compartments);

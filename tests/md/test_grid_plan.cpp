@@ -52,6 +52,30 @@ TEST(GridPlan, StratifiedGasHasFineLayersAtTheFloorAndCoarseOnesAbove) {
   for (int f : plan_layers({}, s)) EXPECT_EQ(f, s.max_factor);
 }
 
+// A cluster in one of three compartments gets the cells it would get spread over the whole floor
+// at its own density (three times the mean), not the coarser ones of the mean density.
+TEST(GridPlan, ClusterInOneCompartmentIsPlannedAtItsOwnDensity) {
+  GridPlanShape s = shape();
+  s.compartments = 3;
+  std::vector<double> z, z3;
+  std::vector<int> in_first;
+  for (int i = 0; i < 900; ++i) {
+    const double h = 1.0 + 30.0 * i / 900.0;  // a layer 30 high: n ~ 0.008 in its compartment
+    z.push_back(h);
+    in_first.push_back(0);
+    for (int k = 0; k < 3; ++k) z3.push_back(h);
+  }
+  GridPlanShape one = s;
+  one.compartments = 1;
+  const std::vector<int> cluster = plan_layers(z, s, in_first), spread = plan_layers(z3, one);
+  EXPECT_EQ(cluster, spread);
+  EXPECT_NE(cluster, plan_layers(z, one)) << "the mean density should ask for coarser cells (else nothing is tested)";
+  // Spread evenly over the three compartments, the same spheres are planned at the mean density.
+  std::vector<int> even;
+  for (int i = 0; i < 900; ++i) even.push_back(i % 3);
+  EXPECT_EQ(plan_layers(z, s, even), plan_layers(z, one));
+}
+
 // Whatever the heights, the plan's factors are powers of two up to max_factor, adjacent layers
 // differ by a factor of two at most (the cross-plane neighbourhoods stay a few cells per axis), and
 // the grid takes it: the paper's cell (a ring of three 60 x 60 compartments) is built from each plan.

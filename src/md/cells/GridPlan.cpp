@@ -21,12 +21,20 @@ int best_factor(double n, const GridPlanShape& s) {
   return best;
 }
 
-std::vector<int> plan_layers(const std::vector<double>& heights, const GridPlanShape& s) {
-  std::vector<double> count(static_cast<std::size_t>(std::max(1, s.base_layers)), 0.0);
-  for (double z : heights) {
-    const double b = std::floor(z / s.base_height);
-    if (b >= 0.0 && b < static_cast<double>(count.size())) count[static_cast<std::size_t>(b)] += 1.0;
+std::vector<int> plan_layers(const std::vector<double>& heights, const GridPlanShape& s,
+                             const std::vector<int>& compartment) {
+  // Spheres per base layer in the densest compartment, as if that compartment covered the floor.
+  const auto K = static_cast<std::size_t>(std::max(1, s.compartments));
+  const std::size_t layers = static_cast<std::size_t>(std::max(1, s.base_layers));
+  std::vector<double> per(layers * K, 0.0);
+  for (std::size_t i = 0; i < heights.size(); ++i) {
+    const double b = std::floor(heights[i] / s.base_height);
+    const std::size_t c = compartment.empty() ? 0 : std::min(K - 1, static_cast<std::size_t>(compartment[i]));
+    if (b >= 0.0 && b < static_cast<double>(layers)) per[static_cast<std::size_t>(b) * K + c] += 1.0;
   }
+  std::vector<double> count(layers, 0.0);
+  for (std::size_t b = 0; b < layers; ++b)
+    for (std::size_t c = 0; c < K; ++c) count[b] = std::max(count[b], static_cast<double>(K) * per[b * K + c]);
   int top = 1;  // the largest power of two <= max_factor
   while (2 * top <= s.max_factor) top *= 2;
   std::vector<int> factors;

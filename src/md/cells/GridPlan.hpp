@@ -21,6 +21,10 @@ namespace granclock::md {
 
 struct GridPlanShape {
   double area = 1.0;       // floor area (Lx Ly)
+  // The floor is cut into this many equal compartments along x; a layer's density is that of its
+  // densest compartment (a cluster in one compartment is where the events are, and its cells must
+  // suit it, not the mean over the cell).
+  int compartments = 1;
   double base_height = 2;  // thickness of a base layer
   int base_layers = 1;     // base layers covered (the grid height)
   double sigma = 2.0;      // sphere diameter
@@ -42,6 +46,8 @@ struct GridPlanShape {
 // Layer factors from the sphere heights (their sum covers s.base_layers): from the floor up, each
 // layer as thick as the best factor for the densest base layer inside it allows, at most twice and
 // at least half the layer below.
-[[nodiscard]] std::vector<int> plan_layers(const std::vector<double>& heights, const GridPlanShape& s);
+// compartment: each sphere's compartment (0-based, < s.compartments); empty = all in the first.
+[[nodiscard]] std::vector<int> plan_layers(const std::vector<double>& heights, const GridPlanShape& s,
+                                           const std::vector<int>& compartment = {});
 
 }  // namespace granclock::md
