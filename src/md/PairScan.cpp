@@ -211,24 +211,7 @@ __attribute__((target("avx512f,avx512vl"))) PairBest scan_avx512(const PairScan&
 
 PairBest scan_pairs_avx512(const PairScan& scan, const Kinematics* kin, const std::uint32_t* cand, std::size_t m,
                            std::uint32_t self, int images) {
-  switch (images) {
-    case 0:
-      return scan_avx512<0>(scan, kin, cand, m, self);
-    case 1:
-      return scan_avx512<1>(scan, kin, cand, m, self);
-    case 2:
-      return scan_avx512<2>(scan, kin, cand, m, self);
-    case 3:
-      return scan_avx512<3>(scan, kin, cand, m, self);
-    case 4:
-      return scan_avx512<4>(scan, kin, cand, m, self);
-    case 5:
-      return scan_avx512<5>(scan, kin, cand, m, self);
-    case 6:
-      return scan_avx512<6>(scan, kin, cand, m, self);
-    default:
-      return scan_avx512<7>(scan, kin, cand, m, self);
-  }
+  return with_scan_images(images, [&]<int kImages>() { return scan_avx512<kImages>(scan, kin, cand, m, self); });
 }
 
 #else

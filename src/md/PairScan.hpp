@@ -1,10 +1,10 @@
 #pragma once
 // The inner loop of the neighbour scan: the earliest contact of one sphere with a list of
 // candidate spheres, before the best contact found so far. A scalar loop (the reference, with the
-// minimum-image corrections a periodic axis needs) and an AVX2 loop for the common case without
-// images, which tests four candidates at a time and re-decides every candidate it cannot reject
-// with the scalar step, in order: its result is the scalar result, bit for bit. An AVX-512 loop
-// does the same eight at a time.
+// minimum-image corrections a periodic axis needs) and an AVX2 loop for the case without images,
+// which tests four candidates at a time and re-decides every candidate it cannot reject with the
+// scalar step, in order: its result is the scalar result, bit for bit. An AVX-512 loop does the
+// same eight at a time, with or without images (the coarse cells of the cyclic cell wrap often).
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -89,7 +89,7 @@ template <int kImages>
 // Calls f.template operator()<kImages>() with the mask as a constant: each combination of
 // minimum-image axes gets its own instantiation of a scan.
 template <typename F>
-void with_scan_images(int mask, F&& f) {
+decltype(auto) with_scan_images(int mask, F&& f) {
   switch (mask) {
     case 0:
       return f.template operator()<0>();

@@ -46,6 +46,10 @@ ReproduceScale reproduce_scale(const std::string& name) {
     s.md_grid.phi_h = {0.1, 0.2, 0.3, 0.5, 0.6};
     s.md_grid.t_end = 3e4;
     s.md_grid.t_skip = 5e3;
+    // 7 min 32 s on 2 workers, 2026-12-20 19:00 UTC, with `granclock bench --case hs_periodic_n1600`
+    // at 1.67e6 collisions/s in the same minutes (the project's 2-core VM; docs/RESULTS.md).
+    s.reference_seconds = 452;
+    s.reference_rate = 1.67e6;
   } else if (name == "paper") {
     s.summary =
         "Paper scale: MD runs of 1e5 time units (the first 1e4 skipped) on a 9 x 6 grid of v' and phi_h, "

@@ -16,10 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 using granclock::test::exit_status;
 using granclock::test::read_all;
-
-int run(const std::string& args) {
-  return exit_status(std::system((std::string(GRANCLOCK_EXE) + " " + args).c_str()));
-}
+using granclock::test::run_granclock;
 
 // 20000 hot, elastic spheres (fixed floor, e = e_w = 1: the gas stays hot) rising from compartment
 // 1: the run covers about one md.rebase_interval (64) in about 10 s, so before re-basings at event
@@ -34,7 +31,7 @@ TEST(MdStop, SigintStopsADenseRunWithinTwoSecondsAndTheResumedRunIsTheSame) {
   fs::remove_all(a);
   fs::remove_all(b);
   const auto t0 = std::chrono::steady_clock::now();
-  ASSERT_EQ(run(kDense + a.string() + " > /dev/null 2>&1"), 0);
+  ASSERT_EQ(run_granclock(kDense + a.string()).status, 0);
   const double whole = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // SIGINT at the first progress line (0.2 s in); the shell reports when it sent it and when the
   // run exited, in seconds since the epoch with nanoseconds.
@@ -52,7 +49,7 @@ TEST(MdStop, SigintStopsADenseRunWithinTwoSecondsAndTheResumedRunIsTheSame) {
   EXPECT_GT(whole, 4.0 * (exited - sent)) << "the run should be long against the stop (else nothing is tested)";
   ASSERT_TRUE(fs::exists(b / "checkpoint.bin"));
   ASSERT_FALSE(fs::exists(b / "summary.json"));
-  ASSERT_EQ(run("md --resume --no-plot --out " + b.string() + " > /dev/null 2>&1"), 0);
+  ASSERT_EQ(run_granclock("md --resume --no-plot --out " + b.string()).status, 0);
   EXPECT_EQ(read_all(a / "counts.csv"), read_all(b / "counts.csv"));
   EXPECT_EQ(granclock::test::summary_without_timing(a), granclock::test::summary_without_timing(b));
   granclock::test::expect_same_md_files(a, b);
