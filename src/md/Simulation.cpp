@@ -465,7 +465,10 @@ void Simulation::plan_grid() {
     double top = 0.0;
     for (const Kinematics& k : kin_) top = std::max(top, k.z);
     const double step = 16.0 * cell;
-    extent[2] = std::max(extent[2], step * std::ceil((top + cell) / step));
+    // At most 16384 base layers: a sphere flung higher shares the top block's wrapped cells
+    // (exact, only slower), and the plan's tables stay small.
+    const double most = std::max(extent[2], 16384.0 * cell);
+    extent[2] = std::min(most, std::max(extent[2], step * std::ceil((top + cell) / step)));
   }
   std::vector<int> plan;
   if (setup_.graded_grid) {

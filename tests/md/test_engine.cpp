@@ -360,6 +360,30 @@ TEST(Engine, SpheresFarAboveTheGridStillCollide) {
   EXPECT_NEAR(sim.state(1).vx, 1.0, 1e-12);
 }
 
+// md.grid_height = 0: the grid covers the highest sphere (in steps of 16 base layers), follows it
+// at re-basings, and stops at 16384 base layers (a sphere flung higher shares wrapped cells).
+TEST(Engine, GridFollowsTheGasUpToACap) {
+  Config c = cell_config(1, 2);
+  c.gas.e = 1.0;
+  c.md.grid_height = 0.0;
+  c.md.rebase_interval = 1.0;
+  {
+    Simulation sim(make_setup(c), {{20, 30, 500, 1, 0, 0, 1.0, 0}, {30, 30, 500, -1, 0, 0, 1.0, 0}});
+    EXPECT_GE(sim.grid().extent(2), 502.0);
+    EXPECT_LE(sim.grid().extent(2), 534.0);
+    sim.run_until(20.0);  // they collide high up (t = 4), in cells of their own, and fall 200
+    EXPECT_EQ(sim.stats().pairs(), 1u);
+    EXPECT_LT(sim.grid().extent(2), 500.0) << "re-planned as the spheres fell";
+    EXPECT_EQ(sim.check_invariants(), "");
+  }
+  {
+    Simulation sim(make_setup(c), {{20, 30, 1e7, 1, 0, 0, 1.0, 0}, {30, 30, 1e7, -1, 0, 0, 1.0, 0}});
+    EXPECT_DOUBLE_EQ(sim.grid().extent(2), 16384.0 * 2.0);
+    sim.run_until(6.0);
+    EXPECT_EQ(sim.stats().pairs(), 1u);
+  }
+}
+
 TEST(Engine, RoundOffOverlapsCollideIfApproachingAndAreLeftAloneIfReceding) {
   Config c = periodic_config(2, 0.0);
   c.md.phi = 0.0;
