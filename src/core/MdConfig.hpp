@@ -29,7 +29,7 @@ struct MdConfig {
   std::int64_t max_cell_factor = 16;    // graded grid: coarsest cells, in base cells (a power of two)
   std::int64_t check_every = 0;         // check all invariants every this many events (0: never)
   double rebase_interval = 64.0;        // re-base the time origin this often (time resolution)
-  std::int64_t rebase_events = 1 << 20;  // and re-base (without moving the origin) every this many events
+  std::int64_t rebase_events = 1 << 18;  // and re-base (without moving the origin) every this many events
   double progress_interval = 2.0;       // wall-clock seconds between progress lines (0: none)
   std::int64_t snapshot_every = 0;      // granclock md: all spheres every this many samples (0: never)
   std::int64_t checkpoint_every = 100;  // granclock md: checkpoint every this many re-basings (0: never)

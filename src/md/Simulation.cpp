@@ -223,7 +223,6 @@ Kinematics Simulation::state(std::uint32_t i) const {
   return k;
 }
 
-
 // Earliest contact of sphere i (at now_) with the spheres of the given cells, folded into its pair
 // cache. Contacts are computed without any time limit, so the cache is the minimum over every
 // pair examined since i's last full prediction (what transit() relies on). Minimum images are
@@ -456,20 +455,13 @@ void Simulation::file_boundaries() {
 
 // The grid for the spheres' current heights: on a non-periodic z with grading on, the layer plan
 // of GridPlan.hpp (a deterministic function of the state, so a run continued from a re-basing
-// gets the same grid); a uniform grid otherwise. Rebuilt only when the plan changes.
+// gets the same grid); a uniform grid otherwise. Rebuilt only when the plan or the covered height
+// changes.
 void Simulation::plan_grid() {
   if (setup_.periodic[2]) return;
   const double cell = std::max(2.0 * setup_.radius, setup_.min_cell);
   std::array<double, 3> extent = setup_.extent;
-  if (setup_.grid_covers_gas) {  // up to the highest sphere, in steps of the thickest layer
-    double top = 0.0;
-    for (const Kinematics& k : kin_) top = std::max(top, k.z);
-    const double step = 16.0 * cell;
-    // At most 16384 base layers: a sphere flung higher shares the top block's wrapped cells
-    // (exact, only slower), and the plan's tables stay small.
-    const double most = std::max(extent[2], 16384.0 * cell);
-    extent[2] = std::min(most, std::max(extent[2], step * std::ceil((top + cell) / step)));
-  }
+  extent[2] = covered_height(cell);
   std::vector<int> plan;
   if (setup_.graded_grid) {
     GridPlanShape shape;
@@ -494,6 +486,19 @@ void Simulation::plan_grid() {
   grid_plan_ = std::move(plan);
   file_boundaries();
   tabulate_compartments();
+}
+
+// setup_.extent[2], or (grid_covers_gas) up to the highest sphere, in steps of the thickest layer.
+double Simulation::covered_height(double cell) const {
+  const double fixed = setup_.extent[2];
+  if (!setup_.grid_covers_gas) return fixed;
+  double top = 0.0;
+  for (const Kinematics& k : kin_) top = std::max(top, k.z);
+  const double step = 16.0 * cell;
+  // At most 16384 base layers: a sphere flung higher shares the top block's wrapped cells (exact,
+  // only slower), and the plan's tables stay small.
+  const double most = std::max(fixed, 16384.0 * cell);
+  return std::min(most, std::max(fixed, step * std::ceil((top + cell) / step)));
 }
 
 // Pairs only, from scratch (the sphere's trajectory is unchanged; it is at now_).

@@ -34,7 +34,7 @@ struct SimulationSetup {
   // Also re-base (synchronise every sphere and predict afresh, without moving the time origin)
   // every this many events: a deterministic moment, reached within about a second of wall time
   // however slowly simulated time runs, where the state is complete (a stop, a checkpoint). 0 = never.
-  std::uint64_t sync_events = std::uint64_t{1} << 20;
+  std::uint64_t sync_events = std::uint64_t{1} << 18;
   // Non-periodic z: the grid covers at least extent[2] and, when this is set, the highest sphere at
   // each re-basing (in steps of the coarsest layer), so that no sphere shares wrapped cells.
   bool grid_covers_gas = false;
@@ -207,6 +207,7 @@ class Simulation {
   void count_compartments();     // compartment_ and compartment_count_ from the cells
   void move_compartment(std::uint32_t i, int to);
   void plan_grid();
+  [[nodiscard]] double covered_height(double cell) const;  // the grid's height for the spheres now
   void notify(const EventInfo& e) {
     if (observer_) observer_(e);
   }
