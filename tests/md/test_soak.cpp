@@ -85,13 +85,18 @@ TEST(Soak, KilledAndResumedHotCellEqualsTheUninterruptedRun) {
   const fs::path root = granclock::test::fresh_scratch_dir("soak");
   const fs::path probe = root / "probe", a = root / "straight", b = root / "killed";
 
-  // The simulated time that holds the target: the event rate of a short run, with a margin of 30%
-  // (the gas spreads from compartment 1 at first; the assertion below checks the count).
-  ASSERT_EQ(run_to_end(md_args(500, probe), root / "probe.log"), 0) << read_all(root / "probe.log");
-  std::ifstream probe_in(probe / "summary.json");
-  const auto probe_summary = nlohmann::json::parse(probe_in);
-  const double rate = probe_summary["run"]["events_total"].get<double>() / 500.0;
-  const double t_end = 10.0 * std::ceil(1.3 * target_events / rate / 10.0);
+  // The simulated time that holds the target: the event rate between t = 1000 and 2000 (two short
+  // runs; the gas spreads from compartment 1 first, at a higher rate), with a margin of 20% (the
+  // assertion below checks the count).
+  const auto events_to = [&](double t) {
+    const fs::path p = probe / std::to_string(static_cast<int>(t));
+    EXPECT_EQ(run_to_end(md_args(t, p), root / "probe.log"), 0) << read_all(root / "probe.log");
+    std::ifstream in(p / "summary.json");
+    return nlohmann::json::parse(in)["run"]["events_total"].get<double>();
+  };
+  const double rate = (events_to(2000.0) - events_to(1000.0)) / 1000.0;
+  ASSERT_GT(rate, 0.0);
+  const double t_end = 10.0 * std::ceil(1.2 * target_events / rate / 10.0);
 
   const auto t0 = Clock::now();
   ASSERT_EQ(run_to_end(md_args(t_end, a), root / "straight.log"), 0) << read_all(root / "straight.log");
