@@ -174,8 +174,9 @@ void register_bench_command(CLI::App& app) {
                               {"collisions_timed", bc.collisions},
                               {"repeats", *repeat}});
       if (!*json) {
-        fmt::print("{:<22} N = {:>6}  {:>10.4g} collisions/s  {:>10.4g} events/s  {:>5.1f} % cell transits  (median of {})\n",
-                   bc.name, bc.cfg.gas.N0, cps, eps, 100.0 * share, *repeat);
+        fmt::print(
+            "{:<22} N = {:>6}  {:>10.4g} collisions/s  {:>10.4g} events/s  {:>5.1f} % cell transits  (median of {})\n",
+            bc.name, bc.cfg.gas.N0, cps, eps, 100.0 * share, *repeat);
       }
     }
     if (*json) fmt::print("{}\n", out.dump(2));

@@ -344,10 +344,10 @@ void register_md_command(CLI::App& app) {
         }
         if (g_md_signal != 0 && !told_signal) {
           told_signal = true;
-          line.note(fmt::format(
-              "md: signal {}: stopping at the next re-basing (every md.rebase_events = {} events, or "
-              "md.rebase_interval = {:g})\n",
-              static_cast<int>(g_md_signal), cfg.md.rebase_events, cfg.md.rebase_interval));
+          line.note(
+              fmt::format("md: signal {}: stopping at the next re-basing (every md.rebase_events = {} events, or "
+                          "md.rebase_interval = {:g})\n",
+                          static_cast<int>(g_md_signal), cfg.md.rebase_events, cfg.md.rebase_interval));
         }
         if (interval > 0 && std::chrono::duration<double>(now - last_print).count() >= interval) {
           last_print = now;

@@ -307,7 +307,8 @@ void register_reproduce_command(CLI::App& app) {
   auto o = std::make_shared<ReproduceOptions>();
   cmd->add_option("--out,-o", o->out, "report directory")->capture_default_str();
   cmd->add_option("--scale", o->scale,
-                  "quick: minutes (short MD runs, coarse grid; the first line estimates it for this host); paper: the paper's run lengths "
+                  "quick: minutes (short MD runs, coarse grid; the first line estimates it for this host); paper: the "
+                  "paper's run lengths "
                   "(hours, resumable; --slurm for a cluster); test: seconds, for the end-to-end test")
       ->check(CLI::IsMember(report::scale_names()))
       ->capture_default_str();

@@ -127,8 +127,7 @@ struct Avx512Lanes {
     const __m512d dtj = _mm512_sub_pd(now, T);
     __m512d rx = _mm512_sub_pd(_mm512_add_pd(X, _mm512_mul_pd(VX, dtj)), kx);
     __m512d ry = _mm512_sub_pd(_mm512_add_pd(Y, _mm512_mul_pd(VY, dtj)), ky);
-    __m512d rz =
-        _mm512_sub_pd(_mm512_add_pd(Z, _mm512_mul_pd(_mm512_sub_pd(VZ, _mm512_mul_pd(half_g, dtj)), dtj)), kz);
+    __m512d rz = _mm512_sub_pd(_mm512_add_pd(Z, _mm512_mul_pd(_mm512_sub_pd(VZ, _mm512_mul_pd(half_g, dtj)), dtj)), kz);
     if constexpr ((kImages & 1) != 0) rx = image(rx, 0);
     if constexpr ((kImages & 2) != 0) ry = image(ry, 1);
     if constexpr ((kImages & 4) != 0) rz = image(rz, 2);

@@ -38,8 +38,8 @@ struct SimulationSetup {
   // Non-periodic z: the grid covers at least extent[2] and, when this is set, the highest sphere at
   // each re-basing (in steps of the coarsest layer), so that no sphere shares wrapped cells.
   bool grid_covers_gas = false;
-  double min_cell = 0.0;    // smallest cell side; 0 (or anything below sigma) means sigma
-  bool graded_grid = true;  // non-periodic z: cells coarsen where the gas is dilute (GridPlan.hpp)
+  double min_cell = 0.0;     // smallest cell side; 0 (or anything below sigma) means sigma
+  bool graded_grid = true;   // non-periodic z: cells coarsen where the gas is dilute (GridPlan.hpp)
   int max_cell_factor = 16;  // graded grid: the coarsest cells, in base cells (GridPlanShape::max_factor)
   // The widest pair-scan loop to use, where the CPU has it (all give the same results, bit for bit).
   ScanKernel scan_kernel = ScanKernel::Avx512;
@@ -63,7 +63,7 @@ struct EventStats {
   std::uint64_t lifts = 0;          // spheres lifted off a wall that gravity pressed them onto
   std::uint64_t checks = 0;         // invariant checks run
   std::uint64_t rebases = 0;
-  std::uint64_t syncs = 0;  // re-basings at an event count (SimulationSetup::sync_events)
+  std::uint64_t syncs = 0;        // re-basings at an event count (SimulationSetup::sync_events)
   double virial = 0.0;            // sum over pair collisions of r_ij . Delta p_j (pressure)
   double pair_energy_loss = 0.0;  // kinetic energy removed by pair collisions
   [[nodiscard]] std::uint64_t pairs() const { return events[static_cast<int>(EventKind::Pair)]; }

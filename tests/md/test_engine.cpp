@@ -164,7 +164,8 @@ TEST(Engine, GradedGridGivesTheCollisionsOfTheUniformGrid) {
       c.md.grid_height = height;
       planes = 0;
       const std::vector<Hit> graded = first_collisions(c, &planes);
-      const std::string setting = "max_cell_factor " + std::to_string(factor) + ", grid_height " + std::to_string(height);
+      const std::string setting =
+          "max_cell_factor " + std::to_string(factor) + ", grid_height " + std::to_string(height);
       if (factor == 16) EXPECT_GE(planes, 4u) << setting << ": the plan should use cells of 4 sizes at least";
       if (factor == 1) EXPECT_EQ(planes, 1u) << setting;
       for (std::size_t k = 0; k < uniform.size(); ++k) {
@@ -247,6 +248,34 @@ TEST(Engine, ContinuingFromAReBasingStateIsBitIdentical) {
     a.run_until(14.0);
     EXPECT_NO_THROW((void)a.state());
   }
+}
+
+// The same from a sync (a re-basing at an event count, md.rebase_events): the state holds its
+// local time, and the continued run re-bases at the same events as the one that went on.
+TEST(Engine, ContinuingFromASyncStateIsBitIdentical) {
+  Config c = cell_config(2, 500, 5);
+  c.md.rebase_interval = 4.0;
+  c.md.rebase_events = 500;
+  Simulation a = make_simulation(c);
+  a.run_until(13.0);
+  Simulation b = make_simulation(c);
+  std::optional<EngineState> saved;
+  b.set_rebase_hook([&](const Simulation& s) {
+    if (s.stats().syncs == 5 && !saved) saved = s.state();
+  });
+  b.run_until(13.0);
+  ASSERT_TRUE(saved.has_value()) << b.stats().syncs << " syncs in " << b.events_processed() << " events";
+  EXPECT_GT(saved->now, 0.0) << "a sync keeps the time origin";
+  Simulation r(make_setup(c), *saved);
+  r.run_until(13.0);
+  const auto sa = snapshot(a), sr = snapshot(r);
+  ASSERT_EQ(sa.size(), sr.size());
+  EXPECT_EQ(std::memcmp(sa.data(), sr.data(), sa.size() * sizeof(double)), 0);
+  EXPECT_GT(a.stats().syncs, 10u);
+  EXPECT_EQ(a.stats().syncs, r.stats().syncs);
+  EXPECT_EQ(a.stats().rebases, r.stats().rebases);
+  EXPECT_EQ(a.events_processed(), r.events_processed());
+  EXPECT_EQ(a.stats().pairs(), r.stats().pairs());
 }
 
 TEST(Engine, SingleSphereOnSawtoothFloorFollowsTheAnalyticSequence) {

@@ -81,7 +81,8 @@ TEST(PairScan, Avx512LoopWithMinimumImagesGivesTheScalarResult) {
     s.hx = s.hy = s.hz = 0.5 * L;
     PairScan a = s;
     const auto self = static_cast<std::uint32_t>(n);
-    with_scan_images(images, [&]<int kImages>() { scan_pairs_scalar<kImages>(a, kin.data(), cand.data(), cand.size(), self); });
+    with_scan_images(images,
+                     [&]<int kImages>() { scan_pairs_scalar<kImages>(a, kin.data(), cand.data(), cand.size(), self); });
     const PairBest b = scan_pairs_avx512(s, kin.data(), cand.data(), cand.size(), self, images);
     ASSERT_EQ(a.best_j, b.j) << "trial " << trial;
     ASSERT_EQ(a.best_dt, b.dt) << "trial " << trial;

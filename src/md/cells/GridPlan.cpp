@@ -42,7 +42,7 @@ std::vector<int> plan_layers(const std::vector<double>& heights, const GridPlanS
   for (int b = 0; b < nb;) {
     const int below = factors.empty() ? 0 : factors.back();
     const int hi = below == 0 ? top : std::min(top, 2 * below), lo = std::max(1, below / 2);
-    int k = hi;         // the last layer may reach above the covered height
+    int k = hi;               // the last layer may reach above the covered height
     for (; k > lo; k /= 2) {  // the thickest layer whose densest base layer still asks for cells that large
       double c = 0.0;
       for (int j = b; j < std::min(b + k, nb); ++j) c = std::max(c, count[static_cast<std::size_t>(j)]);

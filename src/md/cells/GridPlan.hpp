@@ -20,7 +20,7 @@
 namespace granclock::md {
 
 struct GridPlanShape {
-  double area = 1.0;       // floor area (Lx Ly)
+  double area = 1.0;  // floor area (Lx Ly)
   // The floor is cut into this many equal compartments along x; a layer's density is that of its
   // densest compartment (a cluster in one compartment is where the events are, and its cells must
   // suit it, not the mean over the cell).
