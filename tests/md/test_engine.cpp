@@ -213,6 +213,22 @@ TEST(Engine, Avx512PairScanGivesTheScalarTrajectoryBitForBit) {
   expect_scalar_trajectory(ScanKernel::Avx512);
 }
 
+// Two runs are the same, bit for bit: positions, velocities, numbering, statistics.
+void expect_same_run(const Simulation& a, const Simulation& r) {
+  const auto sa = snapshot(a), sr = snapshot(r);
+  ASSERT_EQ(sa.size(), sr.size());
+  EXPECT_EQ(std::memcmp(sa.data(), sr.data(), sa.size() * sizeof(double)), 0);
+  for (std::uint32_t i = 0; i < a.size(); ++i) ASSERT_EQ(a.original_index(i), r.original_index(i));
+  EXPECT_GT(a.stats().pairs(), 1000u);
+  EXPECT_EQ(a.stats().pairs(), r.stats().pairs());
+  EXPECT_EQ(a.stats().total(), r.stats().total());
+  EXPECT_EQ(a.stats().rebases, r.stats().rebases);
+  EXPECT_EQ(a.stats().syncs, r.stats().syncs);
+  EXPECT_EQ(a.stats().virial, r.stats().virial);
+  EXPECT_EQ(a.stats().pair_energy_loss, r.stats().pair_energy_loss);
+  EXPECT_EQ(a.events_processed(), r.events_processed());
+}
+
 // Checkpoints: a run continued from the state at a re-basing is the uninterrupted run, bit for bit
 // (positions, velocities, numbering, statistics), in a driven cell and in a periodic box.
 TEST(Engine, ContinuingFromAReBasingStateIsBitIdentical) {
@@ -232,17 +248,7 @@ TEST(Engine, ContinuingFromAReBasingStateIsBitIdentical) {
     EXPECT_EQ(saved->epoch, 6.0);
     Simulation r(make_setup(c), *saved);
     r.run_until(13.0);
-    const auto sa = snapshot(a), sr = snapshot(r);
-    ASSERT_EQ(sa.size(), sr.size());
-    EXPECT_EQ(std::memcmp(sa.data(), sr.data(), sa.size() * sizeof(double)), 0);
-    for (std::uint32_t i = 0; i < a.size(); ++i) ASSERT_EQ(a.original_index(i), r.original_index(i));
-    EXPECT_GT(a.stats().pairs(), 1000u);
-    EXPECT_EQ(a.stats().pairs(), r.stats().pairs());
-    EXPECT_EQ(a.stats().total(), r.stats().total());
-    EXPECT_EQ(a.stats().rebases, r.stats().rebases);
-    EXPECT_EQ(a.stats().virial, r.stats().virial);
-    EXPECT_EQ(a.stats().pair_energy_loss, r.stats().pair_energy_loss);
-    EXPECT_EQ(a.events_processed(), r.events_processed());
+    expect_same_run(a, r);
     // The state exists at re-basings only: 13 is not one, 14 is (the clock stops after it).
     EXPECT_THROW((void)a.state(), std::logic_error);
     a.run_until(14.0);
@@ -268,14 +274,8 @@ TEST(Engine, ContinuingFromASyncStateIsBitIdentical) {
   EXPECT_GT(saved->now, 0.0) << "a sync keeps the time origin";
   Simulation r(make_setup(c), *saved);
   r.run_until(13.0);
-  const auto sa = snapshot(a), sr = snapshot(r);
-  ASSERT_EQ(sa.size(), sr.size());
-  EXPECT_EQ(std::memcmp(sa.data(), sr.data(), sa.size() * sizeof(double)), 0);
   EXPECT_GT(a.stats().syncs, 10u);
-  EXPECT_EQ(a.stats().syncs, r.stats().syncs);
-  EXPECT_EQ(a.stats().rebases, r.stats().rebases);
-  EXPECT_EQ(a.events_processed(), r.events_processed());
-  EXPECT_EQ(a.stats().pairs(), r.stats().pairs());
+  expect_same_run(a, r);
 }
 
 TEST(Engine, SingleSphereOnSawtoothFloorFollowsTheAnalyticSequence) {
