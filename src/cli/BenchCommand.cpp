@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "cli/Commands.hpp"
@@ -91,16 +92,18 @@ struct Measurement {
   double transit_share;  // cell transits / all events timed (docs/PERFORMANCE.md: the events the physics does not need)
 };
 
-Measurement measure(const BenchCase& bc, bool quick) {
+// Times bc after its warm-up until its collision budget is spent, or max_wall seconds have passed.
+Measurement measure(const BenchCase& bc, bool quick, double max_wall = HUGE_VAL) {
   md::Simulation sim(md::make_setup(bc.cfg), md::initial_state(bc.cfg));
   sim.run_until(quick ? 0.1 * bc.warmup_time : bc.warmup_time);
   sim.reset_stats();
   const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   // Advance in short slices until the collision budget is spent (slices do not perturb dynamics).
   const double T = 2.0 * sim.kinetic_energy() / (3.0 * static_cast<double>(sim.size()));
   const double slice = 0.05 / std::sqrt(std::max(T, 1e-12)) * 20.0;
-  while (sim.stats().pairs() < bc.collisions) sim.run_until(sim.time() + slice);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  while (sim.stats().pairs() < bc.collisions && elapsed() < max_wall) sim.run_until(sim.time() + slice);
+  const double wall = elapsed();
   const auto& st = sim.stats();
   const auto total = static_cast<double>(st.total());
   return {static_cast<double>(st.pairs()) / wall, total / wall,
@@ -110,17 +113,7 @@ Measurement measure(const BenchCase& bc, bool quick) {
 }  // namespace
 
 double calibrate_hs_periodic_rate(double seconds) {
-  const BenchCase bc = bench_cases(false).front();  // hs_periodic_n1600
-  md::Simulation sim(md::make_setup(bc.cfg), md::initial_state(bc.cfg));
-  sim.run_until(bc.warmup_time);
-  sim.reset_stats();
-  const auto start = std::chrono::steady_clock::now();
-  double wall = 0.0;
-  while (wall < seconds) {
-    sim.run_until(sim.time() + 0.5);
-    wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
-  return static_cast<double>(sim.stats().pairs()) / wall;
+  return measure(bench_cases(false).front(), false, seconds).collisions_per_s;  // hs_periodic_n1600
 }
 
 void register_bench_command(CLI::App& app) {
