@@ -64,8 +64,9 @@ struct FluxConfig {
 };
 
 struct AnalysisConfig {
-  double f_c = 0.6;      // cluster threshold on the fraction of all particles
-  double hom_tol = 0.1;  // HOM: time-mean of max_sigma f_sigma within hom_tol of 1/K
+  double f_c = 0.6;          // a cluster forms above this fraction (of all particles, or of a species)
+  double f_dissolve = 0.45;  // ... and dissolves below this one (hysteresis, < f_c)
+  double hom_tol = 0.1;      // HOM: time-mean of max_sigma f_sigma within hom_tol of 1/K
 };
 
 struct Config {

@@ -78,7 +78,11 @@ std::vector<KeySpec> shared_keys() {
                    "light particles moved from compartment 1 to 2 at t = 0 (negative: to compartment K)", {}));
   // [analysis]
   k.push_back(real("analysis.f_c", &C::analysis, &AnalysisConfig::f_c, "",
-                   "cluster threshold on a compartment's fraction of all particles", {0.0, 1.0, true, true}));
+                   "a cluster forms when a compartment's fraction (of all particles, or of one species) exceeds f_c",
+                   {0.0, 1.0, true, true}));
+  k.push_back(real("analysis.f_dissolve", &C::analysis, &AnalysisConfig::f_dissolve, "",
+                   "a cluster dissolves when its compartment's fraction falls below f_dissolve (below analysis.f_c)",
+                   {0.0, 1.0, true, true}));
   k.push_back(real("analysis.hom_tol", &C::analysis, &AnalysisConfig::hom_tol, "",
                    "HOM when the time-mean of max f_sigma is within hom_tol of 1/K", positive(1)));
   return k;
@@ -259,6 +263,10 @@ void validate(const Config& c) {
   if (c.cell.window_width > c.cell.Ly) {
     fail("cell.window_width", "must not exceed the wall width cell.Ly", c.cell.window_width,
          fmt::format("[0, cell.Ly = {}]", c.cell.Ly));
+  }
+  if (c.analysis.f_dissolve >= c.analysis.f_c) {
+    fail("analysis.f_dissolve", "must be below analysis.f_c (a cluster forms above f_c and dissolves below it)",
+         c.analysis.f_dissolve, fmt::format("(0, analysis.f_c = {})", c.analysis.f_c));
   }
   const int n_light = c.gas.n_light();
   if (std::abs(c.flux.initial_asymmetry) > n_light) {

@@ -15,25 +15,62 @@ analysis::ClusteringParams clustering_params(const Config& cfg) {
   p.cyclic = cfg.cell.cyclic;
   p.N0 = cfg.gas.N0;
   p.f_c = cfg.analysis.f_c;
+  p.f_dissolve = cfg.analysis.f_dissolve;
   p.hom_tol = cfg.analysis.hom_tol;
   p.t_skip = cfg.run.t_skip;
   return p;
 }
 
-nlohmann::json clustering_json(const analysis::ClusteringSummary& s) {
-  nlohmann::json j;
-  j["state"] = analysis::to_string(s.state);
+namespace {
+
+nlohmann::json optional_number(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json();
+}
+
+// The fields every series has: all spheres at the top level, each species under "light" / "heavy".
+void series_json(nlohmann::json& j, const analysis::SeriesClustering& s) {
   j["switches"] = s.switches;
   j["sequence"] = s.sequence;
   j["steps"] = s.steps;
-  j["reversal_fraction"] = s.reversal_fraction ? nlohmann::json(*s.reversal_fraction) : nlohmann::json();
-  j["mean_dwell"] = s.mean_dwell ? nlohmann::json(*s.mean_dwell) : nlohmann::json();
+  j["reversal_fraction"] = optional_number(s.reversal_fraction);
+  j["mean_dwell"] = optional_number(s.mean_dwell);
   j["dwell_times"] = s.dwell_times;
   auto times = nlohmann::json::array();
   for (const auto& sw : s.switch_list) times.push_back(sw.t);
   j["switch_times"] = times;
   j["clustered_fraction"] = s.clustered_fraction;
   j["mean_max_fraction"] = s.mean_max_fraction;
+  j["anchored"] = s.anchored();
+  j["changes"] = s.changes();
+  // Cluster lifetimes: complete episodes, and those cut by either end of the analysed run.
+  auto episodes = nlohmann::json::array();
+  auto complete = nlohmann::json::array(), censored = nlohmann::json::array();
+  for (const auto& e : s.episodes) {
+    episodes.push_back({{"compartment", e.compartment},
+                        {"t_start", e.t_start},
+                        {"t_end", e.t_end},
+                        {"open_start", e.open_start},
+                        {"open_end", e.open_end}});
+    (e.complete() ? complete : censored).push_back(e.duration());
+  }
+  j["episodes"] = episodes;
+  j["lifetimes"] = {{"complete", complete}, {"censored", censored}};
+}
+
+}  // namespace
+
+nlohmann::json clustering_json(const analysis::ClusteringSummary& s) {
+  nlohmann::json j;
+  j["state"] = analysis::to_string(s.state);
+  j["state_rule"] = s.rule;
+  series_json(j, s);
+  for (const auto& [name, sp] : {std::pair{"light", &s.light}, std::pair{"heavy", &s.heavy}}) {
+    if (!*sp) continue;
+    nlohmann::json sj;
+    sj["N"] = (*sp)->N;
+    series_json(sj, **sp);
+    j[name] = sj;
+  }
   j["samples"] = s.samples;
   j["t_analysed"] = {s.t_first, s.t_last};
   return j;

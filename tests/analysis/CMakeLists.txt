@@ -1,3 +1,5 @@
 granclock_add_test(test_clustering SOURCES test_clustering.cpp LIBS granclock::analysis LABELS analysis)
 granclock_add_test(test_dissolution SOURCES test_dissolution.cpp LIBS granclock::analysis LABELS analysis)
+granclock_add_test(test_ensemble SOURCES test_ensemble.cpp LIBS granclock::analysis LABELS analysis)
+granclock_add_test(test_statistics SOURCES test_statistics.cpp LIBS granclock::analysis LABELS analysis)
 granclock_add_test(test_window_flux SOURCES test_window_flux.cpp LIBS granclock::analysis LABELS analysis)

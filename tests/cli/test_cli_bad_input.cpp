@@ -96,6 +96,9 @@ std::vector<BadConfig> bad_configs() {
       {{"cell.window_width=70"}, "", "cell.window_width", "70", "[0, cell.Ly = 60]"},
       {{"flux.initial_asymmetry=1281"}, "", "flux.initial_asymmetry", "1281", "[-1280, 1280]"},
       {{"flux.initial_asymmetry=-2000"}, "", "flux.initial_asymmetry", "-2000", "[-1280, 1280]"},
+      {{"analysis.f_dissolve=0.6"}, "", "analysis.f_dissolve", "0.6", "(0, analysis.f_c = 0.6)"},
+      {{"analysis.f_c=0.7", "analysis.f_dissolve=0.8"}, "", "analysis.f_dissolve", "0.8", "(0, analysis.f_c = 0.7)"},
+      {{"analysis.f_dissolve=0"}, "", "analysis.f_dissolve", "0.0", ""},
       // Rules of the MD (md::check_md_config): a window, a compartment, a grid a sphere cannot use.
       // (window_H = 2, 1.5 and window_width = 1.9: tests/md/test_md_cli.cpp.)
       {{"cell.window_width=2"}, "", "cell.window_width", "2", "0 (the whole wall) or (2, cell.Ly = 60]"},

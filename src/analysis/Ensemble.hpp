@@ -1,0 +1,46 @@
+#pragma once
+// A point of a phase diagram as a measurement over its replicas (docs/MODEL.md §6.4): the share of
+// runs in each state with its 95 % interval, a majority only where it is significant, and the
+// cluster lifetime from the episodes of every replica, censored where a run cut them.
+#include <string>
+#include <vector>
+
+#include "analysis/Statistics.hpp"
+
+namespace granclock::analysis {
+
+// Every state a run can be given (to_string(State)), in the order figures and tables list them.
+[[nodiscard]] const std::vector<std::string>& state_names();
+
+struct ReplicaResult {
+  std::string state;                       // to_string(State)
+  std::vector<double> complete, censored;  // cluster lifetimes of the whole gas (episodes, §6.1)
+  double analysed = 0;                     // the analysed duration of the run (t_last - t_first)
+};
+
+struct StateShare {
+  std::string state;
+  int runs = 0;
+  double fraction = 0;
+  Interval ci;  // Wilson, 95 %
+};
+
+struct EnsemblePoint {
+  int replicas = 0;
+  std::vector<StateShare> shares;  // one per state_names(), in that order
+  std::string majority;            // the state more than half the replicas have, else "undecided"
+  int majority_runs = 0;
+  bool significant = false;   // the majority's share has its 95 % interval above 1/2
+  LifetimeEstimate lifetime;  // exponential MLE over all replicas' episodes
+  double run_length = 0;      // the mean analysed duration of a replica
+  // "ASY" here only says that no change was seen: no episode ended, or the lifetime's lower
+  // bound exceeds the run length.
+  bool lifetime_beyond_run = false;
+};
+
+// The state more than half of `states` have, else "undecided".
+[[nodiscard]] std::string majority_state(const std::vector<std::string>& states);
+
+[[nodiscard]] EnsemblePoint summarise_ensemble(const std::vector<ReplicaResult>& replicas);
+
+}  // namespace granclock::analysis
