@@ -152,6 +152,9 @@ std::vector<report::RunResult> md_sweep(const fs::path& dir, const report::MdSwe
   for (const auto& run : runs) {
     report::RunResult rr;
     rr.label = fmt::format("φ_h = {:g}, v' = {:g}", run.config.gas.phi_h, run.config.drive.v_prime);
+    if (plan.replicas > 1) rr.label += fmt::format(", replica {}", run.replica + 1);
+    rr.point = run.point;
+    rr.replica = run.replica;
     rr.out = store.run_dir(run) / sweep::files::kOut;
     rr.config = run.config;
     rr.complete = store.status(run) == sweep::RunStatus::Complete;
@@ -268,8 +271,9 @@ void reproduce(const ReproduceOptions& o) {
   const std::string how = o.no_run  ? "not run (--no-run): the report shows the runs already complete"
                           : o.slurm ? "submitted as Slurm job arrays"
                                     : fmt::format("run locally on {} worker(s)", jobs);
-  stage(3, fmt::format("MD states at phi_h = 0.2, v' = 0.6 / 0.65 / 0.8, t = {:g} (Fig. 1a-c, Fig. 2): {}",
-                       scale.md_states.t_end, how));
+  stage(3, fmt::format("MD states at phi_h = 0.2, v' = 0.6 / 0.8 / 0.65, {} run(s) each, t = {:g} (Fig. 1a-c, "
+                       "Fig. 2): {}",
+                       scale.md_states.replicas, scale.md_states.t_end, how));
   d.md_states = md_sweep(dir, scale.md_states, o, jobs);
   // Window flux and temperature measured in each state run (read once: the report draws them), and
   // the flux model with the temperature the MD measured (its T / Eq. (3) ratio in the oscillating run).
@@ -286,8 +290,9 @@ void reproduce(const ReproduceOptions& o) {
     fmt::print(stderr, "reproduce: flux model with T x {:.3f} (measured in the MD run at {})\n", ratio, r.label);
     flux_scan(base, {0.2}, vs, static_cast<unsigned>(jobs), d.flux_points_T_md, no_stability, ratio);
   }
-  stage(4, fmt::format("MD phase diagram: {} x {} points, t = {:g} (Fig. 1d): {}", scale.md_grid.v_prime.size(),
-                       scale.md_grid.phi_h.size(), scale.md_grid.t_end, how));
+  stage(4, fmt::format("MD phase diagram: {} x {} points, {} run(s) each, t = {:g} (Fig. 1d): {}",
+                       scale.md_grid.v_prime.size(), scale.md_grid.phi_h.size(), scale.md_grid.replicas,
+                       scale.md_grid.t_end, how));
   d.md_grid = md_sweep(dir, scale.md_grid, o, jobs);
   if (o.slurm) d.md_note = "the MD runs were submitted to Slurm; run the same command again when they have finished";
   if (o.no_run) d.md_note = "drawn with --no-run from the runs complete at that time";

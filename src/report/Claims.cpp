@@ -15,8 +15,9 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPhiTol = 1e-9;
 
+// A named state: d-OSC and SLOW are decided too, but neither counts as OSC or ASY in a claim.
 bool decided(const std::string& s) {
-  return s == "ASY" || s == "HOM" || s == "OSC";
+  return s != "undecided" && s != "pending";
 }
 
 std::string num(double v) {
@@ -52,6 +53,12 @@ Interval threshold_interval(const std::vector<StatePoint>& points, double phi) {
 }
 
 }  // namespace
+
+std::string power_text(const std::vector<StatePoint>& points) {
+  int runs = 0;
+  for (const auto& p : points) runs += p.state == "pending" ? 0 : p.replicas;
+  return fmt::format("{} point{}, {} run{}", points.size(), points.size() == 1 ? "" : "s", runs, runs == 1 ? "" : "s");
+}
 
 const char* to_string(Verdict v) {
   switch (v) {
@@ -98,7 +105,7 @@ ClaimResult three_states(const std::vector<StatePoint>& points) {
     for (double v : seen[s]) vs += (vs.empty() ? "" : ", ") + fmt::format("{:g}", v);
     found += fmt::format("{}{} at v' = {}", found.empty() ? "" : "; ", s, vs.empty() ? "none" : vs);
   }
-  found += fmt::format(" ({} point{}, {} pending or undecided)", points.size(), points.size() == 1 ? "" : "s", open);
+  found += fmt::format(" ({}; {} pending or undecided)", power_text(points), open);
   const bool all = !seen["ASY"].empty() && !seen["HOM"].empty() && !seen["OSC"].empty();
   if (all) return {Verdict::Reproduced, found};
   if (open == 0 && !points.empty()) return {Verdict::NotReproduced, found};
@@ -121,7 +128,11 @@ ClaimResult threshold_falls(const std::vector<StatePoint>& points, const std::ve
     }
     found += fmt::format("{}phi_h = {:g}: {}", found.empty() ? "" : "; ", phi, where);
   }
-  found = "OSC threshold " + found;
+  std::vector<StatePoint> used;
+  for (const auto& p : points)
+    for (double phi : phis)
+      if (std::abs(p.phi_h - phi) <= kPhiTol) used.push_back(p);
+  found = "OSC threshold " + found + " (" + power_text(used) + ")";
   bool ordered = iv.size() >= 2, contradicted = false;
   for (std::size_t k = 0; k + 1 < iv.size(); ++k) {
     const auto& lo_phi = iv[k];
@@ -137,20 +148,27 @@ ClaimResult threshold_falls(const std::vector<StatePoint>& points, const std::ve
 }
 
 ClaimResult no_oscillation_above(const std::vector<StatePoint>& points, double phi_max) {
-  int above = 0, osc = 0, open = 0;
+  int above = 0, osc = 0, dosc = 0, open = 0;
   std::set<double> phis;
+  std::vector<StatePoint> used;
   for (const auto& p : points) {
     if (p.phi_h <= phi_max + kPhiTol) continue;
     ++above;
+    used.push_back(p);
     phis.insert(p.phi_h);
     if (p.state == "OSC") ++osc;
+    if (p.state == "d-OSC") ++dosc;
     if (!decided(p.state)) ++open;
   }
   std::string ph;
   for (double p : phis) ph += (ph.empty() ? "" : ", ") + fmt::format("{:g}", p);
-  const std::string found = above == 0 ? fmt::format("no points above phi_h = {:g}", phi_max)
-                                       : fmt::format("phi_h = {}: {} point{}, {} OSC, {} pending or undecided", ph,
-                                                     above, above == 1 ? "" : "s", osc, open);
+  const std::string found =
+      above == 0 ? fmt::format("no points above phi_h = {:g}", phi_max)
+                 : fmt::format("phi_h = {}: {}, {} OSC, {} pending or undecided", ph, power_text(used), osc, open) +
+                       (dosc ? fmt::format("; {} d-OSC (one species oscillating over an "
+                                           "anchored cluster: not counted as OSC)",
+                                           dosc)
+                             : std::string());
   if (osc > 0) return {Verdict::NotReproduced, found};
   if (above > 0 && open == 0) return {Verdict::Reproduced, found};
   return {Verdict::NotDetermined, found};

@@ -15,12 +15,20 @@ struct ClaimResult {
   std::string found;  // what this run found, with the numbers behind it
 };
 
-// One point of a phase diagram: its state "ASY", "HOM", "OSC", "undecided", or "pending" (not run
-// yet, or failed).
+// One point of a phase diagram: its state (analysis::state_names(): "ASY", "HOM", "OSC", "d-OSC",
+// "SLOW", "undecided"), or "pending" (no replica complete yet, or all failed). With replicas the
+// state is their majority ("undecided" without one) and `shares` says how many runs had each state.
 struct StatePoint {
   double v_prime = 0, phi_h = 0;
   std::string state;
+  int replicas = 1;                                 // complete runs behind the state
+  int votes = 1;                                    // of which in `state`
+  bool significant = false;                         // the majority's 95 % Wilson interval lies above 1/2
+  std::vector<std::pair<std::string, int>> shares;  // (state, runs), every state with runs; empty: one run
 };
+
+// Points and runs behind a set of phase-diagram points, as a claim states its power: "P points, R runs".
+[[nodiscard]] std::string power_text(const std::vector<StatePoint>& points);
 
 // Order statistics of a run's cluster steps on the ring (+1 / -1 per switch): pairs of successive
 // steps, and how many of them reverse direction.

@@ -28,9 +28,11 @@ struct StateStyle {
   const char* colour;
   double size;
 };
-// The paper's three states and ours; HOM green, ASY black, OSC red, undecided grey.
-constexpr StateStyle kStates[] = {
-    {"ASY", 5, "black", 1.8}, {"HOM", 7, "forest-green", 1.9}, {"OSC", 9, "red", 2.3}, {"undecided", 6, "gray50", 1.8}};
+// The paper's three states and ours; HOM green, ASY black, OSC red, d-OSC purple, SLOW orange,
+// undecided grey.
+constexpr StateStyle kStates[] = {{"ASY", 5, "black", 1.8},         {"HOM", 7, "forest-green", 1.9},
+                                  {"OSC", 9, "red", 2.3},           {"d-OSC", 11, "dark-violet", 2.3},
+                                  {"SLOW", 13, "dark-orange", 2.1}, {"undecided", 6, "gray50", 1.8}};
 // Linear stability of the homogeneous state, drawn as large pale squares behind the states.
 constexpr StateStyle kStability[] = {{"clustering", 5, "#d9d9d9", 3.6}, {"oscillation", 5, "#ffd8a8", 3.6}};
 
@@ -46,6 +48,49 @@ std::string layer_plots(const std::string& data, const std::string& model, const
         plots.empty() ? "" : ", \\\n     ", data, model, st.state, st.point_type, st.size, st.colour, title_prefix,
         st.state);
   }
+  return plots;
+}
+
+// Replicas as pies (paper Fig. 1(d) as a measurement): one wedge per state with runs, from the top
+// clockwise; a black rim where the majority is significant. Radius in v' units, a fraction of the
+// grid's smallest v' step.
+std::string pie_plots(const fs::path& report_dir, const std::string& stem, const std::vector<StatePoint>& pts) {
+  std::vector<double> v;
+  for (const auto& p : pts) v.push_back(p.v_prime);
+  std::sort(v.begin(), v.end());
+  double step = 0.05;
+  for (std::size_t i = 1; i < v.size(); ++i)
+    if (v[i] - v[i - 1] > 1e-9) step = std::min(step, v[i] - v[i - 1]);
+  const double radius = 0.42 * step;
+  const std::string data = stem + "_md_pies.csv";
+  std::string csv = "v_prime,phi_h,radius,angle_from,angle_to,state,significant\n";
+  for (const auto& p : pts) {
+    double a = 90;
+    for (const auto& [state, runs] : p.shares) {
+      const bool whole = runs == p.replicas;  // 0 .. 360: gnuplot takes the angles mod 360
+      const double b = whole ? 0.0 : a - 360.0 * runs / p.replicas;
+      csv += fmt::format("{},{},{},{},{},{},{}\n", p.v_prime, p.phi_h, radius, b, whole ? 360.0 : a, state,
+                         p.significant ? 1 : 0);
+      a = b;
+    }
+  }
+  write_file_atomic(report_dir / kFigureDir / data, csv);
+  std::string plots;
+  for (const auto& st : kStates) {
+    const bool present = std::any_of(pts.begin(), pts.end(), [&](const StatePoint& p) {
+      return std::any_of(p.shares.begin(), p.shares.end(), [&](const auto& sh) { return sh.first == st.state; });
+    });
+    if (!present) continue;
+    plots += fmt::format(
+        "{}'{}' skip 1 using (strcol(6) eq '{}' ? $1 : NaN):2:3:4:5 with circles fs solid 1.0 border rgb 'white' "
+        "lc rgb '{}' title '{}'",
+        plots.empty() ? "" : ", \\\n     ", data, st.state, st.colour, st.state);
+  }
+  if (std::any_of(pts.begin(), pts.end(), [](const StatePoint& p) { return p.significant; }))
+    plots += fmt::format(
+        ", \\\n     '{}' skip 1 using ($7 == 1 ? $1 : NaN):2:3 with circles fs empty border lw 2 lc rgb 'black' "
+        "title 'significant majority'",
+        data);
   return plots;
 }
 
@@ -104,7 +149,9 @@ FigureFiles phase_diagrams_figure(const fs::path& report_dir, const std::string&
       vmin - 0.05, vmax + 0.05);
   std::string body = axes + "set multiplot layout 1,2\n";
   body += fmt::format("set title {} noenhanced\n", gnuplot_quoted(md_title));
-  const std::string md_plots = layer_plots(data, "md", md, kStates, std::size(kStates), "");
+  const bool pies = std::any_of(md.begin(), md.end(), [](const StatePoint& p) { return p.replicas > 1; });
+  const std::string md_plots =
+      pies ? pie_plots(report_dir, stem, md) : layer_plots(data, "md", md, kStates, std::size(kStates), "");
   body += md_plots.empty()
               ? "set label 1 'no MD point complete yet' at graph 0.3, 0.5\nplot NaN notitle\nunset label 1\n"
               : "plot " + md_plots + "\n";
@@ -120,7 +167,9 @@ FigureFiles phase_diagrams_figure(const fs::path& report_dir, const std::string&
                "# Data: " +
                    data + " (model, v', phi_h, state).\n",
                body, 1400, 640);
-  return files_of(stem);
+  auto files = files_of(stem);
+  if (pies) files.more.push_back(rel(stem + "_md_pies.csv"));
+  return files;
 }
 
 FigureFiles dwell_figure(const fs::path& report_dir, const std::string& stem, const std::vector<DwellSeries>& series) {

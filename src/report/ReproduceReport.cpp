@@ -8,6 +8,7 @@
 #include <numeric>
 #include <set>
 
+#include "analysis/Ensemble.hpp"
 #include "io/ConfigFile.hpp"
 #include "render/CellRender.hpp"
 #include "render/XyzSnapshot.hpp"
@@ -286,6 +287,21 @@ void beyond_section(Document& doc, const fs::path& dir, const ReproduceData& d) 
   doc.table({"model", "oscillating v' at φ_h = 0.2 (each on its own grid)"}, model_rows);
 }
 
+// Every MD run no rule could name, with what its analysis saw (MODEL.md §6: the rule texts).
+void undecided_section(Document& doc, const ReproduceData& d) {
+  std::vector<std::vector<std::string>> rows;
+  int runs = 0;
+  for (const auto* r : all_md_runs(d)) {
+    ++runs;
+    if (state_of(*r) != "undecided") continue;
+    rows.push_back({r->label, r->summary.value("state_rule", std::string("–"))});
+  }
+  if (runs == 0) return;
+  doc.paragraph(fmt::format("Runs the state rules could not name: {} of {} MD runs{}", rows.size(), runs,
+                            rows.empty() ? "." : " (what each run's clusters did):"));
+  if (!rows.empty()) doc.table({"run", "what the analysis saw"}, rows);
+}
+
 std::string run_row_state(const RunResult& r) {
   if (!r.complete) return "pending";
   return fmt::format("{} ({} switches)", state_of(r), r.summary.value("switches", 0));
@@ -294,9 +310,34 @@ std::string run_row_state(const RunResult& r) {
 }  // namespace
 
 std::vector<StatePoint> state_points(const std::vector<RunResult>& runs) {
+  // One point per (v', phi_h), in the order the runs first name them; its replicas vote.
   std::vector<StatePoint> pts;
-  pts.reserve(runs.size());
-  for (const auto& r : runs) pts.push_back({r.config.drive.v_prime, r.config.gas.phi_h, state_of(r)});
+  std::vector<std::vector<std::string>> votes;
+  for (const auto& r : runs) {
+    const double v = r.config.drive.v_prime, phi = r.config.gas.phi_h;
+    auto it = std::find_if(pts.begin(), pts.end(), [&](const StatePoint& p) {
+      return std::abs(p.v_prime - v) < 1e-12 && std::abs(p.phi_h - phi) < 1e-12;
+    });
+    if (it == pts.end()) {
+      pts.push_back({v, phi, "pending"});
+      votes.emplace_back();
+      it = pts.end() - 1;
+    }
+    if (r.complete) votes[static_cast<std::size_t>(it - pts.begin())].push_back(state_of(r));
+  }
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (votes[i].empty()) continue;
+    std::vector<analysis::ReplicaResult> replicas;
+    for (const auto& s : votes[i]) replicas.push_back({s, {}, {}, 0});
+    const auto e = analysis::summarise_ensemble(replicas);
+    auto& p = pts[i];
+    p.state = e.majority;
+    p.replicas = e.replicas;
+    p.votes = e.majority_runs;
+    p.significant = e.significant;
+    for (const auto& sh : e.shares)
+      if (sh.runs > 0) p.shares.emplace_back(sh.state, sh.runs);
+  }
   return pts;
 }
 
@@ -348,7 +389,7 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
       "below, figure by figure.");
   doc.list(
       {fmt::format("**Scale**: `{}`. {}", d.scale.name, d.scale.summary),
-       fmt::format("**MD runs complete**: the three states {} of {}, the phase diagram {} of {} points{}.", states_done,
+       fmt::format("**MD runs complete**: the three states {} of {}, the phase diagram {} of {} runs{}.", states_done,
                    d.md_states.size(), md_done, d.md_grid.size(), d.md_note.empty() ? "" : " (" + d.md_note + ")"),
        fmt::format("**Cell**: K = {} compartments on a ring, each {:g} × {:g} (units of the sphere radius r), "
                    "windows at h = {:g}, H = {:g} over the full wall width; N0 = {} spheres, m_h/m_l = {:g}, "
@@ -390,14 +431,14 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
     const auto& r = d.md_states[i];
     state_rows.push_back({r.label, run_row_state(r), r.complete ? num_or_dash(r.summary, "clustered_fraction") : "–",
                           r.complete ? num_or_dash(r.summary, "mean_max_fraction") : "–", sequence_text(r)});
-    if (!r.complete) continue;
-    const std::string stem = fmt::format("fig1{}_md_v{:g}", letters[i % 3], r.config.drive.v_prime);
-    doc.figure(
-        counts_figure(
-            dir, r.out / "counts.csv", stem,
-            fmt::format("MD, phi_h = {:g}, v' = {:g}: {}", r.config.gas.phi_h, r.config.drive.v_prime, state_of(r)),
-            r.config.cell.K),
-        fmt::format("Fig. 1({}). MD at v' = {:g}: {}.", letters[i % 3], r.config.drive.v_prime, run_row_state(r)));
+    if (!r.complete || r.replica != 0) continue;  // one figure per state: the first replica
+    const char letter = letters[r.point % 3];
+    const std::string stem = fmt::format("fig1{}_md_v{:g}", letter, r.config.drive.v_prime);
+    doc.figure(counts_figure(dir, r.out / "counts.csv", stem,
+                             fmt::format("MD, phi_h = {:g}, v' = {:g}: {}", r.config.gas.phi_h, r.config.drive.v_prime,
+                                         state_of(r)),
+                             r.config.cell.K),
+               fmt::format("Fig. 1({}). MD at v' = {:g}: {}.", letter, r.config.drive.v_prime, run_row_state(r)));
   }
   doc.table({"run", "state", "clustered fraction", "mean largest share", "cluster sequence"}, state_rows);
 
@@ -409,13 +450,22 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
     if (p.state != "pending") md_done_pts.push_back(p);
   doc.figure(phase_diagrams_figure(
                  dir, "fig1d_phase_diagrams", md_done_pts, d.flux_points, d.stability_points,
-                 fmt::format("MD: {} of {} points, t = {:g}", md_done, d.md_grid.size(), d.scale.md_grid.t_end),
+                 fmt::format("MD: {} of {} runs, t = {:g}", md_done, d.md_grid.size(), d.scale.md_grid.t_end),
                  fmt::format("flux model (deterministic), v' step {:g}", d.flux_v_step)),
              fmt::format("Fig. 1(d). States over the driving v' and the heavy fraction φ_h: the MD (left, {} of {} "
-                         "points complete, one run each, t_end = {:g}) and the deterministic flux model (right). "
+                         "runs complete, {}, t_end = {:g}) and the deterministic flux model (right). {}"
                          "Pale squares behind the flux model's states: where the homogeneous state is linearly "
                          "unstable (grey: to clustering, orange: to oscillation).",
-                         md_done, d.md_grid.size(), d.scale.md_grid.t_end));
+                         md_done, d.md_grid.size(),
+                         d.scale.md_grid.replicas > 1 ? fmt::format("{} replicas per point", d.scale.md_grid.replicas)
+                                                      : std::string("one run per point"),
+                         d.scale.md_grid.t_end,
+                         d.scale.md_grid.replicas > 1
+                             ? "Each MD point is a pie of its replicas' states; a black rim marks a significant "
+                               "majority (its 95 % Wilson interval above 1/2). "
+                             : ""));
+
+  undecided_section(doc, d);
 
   // ---- Fig. 2.
   fig2_section(doc, dir, d);

@@ -16,12 +16,13 @@
 
 namespace granclock::report {
 
-struct RunResult {            // NOLINT(bugprone-exception-escape): a plain aggregate
-  std::string label;          // e.g. "v' = 0.65"
-  std::filesystem::path out;  // the run's output directory (counts.csv, summary.json, ...)
-  bool complete = false;      // summary.json present (sweep runs: marked complete)
-  nlohmann::json summary;     // when complete
-  Config config;              // the run's resolved configuration
+struct RunResult {             // NOLINT(bugprone-exception-escape): a plain aggregate
+  std::string label;           // e.g. "v' = 0.65"
+  std::filesystem::path out;   // the run's output directory (counts.csv, summary.json, ...)
+  int point = 0, replica = 0;  // in its sweep (replicas of one point differ only in their seed)
+  bool complete = false;       // summary.json present (sweep runs: marked complete)
+  nlohmann::json summary;      // when complete
+  Config config;               // the run's resolved configuration
 };
 
 struct ReproduceData {  // NOLINT(bugprone-exception-escape): a plain aggregate
@@ -44,7 +45,7 @@ struct ReproduceData {  // NOLINT(bugprone-exception-escape): a plain aggregate
   RunResult flux_det, flux_reversed;
   std::vector<RunResult> flux_noisy;  // seed 1 first (Fig. 3b)
   // MD.
-  std::vector<RunResult> md_states;              // in the order of scale.md_states.v_prime
+  std::vector<RunResult> md_states;              // by point in the order of scale.md_states.v_prime, then replica
   std::vector<RunResult> md_grid;                // every run of the phase-diagram sweep, complete or not
   std::vector<FluxComparison> flux_comparisons;  // one per complete md_states run, in their order
   std::string md_note;                           // e.g. how the runs were executed (local, Slurm)

@@ -8,8 +8,9 @@ namespace granclock::report {
 
 namespace {
 
-// v' of the three MD states at phi_h = 0.2 (docs/RESULTS.md): ASY, OSC, HOM.
-const std::vector<double> kStateVelocities{0.6, 0.65, 0.8};
+// v' of the three MD states at phi_h = 0.2 (docs/RESULTS.md) in the paper's order of Fig. 1(a-c):
+// ASY, HOM, OSC.
+const std::vector<double> kStateVelocities{0.6, 0.8, 0.65};
 
 std::string toml_list(const std::vector<double>& v) {
   std::string s;
@@ -28,7 +29,7 @@ ReproduceScale reproduce_scale(const std::string& name) {
   ReproduceScale s;
   s.name = name;
   s.md_states.name = "md_states";
-  s.md_states.description = "MD at phi_h = 0.2: ASY, OSC and HOM (Fig. 1a-c, Fig. 2)";
+  s.md_states.description = "MD at phi_h = 0.2: ASY, HOM and OSC (Fig. 1a-c, Fig. 2)";
   s.md_states.v_prime = kStateVelocities;
   s.md_states.phi_h = {0.2};
   s.md_grid.name = "md_phase_diagram";
@@ -80,6 +81,7 @@ ReproduceScale reproduce_scale(const std::string& name) {
     s.md_states.snapshot_every = 10;
     s.md_grid.v_prime = {0.6, 0.8};
     s.md_grid.phi_h = {0.2, 0.6};
+    s.md_grid.replicas = 2;  // exercises the ensembles (pies, shares)
   } else {
     throw ConfigError(fmt::format("--scale {}: unknown (known: quick, paper, test)", name));
   }
@@ -89,6 +91,7 @@ ReproduceScale reproduce_scale(const std::string& name) {
 std::string plan_text(const MdSweepSpec& spec) {
   std::string t = fmt::format("# {} (written by granclock reproduce)\n[sweep]\nmodel = \"md\"\ndescription = \"{}\"\n",
                               spec.name, spec.description);
+  if (spec.replicas > 1) t += fmt::format("replicas = {}\n", spec.replicas);
   t += fmt::format("axes.drive.v_prime = {}\n", toml_list(spec.v_prime));
   if (spec.phi_h.size() > 1) t += fmt::format("axes.gas.phi_h = {}\n", toml_list(spec.phi_h));
   if (spec.phi_h.size() == 1 || spec.N0 > 0) {

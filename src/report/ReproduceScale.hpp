@@ -15,6 +15,7 @@ struct MdSweepSpec {
   std::vector<double> phi_h;    // axis gas.phi_h; a single value is set in the base instead
   double t_end = 0, t_skip = 0, dt_sample = 50;
   int N0 = 0;                    // 0: the default (1600)
+  int replicas = 1;              // runs per point (sweep.replicas), each with its own seed
   long long snapshot_every = 0;  // md.snapshot_every (samples); 0: none
 };
 

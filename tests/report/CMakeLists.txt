@@ -1,6 +1,7 @@
 # Tests of src/report and of `granclock reproduce` (label report; the end-to-end test also e2e).
 granclock_add_test(test_claims SOURCES test_claims.cpp LIBS granclock::report LABELS report)
 granclock_add_test(test_document SOURCES test_document.cpp LIBS granclock::report LABELS report)
+granclock_add_test(test_reproduce_report SOURCES test_reproduce_report.cpp LIBS granclock::report LABELS report)
 
 # The end-to-end test opens the report in headless Chromium (Debian `chromium`, scripts/install-deps)
 # and decodes its screenshot with tests/report/png_tools.py. Without them the test fails and says so.

@@ -96,3 +96,27 @@ TEST(Claims, NoiseIrregularLikeMd) {
   EXPECT_EQ(noise_irregular_like_md({41, 40, 19}, {3, 2, 1}).verdict, Verdict::NotDetermined);
   EXPECT_EQ(noise_irregular_like_md({41, 40, 19}, {21, 20, 0}).verdict, Verdict::NotReproduced);  // ordered MD
 }
+
+TEST(Claims, DOscIsNamedButNeverCountedAsOsc) {
+  // d-OSC above phi_h = 0.5 (one species oscillating over an anchored cluster) is a decided state
+  // that is not OSC: the claim holds, and what was found says so.
+  auto pts = grid({{0.6, 0.6, "d-OSC"}, {0.8, 0.6, "HOM"}});
+  const auto r = no_oscillation_above(pts, 0.5);
+  EXPECT_EQ(r.verdict, Verdict::Reproduced);
+  EXPECT_NE(r.found.find("1 d-OSC"), std::string::npos) << r.found;
+  // Nor does it set the OSC threshold: at phi 0.2 only OSC counts.
+  auto th = grid({{0.6, 0.1, "ASY"}, {0.7, 0.1, "OSC"}, {0.6, 0.2, "d-OSC"}, {0.65, 0.2, "OSC"}});
+  EXPECT_NE(threshold_falls(th, {0.1, 0.2}).found.find("phi_h = 0.2: <= 0.65"), std::string::npos)
+      << threshold_falls(th, {0.1, 0.2}).found;
+}
+
+TEST(Claims, VerdictsStateThePointsAndRunsTheyRestOn) {
+  StatePoint a{0.6, 0.2, "ASY"}, b{0.8, 0.2, "HOM"}, c{0.65, 0.2, "OSC"};
+  a.replicas = 3;
+  b.replicas = 4;
+  c.replicas = 5;
+  EXPECT_EQ(power_text({a, b, c}), "3 points, 12 runs");
+  EXPECT_NE(three_states({a, b, c}).found.find("3 points, 12 runs"), std::string::npos);
+  c.state = "pending";  // a point with no run complete adds none
+  EXPECT_EQ(power_text({a, c}), "2 points, 3 runs");
+}

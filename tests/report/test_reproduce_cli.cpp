@@ -220,7 +220,7 @@ TEST(ReproduceCli, SlurmSubmitsTheMdSweepsAndTheReportSaysWhatIsPending) {
   const auto v = verdicts(dir);
   for (int k : {1, 2, 3, 4}) EXPECT_EQ(v.at(k), "not determined") << k;
   const std::string md = read_file(dir / "report.md");
-  EXPECT_NE(md.find("the three states 0 of 3, the phase diagram 0 of 4 points"), std::string::npos);
+  EXPECT_NE(md.find("the three states 0 of 3, the phase diagram 0 of 8 runs"), std::string::npos);
   EXPECT_NE(md.find("submitted to Slurm"), std::string::npos);
   for (const auto& f : references(dir)) EXPECT_TRUE(fs::exists(dir / f)) << f;
 }
