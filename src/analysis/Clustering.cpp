@@ -131,7 +131,16 @@ void decide_state(ClusteringSummary& s, const ClusteringParams& p) {
     clusters = clusters || !sp->episodes.empty();
     most_changes = std::max(most_changes, sp->changes());
   }
+  s.lifetime_series = "all";
+  if (s.episodes.empty()) {
+    if (s.heavy && !s.heavy->episodes.empty())
+      s.lifetime_series = "heavy";
+    else if (s.light && !s.light->episodes.empty())
+      s.lifetime_series = "light";
+  }
   if (anchor && moving_species) {
+    for (const auto& [name, sp] : species)
+      if (!sp->anchored() && sp->changes() >= 2) s.lifetime_series = name;
     s.state = State::DOSC;
     s.rule = "d-OSC: a cluster stays all run while a species re-forms at least twice (" + why + ")";
   } else if (anchor) {
@@ -157,6 +166,12 @@ void decide_state(ClusteringSummary& s, const ClusteringParams& p) {
 }
 
 }  // namespace
+
+const SeriesClustering& ClusteringSummary::lifetime_source() const {
+  if (lifetime_series == "heavy" && heavy) return *heavy;
+  if (lifetime_series == "light" && light) return *light;
+  return *this;
+}
 
 ClusteringSummary analyse_clustering(const CountSeries& c, const ClusteringParams& p) {
   ClusteringSummary s;

@@ -65,7 +65,11 @@ struct ClusteringSummary : SeriesClustering {
   State state = State::Undecided;
   std::string rule;                              // which rule of MODEL.md §6 gave the state, with the numbers it used
   std::optional<SeriesClustering> light, heavy;  // absent for a species the gas does not have
-  int samples = 0;                               // samples analysed
+  // Whose clusters give the run's cluster lifetimes (MODEL.md §6.2): for d-OSC the species that
+  // oscillates; otherwise the first of the gas, the heavy and the light spheres that clusters.
+  std::string lifetime_series = "all";
+  [[nodiscard]] const SeriesClustering& lifetime_source() const;
+  int samples = 0;  // samples analysed
   double t_first = 0, t_last = 0;
 };
 

@@ -14,7 +14,7 @@ namespace granclock::analysis {
 
 struct ReplicaResult {
   std::string state;                       // to_string(State)
-  std::vector<double> complete, censored;  // cluster lifetimes of the whole gas (episodes, §6.1)
+  std::vector<double> complete, censored;  // the run's cluster lifetimes (ClusteringSummary::lifetime_source)
   double analysed = 0;                     // the analysed duration of the run (t_last - t_first)
 };
 

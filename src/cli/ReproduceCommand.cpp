@@ -41,6 +41,7 @@ struct ReproduceOptions {
   bool no_run = false;
   bool slurm = false;
   std::string partition, time_limit;
+  std::uint64_t seed = 0;  // master seed: the MD plans' run.seed (replica seeds derive from it), the noisy seeds
 };
 
 constexpr int kStages = 5;
@@ -158,7 +159,10 @@ std::vector<report::RunResult> md_sweep(const fs::path& dir, const report::MdSwe
     rr.out = store.run_dir(run) / sweep::files::kOut;
     rr.config = run.config;
     rr.complete = store.status(run) == sweep::RunStatus::Complete;
-    if (rr.complete) rr.summary = read_json(store.summary_file(run));
+    if (rr.complete) {
+      rr.summary = read_json(store.summary_file(run));
+      rr.finished = store.completion(run).value_or(nlohmann::json::object()).value("finished", std::string());
+    }
     out.push_back(std::move(rr));
   }
   return out;
@@ -178,6 +182,7 @@ std::string machine_text() {
 
 std::string command_text(const ReproduceOptions& o) {
   std::string c = fmt::format("granclock reproduce --scale {} --out {}", o.scale, o.out);
+  if (o.seed != 0) c += fmt::format(" --seed {}", o.seed);
   if (o.slurm) c += " --slurm";
   return c;
 }
@@ -201,7 +206,8 @@ std::string duration_estimate(const report::ReproduceScale& scale, int jobs, con
 
 void reproduce(const ReproduceOptions& o) {
   const auto t0 = Clock::now();
-  const auto scale = report::reproduce_scale(o.scale);
+  auto scale = report::reproduce_scale(o.scale);
+  scale.md_states.seed = scale.md_grid.seed = o.seed;
   const fs::path dir = o.out;
   fs::create_directories(dir);
   const int jobs = o.jobs > 0 ? static_cast<int>(o.jobs) : sweep::available_cpus();
@@ -263,7 +269,7 @@ void reproduce(const ReproduceOptions& o) {
   for (int seed = 1; seed <= scale.noisy_seeds; ++seed) {
     Config c = det;
     c.flux.noise_K = 2.8;
-    c.run.seed = static_cast<std::uint64_t>(seed);
+    c.run.seed = o.seed * 1000 + static_cast<std::uint64_t>(seed);  // master seed 0: seeds 1, 2, ...
     d.flux_noisy.push_back(flux_run(c, dir / "flux" / fmt::format("noisy_seed{}", seed), fmt::format("seed {}", seed)));
   }
 
@@ -296,6 +302,7 @@ void reproduce(const ReproduceOptions& o) {
   d.md_grid = md_sweep(dir, scale.md_grid, o, jobs);
   if (o.slurm) d.md_note = "the MD runs were submitted to Slurm; run the same command again when they have finished";
   if (o.no_run) d.md_note = "drawn with --no-run from the runs complete at that time";
+  d.drawn_only = o.no_run;
 
   stage(5, "figures, snapshots and the report");
   d.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -326,6 +333,11 @@ void register_reproduce_command(CLI::App& app) {
       cmd->add_flag("--slurm", o->slurm, "submit the MD sweeps as Slurm job arrays (granclock sweep --slurm)");
   cmd->add_option("--partition", o->partition, "--slurm: partition")->needs(slurm);
   cmd->add_option("--time", o->time_limit, "--slurm: time limit per run, e.g. 01:00:00")->needs(slurm);
+  cmd->add_option("--seed", o->seed,
+                  "master seed: every MD replica's seed derives from it (and the noisy flux model's); runs of "
+                  "another master seed are other runs, so a report per seed shows whether its verdicts hold")
+      ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{1} << 40))
+      ->capture_default_str();
   no_run->excludes(slurm);
   cmd->callback([o] { reproduce(*o); });
 }

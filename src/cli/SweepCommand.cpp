@@ -101,8 +101,11 @@ void run_collect(const SweepOptions& o, const SweepPlan& plan, const std::vector
                  const RunStore& store) {
   const auto res = collect(plan, runs, store, !o.no_plot);
   fmt::print("collected {} of {} runs into {}\n", res.rows, runs.size(), res.table.string());
-  fmt::print("majority state per point: {}\n", res.states.string());
-  if (res.plotted) fmt::print("phase diagram: {} (.png, .svg)\n", (store.dir() / kPlotScript).string());
+  fmt::print("per point (shares of states with 95 % intervals, majority, cluster lifetime): {}\n", res.states.string());
+  if (res.plotted) {
+    fmt::print("phase diagram: {} (.png, .svg)\n", (store.dir() / kPlotScript).string());
+    fmt::print("cluster lifetimes: {} (.png, .svg)\n", (store.dir() / kLifetimeScript).string());
+  }
   if (!res.plot_note.empty()) fmt::print("{}\n", res.plot_note);
   if (res.failed || res.pending) {
     fmt::print(stderr, "sweep: not collected: {} failed, {} not complete (see granclock sweep ... --status)\n",

@@ -27,6 +27,13 @@ nlohmann::json optional_number(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json();
 }
 
+// Cluster lifetimes: complete episodes, and those cut by either end of the analysed run.
+nlohmann::json series_lifetimes(const analysis::SeriesClustering& s) {
+  auto complete = nlohmann::json::array(), censored = nlohmann::json::array();
+  for (const auto& e : s.episodes) (e.complete() ? complete : censored).push_back(e.duration());
+  return {{"complete", complete}, {"censored", censored}};
+}
+
 // The fields every series has: all spheres at the top level, each species under "light" / "heavy".
 void series_json(nlohmann::json& j, const analysis::SeriesClustering& s) {
   j["switches"] = s.switches;
@@ -42,19 +49,16 @@ void series_json(nlohmann::json& j, const analysis::SeriesClustering& s) {
   j["mean_max_fraction"] = s.mean_max_fraction;
   j["anchored"] = s.anchored();
   j["changes"] = s.changes();
-  // Cluster lifetimes: complete episodes, and those cut by either end of the analysed run.
   auto episodes = nlohmann::json::array();
-  auto complete = nlohmann::json::array(), censored = nlohmann::json::array();
   for (const auto& e : s.episodes) {
     episodes.push_back({{"compartment", e.compartment},
                         {"t_start", e.t_start},
                         {"t_end", e.t_end},
                         {"open_start", e.open_start},
                         {"open_end", e.open_end}});
-    (e.complete() ? complete : censored).push_back(e.duration());
   }
   j["episodes"] = episodes;
-  j["lifetimes"] = {{"complete", complete}, {"censored", censored}};
+  j["lifetimes"] = series_lifetimes(s);
 }
 
 }  // namespace
@@ -71,6 +75,10 @@ nlohmann::json clustering_json(const analysis::ClusteringSummary& s) {
     series_json(sj, **sp);
     j[name] = sj;
   }
+  // The run's cluster lifetimes, from the series MODEL.md §6.2 names: what ensembles pool.
+  nlohmann::json lifetimes = series_lifetimes(s.lifetime_source());
+  lifetimes["series"] = s.lifetime_series;
+  j["cluster_lifetimes"] = lifetimes;
   j["samples"] = s.samples;
   j["t_analysed"] = {s.t_first, s.t_last};
   return j;

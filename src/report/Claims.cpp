@@ -8,6 +8,8 @@
 #include <map>
 #include <set>
 
+#include "analysis/Statistics.hpp"
+
 namespace granclock::report {
 
 namespace {
@@ -218,6 +220,32 @@ ClaimResult noise_irregular_like_md(const StepStats& noisy, const StepStats& md)
   found += fmt::format("; difference {:.1f} sigma", std::abs(z));
   if (std::abs(z) < 2) return {Verdict::Reproduced, found};
   if (std::abs(z) > 3) return {Verdict::NotReproduced, found};
+  return {Verdict::NotDetermined, found};
+}
+
+ClaimResult interval_decreases(const std::vector<std::vector<double>>& dwell_series) {
+  double S = 0, V = 0;
+  int runs = 0, dwells = 0;
+  for (const auto& d : dwell_series) {
+    if (d.size() < 3) continue;
+    const auto t = analysis::mann_kendall(d);
+    S += t.S;
+    V += t.variance;
+    ++runs;
+    dwells += static_cast<int>(d.size());
+  }
+  std::string found = fmt::format(
+      "Mann-Kendall trend of the dwell time against the switch index over {} run{} "
+      "with 3 or more dwells ({} dwells)",
+      runs, runs == 1 ? "" : "s", dwells);
+  if (runs == 0 || V <= 0) return {Verdict::NotDetermined, found + ": too few dwells for a trend"};
+  const double z = S == 0 ? 0.0 : (S - (S > 0 ? 1.0 : -1.0)) / std::sqrt(V);  // continuity corrected
+  const double p = std::erfc(std::abs(z) / std::sqrt(2.0));
+  found += fmt::format(": S = {:g}, z = {:.2f}, p = {:.2g} ({})", S, z, p,
+                       S < 0   ? "shorter later"
+                       : S > 0 ? "longer later"
+                               : "no trend");
+  if (p < 0.05) return {S < 0 ? Verdict::Reproduced : Verdict::NotReproduced, found};
   return {Verdict::NotDetermined, found};
 }
 

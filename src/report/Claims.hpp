@@ -78,4 +78,12 @@ StepStats& operator+=(StepStats& a, const StepStats& b);
 // either is not determined.
 [[nodiscard]] ClaimResult noise_irregular_like_md(const StepStats& noisy, const StepStats& md);
 
+// The experiment the paper cites: "the clustering transition interval was found to decrease with
+// the evolution time". Within each run, the Mann-Kendall trend of its dwell times against their
+// index; pooled over runs (their S and null variances add, so runs of different lengths combine
+// without mixing their time scales): reproduced when the pooled trend is downward at p < 0.05
+// (two-sided), not reproduced when it is upward at p < 0.05, not determined otherwise. Runs with
+// fewer than 3 dwells carry no trend.
+[[nodiscard]] ClaimResult interval_decreases(const std::vector<std::vector<double>>& dwell_series);
+
 }  // namespace granclock::report

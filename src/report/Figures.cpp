@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include "io/ConfigFile.hpp"
@@ -170,6 +171,55 @@ FigureFiles phase_diagrams_figure(const fs::path& report_dir, const std::string&
   auto files = files_of(stem);
   if (pies) files.more.push_back(rel(stem + "_md_pies.csv"));
   return files;
+}
+
+FigureFiles lifetime_figure(const fs::path& report_dir, const std::string& stem,
+                            const std::vector<LifetimePoint>& points, const std::string& title) {
+  const std::string data = stem + ".csv";
+  std::string csv = "v_prime,phi_h,lifetime,lifetime_lo,lifetime_hi,complete,censored,run_length,beyond_run\n";
+  const auto num = [](double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string("NaN"); };
+  bool any_life = false, any_beyond = false, any_none = false;
+  double vmin = 0.3, vmax = 1.5;
+  for (const auto& p : points) {
+    const auto& e = p.ensemble;
+    csv += fmt::format("{},{},{},{},{},{},{},{},{}\n", p.v_prime, p.phi_h, num(e.lifetime.mean), num(e.lifetime.ci.lo),
+                       num(e.lifetime.ci.hi), e.lifetime.completed, e.lifetime.censored, e.run_length,
+                       e.lifetime_beyond_run ? 1 : 0);
+    any_life = any_life || std::isfinite(e.lifetime.mean);
+    any_beyond = any_beyond || e.lifetime_beyond_run;
+    any_none = any_none || e.lifetime.completed + e.lifetime.censored == 0;
+    vmin = std::min(vmin, p.v_prime);
+    vmax = std::max(vmax, p.v_prime);
+  }
+  fs::create_directories(report_dir / kFigureDir);
+  write_file_atomic(report_dir / kFigureDir / data, csv);
+  std::string body = fmt::format(
+      "set datafile separator ','\nset grid\nset xrange [{}:{}]\nset yrange [0.03:0.67]\n"
+      "set xlabel \"driving velocity v'\"\nset ylabel 'heavy fraction {{/Symbol F}}_h'\n"
+      "set title {} noenhanced\nset key outside below center horizontal\nset logscale cb\nset format cb '%g'\n"
+      "set cblabel 'mean cluster lifetime (units of sqrt(r/g))' noenhanced\n"
+      "set palette defined (0 '#fde725', 1 '#21918c', 2 '#440154')\n",
+      vmin - 0.05, vmax + 0.05, gnuplot_quoted(title));
+  std::string plots;
+  const auto add = [&](const std::string& p) { plots += (plots.empty() ? "plot " : ", \\\n     ") + p; };
+  if (any_life) add(fmt::format("'{}' skip 1 using 1:2:3 with points pt 5 ps 3 lc palette title 'lifetime'", data));
+  if (any_beyond)
+    add(
+        fmt::format("'{}' skip 1 using ($9 == 1 ? $1 : NaN):2 with points pt 8 ps 2.5 lw 2 lc rgb 'black' "
+                    "title 'exceeds the run: no change seen'",
+                    data));
+  if (any_none)
+    add(
+        fmt::format("'{}' skip 1 using ($6 + $7 == 0 ? $1 : NaN):2 with points pt 2 ps 2 lw 2 lc rgb 'gray50' "
+                    "title 'no cluster'",
+                    data));
+  body += plots.empty() ? "set label 1 'no MD point complete yet' at graph 0.3, 0.5\nplot NaN notitle\n" : plots + "\n";
+  draw_gnuplot(report_dir, stem,
+               "# Fig. 1(d), second panel: the mean cluster lifetime of the MD (censored exponential estimate over\n"
+               "# all replicas' cluster episodes, docs/MODEL.md 6.4).\n# Data: " +
+                   data + ".\n",
+               body, 900, 640);
+  return files_of(stem);
 }
 
 FigureFiles dwell_figure(const fs::path& report_dir, const std::string& stem, const std::vector<DwellSeries>& series) {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/Ensemble.hpp"
 #include "report/Claims.hpp"
 #include "report/Document.hpp"
 
@@ -26,6 +27,16 @@ FigureFiles phase_diagrams_figure(const std::filesystem::path& report_dir, const
 
 // Dwell times between switches, as empirical distribution functions of dwell / mean dwell, one
 // curve per source, against 1 - exp(-x) (memoryless hopping).
+// Fig. 1(d)'s second panel: the mean cluster lifetime per MD point (docs/MODEL.md §6.4) on a log
+// colour scale over v' x phi_h; a triangle where it exceeds the run ("ASY" there only means that no
+// change was seen), a cross where no replica had a cluster.
+struct LifetimePoint {
+  double v_prime = 0, phi_h = 0;
+  analysis::EnsemblePoint ensemble;
+};
+FigureFiles lifetime_figure(const std::filesystem::path& report_dir, const std::string& stem,
+                            const std::vector<LifetimePoint>& points, const std::string& title);
+
 struct DwellSeries {
   std::string label;
   std::vector<double> dwell;

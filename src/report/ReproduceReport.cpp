@@ -8,7 +8,12 @@
 #include <numeric>
 #include <set>
 
+#include <ctime>
+#include <iomanip>
+#include <sstream>
+
 #include "analysis/Ensemble.hpp"
+#include "analysis/Statistics.hpp"
 #include "io/ConfigFile.hpp"
 #include "render/CellRender.hpp"
 #include "render/XyzSnapshot.hpp"
@@ -287,6 +292,74 @@ void beyond_section(Document& doc, const fs::path& dir, const ReproduceData& d) 
   doc.table({"model", "oscillating v' at φ_h = 0.2 (each on its own grid)"}, model_rows);
 }
 
+// A run's part in its point's ensemble: its state and its clusters' lifetimes (MODEL.md §6.4).
+analysis::ReplicaResult replica_of(const RunResult& r) {
+  analysis::ReplicaResult x;
+  x.state = state_of(r);
+  if (r.summary.contains("cluster_lifetimes")) {
+    x.complete = r.summary["cluster_lifetimes"].value("complete", std::vector<double>{});
+    x.censored = r.summary["cluster_lifetimes"].value("censored", std::vector<double>{});
+  }
+  const auto t = r.summary.value("t_analysed", std::vector<double>{0.0, 0.0});
+  if (t.size() == 2) x.analysed = t[1] - t[0];
+  return x;
+}
+
+// The MD's points as ensembles: the grid's, then the states sweep's the grid lacks (as md_phase_points).
+std::vector<LifetimePoint> md_ensembles(const ReproduceData& d) {
+  std::vector<LifetimePoint> out;
+  std::vector<std::vector<analysis::ReplicaResult>> replicas;
+  const auto add = [&](const std::vector<RunResult>& runs, bool only_new) {
+    const std::size_t before = out.size();
+    for (const auto& r : runs) {
+      const double v = r.config.drive.v_prime, phi = r.config.gas.phi_h;
+      const auto same = [&](const LifetimePoint& p) {
+        return std::abs(p.v_prime - v) < 1e-12 && std::abs(p.phi_h - phi) < 1e-12;
+      };
+      auto k = static_cast<std::size_t>(std::find_if(out.begin(), out.end(), same) - out.begin());
+      if (k == out.size()) {
+        out.push_back({v, phi, {}});
+        replicas.emplace_back();
+      } else if (only_new && k < before) {
+        continue;  // the grid has this point
+      }
+      if (r.complete) replicas[k].push_back(replica_of(r));
+    }
+  };
+  add(d.md_grid, false);
+  add(d.md_states, true);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i].ensemble = analysis::summarise_ensemble(replicas[i]);
+  out.erase(std::remove_if(out.begin(), out.end(), [](const LifetimePoint& p) { return p.ensemble.replicas == 0; }),
+            out.end());
+  return out;
+}
+
+std::string lifetime_text(const analysis::EnsemblePoint& e) {
+  const auto& l = e.lifetime;
+  if (l.completed + l.censored == 0) return "no cluster";
+  if (l.completed == 0) return fmt::format("> {:.3g} (no cluster ended; {} censored)", l.ci.lo, l.censored);
+  return fmt::format("{:.3g} [{:.3g}, {:.3g}] ({} ended, {} censored){}", l.mean, l.ci.lo, l.ci.hi, l.completed,
+                     l.censored, e.lifetime_beyond_run ? ": beyond the run" : "");
+}
+
+// Fig. 1(d) as numbers: per MD point, its replicas' states, the majority, the cluster lifetime.
+void ensemble_table(Document& doc, const std::vector<LifetimePoint>& pts) {
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& p : pts) {
+    const auto& e = p.ensemble;
+    std::string shares;
+    for (const auto& sh : e.shares)
+      if (sh.runs > 0)
+        shares +=
+            fmt::format("{}{} {} [{:.2f}, {:.2f}]", shares.empty() ? "" : "; ", sh.state, sh.runs, sh.ci.lo, sh.ci.hi);
+    rows.push_back({fmt::format("{:g}", p.phi_h), fmt::format("{:g}", p.v_prime), std::to_string(e.replicas), shares,
+                    fmt::format("{}{}", e.majority, e.significant ? " (significant)" : ""), lifetime_text(e)});
+  }
+  doc.table({"φ_h", "v'", "runs", "states: runs [95 % Wilson interval of the share]", "majority",
+             "mean cluster lifetime [95 %]"},
+            rows);
+}
+
 // Every MD run no rule could name, with what its analysis saw (MODEL.md §6: the rule texts).
 void undecided_section(Document& doc, const ReproduceData& d) {
   std::vector<std::vector<std::string>> rows;
@@ -300,6 +373,111 @@ void undecided_section(Document& doc, const ReproduceData& d) {
   doc.paragraph(fmt::format("Runs the state rules could not name: {} of {} MD runs{}", rows.size(), runs,
                             rows.empty() ? "." : " (what each run's clusters did):"));
   if (!rows.empty()) doc.table({"run", "what the analysis saw"}, rows);
+}
+
+// A run's dwells as survival data: the times between switches (ended), and the stretches before the
+// first and after the last switch (cut by the run: censored); a run without a switch is one
+// censored stretch.
+void add_dwells(analysis::SurvivalSample& s, const RunResult& r) {
+  if (!r.complete) return;
+  const auto sw = r.summary.value("switch_times", std::vector<double>{});
+  const auto t = r.summary.value("t_analysed", std::vector<double>{0.0, 0.0});
+  if (t.size() != 2) return;
+  if (sw.empty()) {
+    s.time.push_back(t[1] - t[0]);
+    s.event.push_back(false);
+    return;
+  }
+  s.time.push_back(sw.front() - t[0]);
+  s.event.push_back(false);
+  for (std::size_t i = 1; i < sw.size(); ++i) {
+    s.time.push_back(sw[i] - sw[i - 1]);
+    s.event.push_back(true);
+  }
+  s.time.push_back(t[1] - sw.back());
+  s.event.push_back(false);
+}
+
+// The clustering order with its errors: the MD's reversal fraction against the ordered cycle (0),
+// random hopping (1/2) and the noisy model; the dwell times of MD and noisy model compared by a
+// log-rank test, which keeps the censored first and last dwells of every run.
+void order_tests(Document& doc, const ReproduceData& d) {
+  const auto ms = md_step_stats(d), ns = noisy_step_stats(d);
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& [who, st] : {std::pair{"MD (OSC runs, all replicas)", ms}, std::pair{"flux model with noise", ns}}) {
+    if (st.pairs == 0) {
+      rows.push_back({who, "0", "–", "–", "–"});
+      continue;
+    }
+    const double f = double(st.reversals) / st.pairs;
+    const auto ci = analysis::wilson_interval(st.reversals, st.pairs);
+    const double z_half = (f - 0.5) / std::sqrt(0.25 / st.pairs);
+    rows.push_back({who, std::to_string(st.pairs),
+                    fmt::format("{}/{} = {:.2f} [{:.2f}, {:.2f}]", st.reversals, st.pairs, f, ci.lo, ci.hi),
+                    st.reversals > 0 ? "excluded (a reversal occurred)" : "not excluded",
+                    fmt::format("{:+.1f} σ", z_half)});
+  }
+  doc.paragraph(
+      "The order with its errors: the reversal fraction with its 95 % Wilson interval (step pairs overlap, so the "
+      "interval is somewhat optimistic), against the ordered cycle (0: one reversal excludes it) and random "
+      "hopping (1/2).");
+  doc.table({"source", "step pairs", "reversal fraction [95 %]", "ordered cycle (0)", "against 1/2"}, rows);
+  analysis::SurvivalSample md, noisy;
+  int md_runs = 0;
+  for (const auto* r : all_md_runs(d)) {
+    if (state_of(*r) != "OSC") continue;
+    add_dwells(md, *r);
+    ++md_runs;
+  }
+  for (const auto& r : d.flux_noisy) add_dwells(noisy, r);
+  const auto ended = [](const analysis::SurvivalSample& s) { return std::count(s.event.begin(), s.event.end(), true); };
+  if (ended(md) == 0 || ended(noisy) == 0) {
+    doc.paragraph("Dwell times, MD against the noisy flux model: not compared (one of them has no complete dwell).");
+    return;
+  }
+  const auto lr = analysis::log_rank_test(md, noisy);
+  doc.paragraph(fmt::format(
+      "Dwell times, MD ({} OSC runs: {} dwells ended, {} cut by the run) against the noisy flux model ({} seeds: {} "
+      "ended, {} cut), by a log-rank test that keeps the censored dwells: χ² = {:.2f}, p = {:.2g} ({}). The two "
+      "are compared in the same time units, each at its own oscillating v'.",
+      md_runs, ended(md), md.time.size() - ended(md), d.flux_noisy.size(), ended(noisy),
+      noisy.time.size() - ended(noisy), lr.chi2, lr.p_value,
+      lr.p_value < 0.05 ? "the distributions differ" : "no difference detected"));
+}
+
+// Seconds since the epoch of an ISO 8601 UTC time "YYYY-MM-DDTHH:MM:SSZ"; NaN if it is not one.
+double utc_seconds(const std::string& iso) {
+  std::tm tm{};
+  std::istringstream in(iso);
+  in >> std::get_time(&tm, "%Y-%m-%dT%H:%M:%SZ");
+  return in.fail() ? std::nan("") : static_cast<double>(timegm(&tm));
+}
+
+std::string age_text(double seconds) {
+  if (seconds < 120) return fmt::format("{:.0f} s", seconds);
+  if (seconds < 7200) return fmt::format("{:.0f} min", seconds / 60);
+  if (seconds < 172800) return fmt::format("{:.1f} h", seconds / 3600);
+  return fmt::format("{:.1f} days", seconds / 86400);
+}
+
+// Who made the report, and when: a report drawn with --no-run says so and gives the age of its MD
+// runs, not its own drawing time as if it were the runs' wall time.
+std::string made_by_text(const ReproduceData& d) {
+  const std::string who = fmt::format("**Made by** granclock {} on {}, {} workers", d.version, d.machine, d.jobs);
+  if (!d.drawn_only) return fmt::format("{}, started {}, wall time {:.0f} s.", who, d.started, d.wall_seconds);
+  std::vector<double> t;
+  for (const auto* r : all_md_runs(d)) {
+    const double s = utc_seconds(r->finished);
+    if (std::isfinite(s)) t.push_back(s);
+  }
+  std::string age = "no MD run is complete";
+  const double now = utc_seconds(d.started);
+  if (!t.empty() && std::isfinite(now)) {
+    const auto [lo, hi] = std::minmax_element(t.begin(), t.end());
+    age = fmt::format("its {} MD runs finished {} to {} before", t.size(), age_text(std::max(0.0, now - *hi)),
+                      age_text(std::max(0.0, now - *lo)));
+  }
+  return fmt::format("{}. Drawn with `--no-run` at {} from runs made earlier: {}.", who, d.started, age);
 }
 
 std::string run_row_state(const RunResult& r) {
@@ -341,12 +519,24 @@ std::vector<StatePoint> state_points(const std::vector<RunResult>& runs) {
   return pts;
 }
 
+std::vector<StatePoint> md_phase_points(const ReproduceData& d) {
+  auto pts = state_points(d.md_grid);
+  for (const auto& p : state_points(d.md_states)) {
+    const bool in_grid = std::any_of(pts.begin(), pts.end(), [&](const StatePoint& q) {
+      return std::abs(q.v_prime - p.v_prime) < 1e-12 && std::abs(q.phi_h - p.phi_h) < 1e-12;
+    });
+    if (!in_grid) pts.push_back(p);
+  }
+  return pts;
+}
+
 std::vector<ClaimRow> evaluate_claims(const ReproduceData& d) {
   std::vector<ClaimRow> rows;
-  auto md_pts = state_points(d.md_grid);
-  auto states_pts = state_points(d.md_states);
-  std::vector<StatePoint> at_02 = points_at(md_pts, 0.2);
+  const auto grid_pts = state_points(d.md_grid);
+  const auto states_pts = state_points(d.md_states);
+  std::vector<StatePoint> at_02 = points_at(grid_pts, 0.2);
   at_02.insert(at_02.end(), states_pts.begin(), states_pts.end());
+  const auto md_pts = md_phase_points(d);
   rows.push_back({"MD: three states, ASY, HOM and OSC, at φ_h = 0.2 as v' varies (Fig. 1a–c)", three_states(at_02)});
   rows.push_back({"MD: the OSC threshold in v' falls as φ_h grows over 0.1–0.3 (Fig. 1d)",
                   threshold_falls(md_pts, {0.1, 0.2, 0.3})});
@@ -359,6 +549,11 @@ std::vector<ClaimRow> evaluate_claims(const ReproduceData& d) {
   }
   rows.push_back(
       {"MD: light spheres leave a cluster before the heavy ones (Fig. 2)", light_leave_first(light_first, decided)});
+  std::vector<std::vector<double>> md_dwells;
+  for (const auto* r : all_md_runs(d))
+    if (state_of(*r) == "OSC") md_dwells.push_back(dwell_of(*r));
+  rows.push_back({"MD: the clustering interval shortens as the run goes on (the experiment the paper cites)",
+                  interval_decreases(md_dwells)});
   rows.push_back({"Flux model: deterministic, it oscillates in a fixed cyclic order (Fig. 3a)",
                   deterministic_ordered(state_of(d.flux_det), step_stats(steps_of(d.flux_det)))});
   rows.push_back({"Flux model: the direction of the cycle is set by the initial asymmetry",
@@ -396,8 +591,7 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
                    "e = e_w = {:g}, saw-tooth floor of speed 2 v' (units: r = m_l = g = 1).",
                    base.cell.K, base.cell.Lx, base.cell.Ly, base.cell.window_h, base.cell.window_H, base.gas.N0,
                    base.gas.mass_ratio, base.gas.e, base.gas.e_wall),
-       fmt::format("**Made by** granclock {} on {}, {} workers, started {} UTC, wall time {:.0f} s.", d.version,
-                   d.machine, d.jobs, d.started, d.wall_seconds),
+       made_by_text(d),
        fmt::format("**Re-run**: `{}` (the MD runs are sweeps under `sweeps/`: an interrupted report resumes "
                    "where it stopped).",
                    d.command)});
@@ -444,7 +638,7 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
 
   // ---- Fig. 1(d).
   doc.heading(2, "Fig. 1(d): phase diagram", "fig1d");
-  const auto md_pts = state_points(d.md_grid);
+  const auto md_pts = md_phase_points(d);
   std::vector<StatePoint> md_done_pts;
   for (const auto& p : md_pts)
     if (p.state != "pending") md_done_pts.push_back(p);
@@ -463,8 +657,21 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
                          d.scale.md_grid.replicas > 1
                              ? "Each MD point is a pie of its replicas' states; a black rim marks a significant "
                                "majority (its 95 % Wilson interval above 1/2). "
-                             : ""));
+                             : "") +
+                 (md_pts.size() > state_points(d.md_grid).size()
+                      ? fmt::format(" The MD panel also holds the points of the three-state runs the grid lacks "
+                                    "(φ_h = 0.2, {} replicas, t_end = {:g}).",
+                                    d.scale.md_states.replicas, d.scale.md_states.t_end)
+                      : std::string()));
 
+  const auto ensembles = md_ensembles(d);
+  doc.figure(lifetime_figure(dir, "fig1d_lifetimes", ensembles, "MD: mean cluster lifetime over all replicas"),
+             "Fig. 1(d), second panel. The mean lifetime of the MD's clusters (from the first sample above f_c to the "
+             "first below f_dissolve), estimated per point from the clusters of all its replicas: the exponential "
+             "maximum-likelihood estimate with the clusters cut by the start or end of a run as censored. A triangle "
+             "marks a point where the lifetime exceeds a run (no cluster ended, or the 95 % lower bound is longer "
+             "than a run): there \"ASY\" only says that no change was seen.");
+  ensemble_table(doc, ensembles);
   undecided_section(doc, d);
 
   // ---- Fig. 2.
@@ -532,6 +739,7 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
       fmt::format("Pooled: MD {} reversals in {} step pairs, noisy flux model {} in {}. Dwell times are drawn as "
                   "distributions of dwell / mean dwell, with the exponential law of memoryless hopping for comparison.",
                   ms.reversals, ms.pairs, ns.reversals, ns.pairs));
+  order_tests(doc, d);
   doc.figure(dwell_figure(dir, "order_dwell_times", {md_dw, noisy_dw, det_dw}),
              "Dwell-time distributions. A deterministic cycle has one dwell time (a step at 1); random hopping "
              "between attractors gives a broad distribution.");

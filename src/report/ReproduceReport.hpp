@@ -21,6 +21,7 @@ struct RunResult {             // NOLINT(bugprone-exception-escape): a plain agg
   std::filesystem::path out;   // the run's output directory (counts.csv, summary.json, ...)
   int point = 0, replica = 0;  // in its sweep (replicas of one point differ only in their seed)
   bool complete = false;       // summary.json present (sweep runs: marked complete)
+  std::string finished;        // when it completed (UTC, ISO 8601; sweep runs), else empty
   nlohmann::json summary;      // when complete
   Config config;               // the run's resolved configuration
 };
@@ -32,6 +33,7 @@ struct ReproduceData {  // NOLINT(bugprone-exception-escape): a plain aggregate
   std::string machine;  // CPU and cores
   std::string started;  // UTC time
   double wall_seconds = 0;
+  bool drawn_only = false;  // --no-run: the report was drawn from runs made earlier
   int jobs = 1;
   // Flux model.
   std::vector<StatePoint> flux_points;       // deterministic scan
@@ -62,7 +64,11 @@ struct ClaimRow {
 // (its referenced_files() all exist below DIR afterwards).
 Document write_reproduce_report(const std::filesystem::path& dir, const ReproduceData& data);
 
-// Phase-diagram points of a set of runs (state "pending" for runs not complete).
+// Phase-diagram points of a set of runs: one per (v', phi_h), its replicas' majority ("pending"
+// while none is complete).
 [[nodiscard]] std::vector<StatePoint> state_points(const std::vector<RunResult>& runs);
+
+// The MD phase diagram: the grid's points, and those of the states sweep the grid does not have.
+[[nodiscard]] std::vector<StatePoint> md_phase_points(const ReproduceData& d);
 
 }  // namespace granclock::report

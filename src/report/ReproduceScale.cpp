@@ -36,21 +36,22 @@ ReproduceScale reproduce_scale(const std::string& name) {
   s.md_grid.description = "MD phase diagram over v' and phi_h (Fig. 1d)";
   if (name == "quick") {
     s.summary =
-        "Quick scale: MD runs of 3e4 (phase diagram, 5 x 4 points) and 6e4 (the three states) time units "
-        "instead of the paper's 1e5 and more, a v' step of 0.05 for the flux model. States that need longer "
-        "runs to show (an oscillation with dwell times of 1e4 and more) may come out undecided here; "
-        "`--scale paper` runs the full lengths.";
-    s.md_states.t_end = 6e4;
+        "Quick scale: the three states at phi_h = 0.2 as 3 replicas of 4e4 time units each, the phase diagram as "
+        "3 replicas of 2e4 at 3 x 3 further points (phi_h = 0.1, 0.3, 0.6), instead of the paper's 1e5 and more; "
+        "a v' step of 0.05 for the flux model. Cluster lifetimes of 1e4 and more show here as SLOW (one change) "
+        "or ASY; `--scale paper` runs the full lengths.";
+    s.md_states.t_end = 4e4;
     s.md_states.t_skip = 5e3;
     s.md_states.snapshot_every = 5;
-    s.md_grid.v_prime = {0.6, 0.65, 0.7, 0.8};
-    s.md_grid.phi_h = {0.1, 0.2, 0.3, 0.5, 0.6};
-    s.md_grid.t_end = 3e4;
+    s.md_states.replicas = 3;
+    s.md_grid.v_prime = {0.6, 0.65, 0.8};
+    s.md_grid.phi_h = {0.1, 0.3, 0.6};  // phi_h = 0.2: the states sweep
+    s.md_grid.t_end = 2e4;
     s.md_grid.t_skip = 5e3;
-    // 7 min 32 s on 2 workers, 2026-12-20 19:00 UTC, with `granclock bench --case hs_periodic_n1600`
-    // at 1.67e6 collisions/s in the same minutes (the project's 2-core VM; docs/RESULTS.md).
-    s.reference_seconds = 452;
-    s.reference_rate = 1.67e6;
+    s.md_grid.replicas = 3;
+    // Not measured yet for these plans: the opening line then says so.
+    s.reference_seconds = 0;
+    s.reference_rate = 0;
   } else if (name == "paper") {
     s.summary =
         "Paper scale: MD runs of 1e5 time units (the first 1e4 skipped) on a 9 x 6 grid of v' and phi_h, "
@@ -65,6 +66,8 @@ ReproduceScale reproduce_scale(const std::string& name) {
     s.md_grid.phi_h = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6};
     s.md_grid.t_end = 1e5;
     s.md_grid.t_skip = 1e4;
+    s.md_grid.replicas = 3;
+    s.md_states.replicas = 10;  // the oscillating run's replicas give the order statistics their step pairs
   } else if (name == "test") {
     s.summary =
         "Test scale: a few seconds of everything (200 spheres, MD runs of 3000 time units, a coarse flux "
@@ -101,6 +104,7 @@ std::string plan_text(const MdSweepSpec& spec) {
   }
   t += fmt::format("\n[run]\nt_end = {:.1f}\nt_skip = {:.1f}\ndt_sample = {:.1f}\n", spec.t_end, spec.t_skip,
                    spec.dt_sample);
+  if (spec.seed != 0) t += fmt::format("seed = {}\n", spec.seed);
   if (spec.snapshot_every > 0) t += fmt::format("\n[md]\nsnapshot_every = {}\n", spec.snapshot_every);
   return t;
 }

@@ -3,6 +3,7 @@
 // the whole report in about ten minutes on two cores, with short MD runs on a coarse grid) and
 // paper (the paper's run lengths and a finer grid: hours on a workstation, or a Slurm job array).
 // The MD runs go through the sweep machinery (plans written from these specs), so they resume.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@ struct MdSweepSpec {
   double t_end = 0, t_skip = 0, dt_sample = 50;
   int N0 = 0;                    // 0: the default (1600)
   int replicas = 1;              // runs per point (sweep.replicas), each with its own seed
+  std::uint64_t seed = 0;        // run.seed of the plan (the master seed the replicas' seeds derive from)
   long long snapshot_every = 0;  // md.snapshot_every (samples); 0: none
 };
 

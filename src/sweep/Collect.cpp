@@ -122,9 +122,9 @@ constexpr StateStyle kStyles[] = {{"ASY", 5, "#d62728"},    {"HOM", 7, "#1f77b4"
 analysis::ReplicaResult replica_of(const nlohmann::json& summary) {
   analysis::ReplicaResult r;
   r.state = summary.value("state", "undecided");
-  if (summary.contains("lifetimes")) {
-    r.complete = summary["lifetimes"].value("complete", std::vector<double>{});
-    r.censored = summary["lifetimes"].value("censored", std::vector<double>{});
+  if (summary.contains("cluster_lifetimes")) {
+    r.complete = summary["cluster_lifetimes"].value("complete", std::vector<double>{});
+    r.censored = summary["cluster_lifetimes"].value("censored", std::vector<double>{});
   }
   if (summary.contains("t_analysed") && summary["t_analysed"].size() == 2)
     r.analysed = summary["t_analysed"][1].get<double>() - summary["t_analysed"][0].get<double>();

@@ -156,6 +156,8 @@ TEST(Clustering, LightSpheresOscillatingOverAnAnchoredHeavyClusterAreDOsc) {
   EXPECT_EQ(s.light->sequence, (std::vector<int>{3, 2}));
   EXPECT_EQ(s.state, State::DOSC) << s.rule;
   EXPECT_EQ(to_string(s.state), "d-OSC");
+  EXPECT_EQ(s.lifetime_series, "light");  // the lifetimes of what oscillates, not of the anchor
+  EXPECT_EQ(s.lifetime_source().episodes.size(), 3u);
   // The same light motion with the heavy spheres spread is not d-OSC: nothing is anchored.
   const auto free = analyse_clustering(two_species({{3, 0}, {0, 0}, {3, 0}, {2, 0}}), from_counts());
   EXPECT_NE(free.state, State::DOSC) << free.rule;
@@ -180,6 +182,7 @@ TEST(Clustering, HomNeedsNeitherSpeciesToCluster) {
   EXPECT_TRUE(heavy_moves.episodes.empty());
   EXPECT_EQ(heavy_moves.heavy->switches, 2);
   EXPECT_EQ(heavy_moves.state, State::OSC) << heavy_moves.rule;
+  EXPECT_EQ(heavy_moves.lifetime_series, "heavy");  // the gas never clusters: the heavy spheres' clusters
   const auto heavy_once = analyse_clustering(two_species({{0, 0}, {0, 2}, {0, 0}}), from_counts());
   EXPECT_EQ(heavy_once.state, State::SLOW) << heavy_once.rule;
 }

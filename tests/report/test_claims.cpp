@@ -1,6 +1,8 @@
 // The claims table's rules: each verdict follows from the data, and flips when the data do.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "report/Claims.hpp"
 
 using namespace granclock::report;
@@ -119,4 +121,17 @@ TEST(Claims, VerdictsStateThePointsAndRunsTheyRestOn) {
   EXPECT_NE(three_states({a, b, c}).found.find("3 points, 12 runs"), std::string::npos);
   c.state = "pending";  // a point with no run complete adds none
   EXPECT_EQ(power_text({a, c}), "2 points, 3 runs");
+}
+
+TEST(Claims, IntervalDecreasesIsAPooledTrendTestThatFlipsWithTheData) {
+  // Two runs whose dwells shrink: S = -10 and -6 (n = 5 and 4), variances 50/3... pooled z < -1.96.
+  const std::vector<std::vector<double>> shrinking{{50, 40, 30, 20, 10}, {9, 7, 5, 3}, {5, 4}};
+  const auto down = interval_decreases(shrinking);
+  EXPECT_EQ(down.verdict, Verdict::Reproduced) << down.found;
+  EXPECT_NE(down.found.find("2 runs"), std::string::npos) << down.found;  // the run of 2 dwells carries no trend
+  std::vector<std::vector<double>> growing = shrinking;
+  for (auto& d : growing) std::reverse(d.begin(), d.end());
+  EXPECT_EQ(interval_decreases(growing).verdict, Verdict::NotReproduced);
+  EXPECT_EQ(interval_decreases({{3, 1, 2, 5, 4}}).verdict, Verdict::NotDetermined);  // no clear trend
+  EXPECT_EQ(interval_decreases({{1, 2}}).verdict, Verdict::NotDetermined);
 }

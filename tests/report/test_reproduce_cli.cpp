@@ -153,9 +153,9 @@ TEST(ReproduceCli, TestScaleReportIsCompleteAndItsClaimsFollowTheData) {
   for (const char* s : {"Fig. 1(a)", "Fig. 1(d)", "Fig. 2(a)", "Fig. 3(a)", "Fig. 3(b)", "claims", "wall time"})
     EXPECT_NE(html.find(s), std::string::npos) << s;
 
-  // The claims table: nine verdicts, read from the data.
+  // The claims table: ten verdicts, read from the data.
   auto v = verdicts(dir);
-  ASSERT_EQ(v.size(), 9u) << read_file(dir / "report.md");
+  ASSERT_EQ(v.size(), 10u) << read_file(dir / "report.md");
 
   // Change the data, redraw without running the MD, and see the verdicts follow. Claim 1: the three
   // states at phi_h = 0.2; claim 4: light spheres first (a sign test over the dissolutions).
@@ -164,6 +164,11 @@ TEST(ReproduceCli, TestScaleReportIsCompleteAndItsClaimsFollowTheData) {
   set_states(dir / "sweeps" / "md_states", -1, 0.8, "HOM", 0, 0);
   set_states(dir / "sweeps" / "md_phase_diagram", 0.2, -1, "HOM", 0, 0);
   ASSERT_EQ(reproduce(dir, "--no-run").status, 0);
+  // Drawn from earlier runs: it says so, with their age, instead of a wall time of its own.
+  const std::string redrawn = read_file(dir / "report.md");
+  EXPECT_NE(redrawn.find("Drawn with `--no-run`"), std::string::npos);
+  EXPECT_NE(redrawn.find("its 11 MD runs finished"), std::string::npos);
+  EXPECT_EQ(redrawn.find("wall time"), std::string::npos);
   v = verdicts(dir);
   EXPECT_EQ(v[1], "reproduced");
   EXPECT_EQ(v[4], "reproduced");                                    // 5 of 5, p = 1/32

@@ -125,11 +125,13 @@ done
 [[ "$state" == idle* ]] || fail "node $NODE not idle after 30 s (state '$state')"
 note "node $NODE is $state"
 
-# Six flux-model runs across states; every key the runs depend on is set here.
+# Six flux-model points across states, two replicas each (an ensemble); every key the runs depend
+# on is set here.
 PLAN="$WORK/plan.toml"
 cat >"$PLAN" <<'EOF'
 [sweep]
 model = "flux"
+replicas = 2
 axes.drive.v_prime = [0.6, 0.85, 1.2]
 axes.gas.phi_h = [0.1, 0.3]
 
@@ -141,7 +143,7 @@ dt_sample = 50.0
 [flux]
 integrator = "rk4"
 dt = 0.5
-noise_K = 0.0
+noise_K = 2.8
 EOF
 
 note "local reference sweep"
@@ -154,18 +156,22 @@ timeout 300 "$EXE" sweep "$PLAN" --out "$WORK/slurm" --slurm --partition granclo
   >"$WORK/submit.log" 2>&1 || fail "submission: $(cat "$WORK/submit.log")"
 t1=$(date +%s%N)
 cat "$WORK/submit.log"
-grep -q -- "--array=0-5" "$WORK/submit.log" || fail "expected a 6-task array"
+grep -q -- "--array=0-11" "$WORK/submit.log" || fail "expected a 12-task array"
 note "array submitted and finished in $(((t1 - t0) / 1000000)) ms"
 "$EXE" sweep "$PLAN" --out "$WORK/slurm" --collect >"$WORK/collect.log" 2>&1 || fail "collect: $(cat "$WORK/collect.log")"
 [[ -s "$WORK/slurm/phase_diagram.png" ]] || fail "no phase_diagram.png"
+[[ -s "$WORK/slurm/phase_diagram_lifetime.png" ]] || fail "no phase_diagram_lifetime.png"
 
 # Same table (the last column, runtime_s, is wall-clock time).
 strip() { sed -E 's/,[^,]*$//' "$1"; }
 diff <(strip "$WORK/local/phase_diagram.csv") <(strip "$WORK/slurm/phase_diagram.csv") ||
   fail "the Slurm table differs from the local one"
-[[ $(wc -l <"$WORK/slurm/phase_diagram.csv") -eq 7 ]] || fail "expected 6 rows"
-ls "$WORK"/slurm/slurm/task-*_{0..5}.out >/dev/null || fail "missing task logs"
-grep -l '"SLURM_ARRAY_TASK_ID"' "$WORK"/slurm/runs/*/complete.json | wc -l | grep -qx 6 ||
+[[ $(wc -l <"$WORK/slurm/phase_diagram.csv") -eq 13 ]] || fail "expected 12 rows"
+# The ensembles (shares, intervals, lifetimes per point) hold no wall time: identical files.
+diff "$WORK/local/phase_diagram_states.csv" "$WORK/slurm/phase_diagram_states.csv" ||
+  fail "the Slurm ensembles differ from the local ones"
+ls "$WORK"/slurm/slurm/task-*_{0..11}.out >/dev/null || fail "missing task logs"
+grep -l '"SLURM_ARRAY_TASK_ID"' "$WORK"/slurm/runs/*/complete.json | wc -l | grep -qx 12 ||
   fail "complete.json does not record the array task"
 note "tables agree"
 

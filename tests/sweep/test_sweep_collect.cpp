@@ -26,7 +26,7 @@ void complete(const RunStore& store, const SweepRun& run, const std::string& sta
   prepare_attempt(d, run);
   nlohmann::json s{{"state", state},        {"switches", state == "OSC" ? 5 : 0}, {"reversal_fraction", nullptr},
                    {"mean_dwell", nullptr}, {"clustered_fraction", 0.5},          {"mean_max_fraction", 0.75}};
-  s["lifetimes"] = {{"complete", lived}, {"censored", cut}};
+  s["cluster_lifetimes"] = {{"series", "all"}, {"complete", lived}, {"censored", cut}};
   s["t_analysed"] = {0.0, 100.0};
   if (state == "OSC") {
     s["reversal_fraction"] = 0.25;
