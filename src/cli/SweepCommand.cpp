@@ -11,6 +11,7 @@
 #include "sweep/Collect.hpp"
 #include "sweep/LocalRunner.hpp"
 #include "sweep/Plan.hpp"
+#include "sweep/Refine.hpp"
 #include "sweep/RunStore.hpp"
 #include "sweep/Slurm.hpp"
 
@@ -33,7 +34,8 @@ struct SweepOptions {
   bool dry_run = false;
   bool wait = false;
   int task = -1;
-  int chunk = 0;  // 0: sweep.chunk of the plan
+  int chunk = 0;       // 0: sweep.chunk of the plan
+  std::string refine;  // AXIS:STEP: bisect where neighbouring majorities differ
   SlurmOptions slurm_opt;
 };
 
@@ -190,10 +192,31 @@ void run_slurm(const SweepOptions& o, const SweepPlan& plan, const std::vector<S
     if (store.status(r) != RunStatus::Complete) throw std::runtime_error("the job array left runs not complete");
 }
 
+// Rounds of local runs and refinement until no neighbours with different majorities are more than
+// STEP apart; each round's points are recorded before they run, so a stopped refinement resumes.
+void run_refine(const SweepOptions& o, const SweepPlan& plan, const RunStore& store, LocalOptions lo) {
+  const RefineSpec spec = parse_refine(o.refine, plan);
+  for (int round = 0;; ++round) {
+    const auto runs = all_runs(plan, store);
+    store.write_manifest(plan, runs);
+    fmt::print(stderr, "sweep: refine round {}: {} runs ({} points x {} replicas)\n", round, runs.size(),
+               runs.size() / static_cast<std::size_t>(plan.replicas), plan.replicas);
+    finish_local(plan, runs, store, run_local(plan, runs, store, lo));
+    const auto fresh = refinement_points(plan, runs, point_majorities(runs, store), spec);
+    if (fresh.empty()) {
+      fmt::print("refined along {} down to {:g}: {} points\n", plan.axes[static_cast<std::size_t>(spec.axis)].key,
+                 spec.step, runs.size() / static_cast<std::size_t>(plan.replicas));
+      run_collect(o, plan, runs, store);
+      return;
+    }
+    add_refined_points(plan, store, fresh);
+  }
+}
+
 void run_sweep(const SweepOptions& o, const CLI::App& app) {
   const SweepPlan plan = adapt_command(load_plan(o.plan_file), app);
-  const auto runs = expand_plan(plan);
   const RunStore store(o.out_dir);
+  const auto runs = all_runs(plan, store);  // the plan's points and those a refinement added
   const fs::path exe = self_executable();
   if (o.collect) return run_collect(o, plan, runs, store);
   if (o.status) return run_status(plan, runs, store);
@@ -218,10 +241,14 @@ void run_sweep(const SweepOptions& o, const CLI::App& app) {
     if (finish_local(plan, mine, store, r) != 0) throw std::runtime_error("task incomplete");
     return;
   }
-  check_model(plan, app);
-  store.write_manifest(plan, runs);
   lo.jobs = o.jobs > 0 ? o.jobs : available_cpus();
   lo.redraw = ::isatty(STDERR_FILENO) != 0;
+  if (!o.refine.empty()) {
+    check_model(plan, app);
+    return run_refine(o, plan, store, lo);
+  }
+  check_model(plan, app);
+  store.write_manifest(plan, runs);
   fmt::print(stderr, "sweep: {} runs ({} points x {} replicas) of '{}' in {} on {} worker(s)\n", runs.size(),
              point_count(plan), plan.replicas, plan.model, store.dir().string(), lo.jobs);
   const auto r = run_local(plan, runs, store, lo);
@@ -246,6 +273,9 @@ void register_sweep_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--retry-failed", o->retry_failed, "also redo runs whose last attempt failed");
   auto* collect = cmd->add_flag("--collect", o->collect, "gather complete runs into phase_diagram.csv and draw it");
+  auto* refine = cmd->add_option("--refine", o->refine,
+                                 "AXIS:STEP: run locally, then bisect along the numeric AXIS between neighbouring "
+                                 "points whose majority states differ, round after round, down to STEP (resumable)");
   cmd->add_flag("--no-plot", o->no_plot, "collect the tables only, no figure");
   auto* status = cmd->add_flag("--status", o->status, "count complete / failed / pending runs and show failures");
   auto* slurm = cmd->add_flag("--slurm", o->slurm, "write DIR/sweep.sbatch (a job array) and submit it with sbatch");
@@ -264,6 +294,7 @@ void register_sweep_command(CLI::App& app) {
   collect->excludes(status)->excludes(slurm)->excludes(task);
   status->excludes(slurm)->excludes(task);
   slurm->excludes(task);
+  refine->excludes(collect)->excludes(status)->excludes(slurm)->excludes(task);
   cmd->callback([o, &app] { run_sweep(*o, app); });
 }
 

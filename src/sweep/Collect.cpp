@@ -187,15 +187,13 @@ std::string states_table(const SweepPlan& plan, const std::vector<PointSummary>&
   return t;
 }
 
-// The smallest gap between neighbouring values of an axis, in axis units (the span if one value).
-double smallest_step(const SweepPlan& plan, const PlotAxis& ax, const Span& span) {
-  if (ax.axis < 0) return span.hi - span.lo;
-  std::vector<double> v;
-  for (const auto& x : plan.axes[static_cast<std::size_t>(ax.axis)].values) v.push_back(ax.position(plan, x));
+// The smallest gap between neighbouring positions of the points along one axis (the span if all
+// share one): refined points sit between the plan's values.
+double smallest_step(std::vector<double> v, const Span& span) {
   std::sort(v.begin(), v.end());
   double step = span.hi - span.lo;
   for (std::size_t i = 1; i < v.size(); ++i)
-    if (v[i] > v[i - 1]) step = std::min(step, v[i] - v[i - 1]);
+    if (v[i] > v[i - 1] + 1e-12 * step) step = std::min(step, v[i] - v[i - 1]);
   return step;
 }
 
@@ -221,7 +219,7 @@ constexpr int kWidth = 1000, kHeight = 700;
 constexpr double kPlotWidth = 0.68 * kWidth, kPlotHeight = 0.78 * kHeight;  // the area inside the borders, about
 
 std::string common_header(const SweepPlan& plan, const Layout& l, const std::string& title) {
-  std::string body = "set datafile separator ','\nset grid\nset key outside right top box\n";
+  std::string body = "set datafile separator ','\nset grid\nset key outside right top box width 2\n";
   body += fmt::format("set title {} noenhanced\n", gnuplot_string(title));
   body += fmt::format("set xlabel {} noenhanced\n",
                       gnuplot_string(l.xi >= 0 ? axis_title(plan.axes[std::size_t(l.xi)].key) : ""));
@@ -365,8 +363,9 @@ CollectResult collect(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
   // Pies of a size that fits the grid on the figure: a fraction of the smaller step, in pixels.
   const Span sx = span_of(plan, l.px), sy = span_of(plan, l.py);
   const double px_per_x = kPlotWidth / (sx.hi - sx.lo), px_per_y = kPlotHeight / (sy.hi - sy.lo);
-  const double r_px =
-      0.42 * std::min(smallest_step(plan, l.px, sx) * px_per_x, smallest_step(plan, l.py, sy) * px_per_y);
+  std::vector<double> xs, ys;
+  for (const auto& p : points) xs.push_back(p.x), ys.push_back(p.y);
+  const double r_px = 0.42 * std::min(smallest_step(xs, sx) * px_per_x, smallest_step(ys, sy) * px_per_y);
   write_file_atomic(dir / kWedgesFile, wedges_table(points, std::min(r_px, 60.0) / px_per_x));
 
   if (!plot) return res;

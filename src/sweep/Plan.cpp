@@ -253,20 +253,29 @@ std::size_t point_count(const SweepPlan& plan) {
 
 std::vector<SweepRun> expand_plan(const SweepPlan& plan) {
   const std::size_t points = point_count(plan);
-  const KeySpec* seed_key = find_key("run.seed");
-  std::vector<SweepRun> runs;
-  runs.reserve(points * static_cast<std::size_t>(plan.replicas));
-  std::set<std::string> ids;
+  std::vector<std::vector<ConfigValue>> values(points, std::vector<ConfigValue>(plan.axes.size()));
   for (std::size_t p = 0; p < points; ++p) {
-    Config point_cfg = plan.base;
-    std::vector<ConfigValue> values(plan.axes.size());
     std::size_t rest = p;  // mixed-radix digits of p, last axis fastest
     for (std::size_t a = plan.axes.size(); a-- > 0;) {
       const auto& axis = plan.axes[a];
-      values[a] = axis.values[rest % axis.values.size()];
+      values[p][a] = axis.values[rest % axis.values.size()];
       rest /= axis.values.size();
-      assign(point_cfg, *find_key(axis.key), values[a]);
     }
+  }
+  return expand_points(plan, values, 0);
+}
+
+std::vector<SweepRun> expand_points(const SweepPlan& plan, const std::vector<std::vector<ConfigValue>>& points,
+                                    int first_point) {
+  const KeySpec* seed_key = find_key("run.seed");
+  std::vector<SweepRun> runs;
+  runs.reserve(points.size() * static_cast<std::size_t>(plan.replicas));
+  std::set<std::string> ids;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const int p = first_point + static_cast<int>(k);
+    const auto& values = points[k];
+    Config point_cfg = plan.base;
+    for (std::size_t a = 0; a < plan.axes.size(); ++a) assign(point_cfg, *find_key(plan.axes[a].key), values[a]);
     try {
       validate(point_cfg);
     } catch (const ConfigError& e) {
@@ -278,8 +287,8 @@ std::vector<SweepRun> expand_plan(const SweepPlan& plan) {
     const std::uint64_t h = point_hash(plan.model, point_cfg);
     for (int r = 0; r < plan.replicas; ++r) {
       SweepRun run;
-      run.index = static_cast<int>(p) * plan.replicas + r;
-      run.point = static_cast<int>(p);
+      run.index = p * plan.replicas + r;
+      run.point = p;
       run.replica = r;
       run.axis_values = values;
       run.seed = replica_seed(h, r);

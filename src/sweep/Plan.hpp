@@ -57,6 +57,9 @@ struct SweepRun {
 
 // All runs, in index order. Throws ConfigError when a combination of values is invalid.
 [[nodiscard]] std::vector<SweepRun> expand_plan(const SweepPlan& plan);
+// The runs of the given points (one value per axis each), numbered from first_point (refinement).
+[[nodiscard]] std::vector<SweepRun> expand_points(const SweepPlan& plan,
+                                                  const std::vector<std::vector<ConfigValue>>& points, int first_point);
 [[nodiscard]] std::size_t point_count(const SweepPlan& plan);
 
 // Text of an axis value for tables and messages: numbers as shortest round-trip text, strings bare.

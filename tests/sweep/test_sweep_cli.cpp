@@ -251,6 +251,47 @@ TEST(SweepCli, BadPlansExitWithStatus2AndNameTheKey) {
   EXPECT_EQ(run({"sweep", plan, "--out", (tmp / "o").string(), "--collect", "--slurm"}, tmp).exit_status, 2);
 }
 
+TEST(SweepCli, RefineBisectsTheStateBoundaryAndResumesWithoutRedoingRuns) {
+  TempDir tmp;
+  // The deterministic flux model at phi_h = 0.2: ASY at v' = 0.5, not ASY at 0.9 (docs/FLUX_MODEL.md).
+  const auto plan = write_text(tmp / "p.toml", R"([sweep]
+model = "flux"
+axes.drive.v_prime = [0.5, 0.9]
+[gas]
+phi_h = 0.2
+[run]
+t_end = 40000.0
+t_skip = 10000.0
+)")
+                        .string();
+  const auto out = tmp / "out";
+  const auto r = run({"sweep", plan, "--out", out.string(), "--refine", "drive.v_prime:0.1", "-j", "2"}, tmp);
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  // 0.5 | 0.9 -> 0.7 -> one of 0.6 / 0.8: three rounds of points, each boundary 0.1 wide at the end.
+  const auto refined = slurp(out / "refined_points.csv");
+  EXPECT_EQ(refined.rfind("drive.v_prime\n0.7\n", 0), 0u) << refined;
+  const int runs = count_files(out / "runs", "complete.json");
+  EXPECT_EQ(runs, 4);
+  const auto table = slurp(out / "phase_diagram.csv");
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 1 + runs);  // refined points are collected
+  // Run again: nothing new runs (every history has one start), and --collect alone sees them too.
+  const auto again = run({"sweep", plan, "--out", out.string(), "--refine", "drive.v_prime:0.1"}, tmp);
+  ASSERT_EQ(again.exit_status, 0) << again.output;
+  for (const auto& d : fs::directory_iterator(out / "runs")) {
+    const auto history = slurp(d.path() / "history.log");
+    std::size_t starts = 0;
+    for (auto pos = history.find(" start "); pos != std::string::npos; pos = history.find(" start ", pos + 1)) ++starts;
+    EXPECT_EQ(starts, 1u) << d.path();
+  }
+  ASSERT_EQ(run({"sweep", plan, "--out", out.string(), "--collect", "--no-plot"}, tmp).exit_status, 0);
+  EXPECT_EQ(slurp(out / "phase_diagram.csv"), table);
+  // Bad refinements name the option: exit status 2.
+  const auto bad = run({"sweep", plan, "--out", out.string(), "--refine", "gas.phi_h:0.1"}, tmp);
+  EXPECT_EQ(bad.exit_status, 2);
+  EXPECT_NE(bad.output.find("not a numeric axis of the plan (numeric axes: drive.v_prime)"), std::string::npos)
+      << bad.output;
+}
+
 TEST(SweepCli, FailedRunsAreReportedWithLogAndExitStatus) {
   TempDir tmp;
   const auto plan = write_text(tmp / "plan.toml", R"([sweep]
