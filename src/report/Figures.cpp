@@ -202,7 +202,10 @@ FigureFiles lifetime_figure(const fs::path& report_dir, const std::string& stem,
       vmin - 0.05, vmax + 0.05, gnuplot_quoted(title));
   std::string plots;
   const auto add = [&](const std::string& p) { plots += (plots.empty() ? "plot " : ", \\\n     ") + p; };
-  if (any_life) add(fmt::format("'{}' skip 1 using 1:2:3 with points pt 5 ps 3 lc palette title 'lifetime'", data));
+  // Colour: the estimate, or its lower bound where no cluster ended (those also get a triangle).
+  if (any_life || any_beyond)
+    add(fmt::format("'{}' skip 1 using 1:2:($3 == $3 ? $3 : $4) with points pt 5 ps 3 lc palette title 'lifetime'",
+                    data));
   if (any_beyond)
     add(
         fmt::format("'{}' skip 1 using ($9 == 1 ? $1 : NaN):2 with points pt 8 ps 2.5 lw 2 lc rgb 'black' "

@@ -668,9 +668,10 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
   doc.figure(lifetime_figure(dir, "fig1d_lifetimes", ensembles, "MD: mean cluster lifetime over all replicas"),
              "Fig. 1(d), second panel. The mean lifetime of the MD's clusters (from the first sample above f_c to the "
              "first below f_dissolve), estimated per point from the clusters of all its replicas: the exponential "
-             "maximum-likelihood estimate with the clusters cut by the start or end of a run as censored. A triangle "
-             "marks a point where the lifetime exceeds a run (no cluster ended, or the 95 % lower bound is longer "
-             "than a run): there \"ASY\" only says that no change was seen.");
+             "maximum-likelihood estimate with the clusters cut by the start or end of a run as censored (colour; "
+             "where no cluster ended, its 95 % lower bound). A triangle marks a point where the lifetime exceeds a "
+             "run (no cluster ended, or the 95 % lower bound is longer than a run): there \"ASY\" only says that no "
+             "change was seen.");
   ensemble_table(doc, ensembles);
   undecided_section(doc, d);
 

@@ -37,21 +37,23 @@ ReproduceScale reproduce_scale(const std::string& name) {
   if (name == "quick") {
     s.summary =
         "Quick scale: the three states at phi_h = 0.2 as 3 replicas of 4e4 time units each, the phase diagram as "
-        "3 replicas of 2e4 at 3 x 3 further points (phi_h = 0.1, 0.3, 0.6), instead of the paper's 1e5 and more; "
+        "3 replicas of 1.6e4 at 3 x 3 further points (phi_h = 0.1, 0.3, 0.6), instead of the paper's 1e5 and more; "
         "a v' step of 0.05 for the flux model. Cluster lifetimes of 1e4 and more show here as SLOW (one change) "
-        "or ASY; `--scale paper` runs the full lengths.";
+        "or ASY, and verdicts that need more switches come out not determined; `--scale paper` runs the full "
+        "lengths.";
     s.md_states.t_end = 4e4;
     s.md_states.t_skip = 5e3;
     s.md_states.snapshot_every = 5;
     s.md_states.replicas = 3;
     s.md_grid.v_prime = {0.6, 0.65, 0.8};
     s.md_grid.phi_h = {0.1, 0.3, 0.6};  // phi_h = 0.2: the states sweep
-    s.md_grid.t_end = 2e4;
-    s.md_grid.t_skip = 5e3;
+    s.md_grid.t_end = 1.6e4;
+    s.md_grid.t_skip = 4e3;
     s.md_grid.replicas = 3;
-    // Not measured yet for these plans: the opening line then says so.
-    s.reference_seconds = 0;
-    s.reference_rate = 0;
+    // 7 min 46 s on 2 workers, 2026-12-20 22:05 UTC, with `granclock bench --case hs_periodic_n1600`
+    // at 1.68e6 collisions/s just before (the project's 2-core VM; docs/RESULTS.md).
+    s.reference_seconds = 466;
+    s.reference_rate = 1.68e6;
   } else if (name == "paper") {
     s.summary =
         "Paper scale: MD runs of 1e5 time units (the first 1e4 skipped) on a 9 x 6 grid of v' and phi_h, "

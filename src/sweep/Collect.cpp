@@ -290,9 +290,12 @@ std::string lifetime_body(const SweepPlan& plan, const Layout& l, const std::vec
   const bool any_none = std::any_of(points.begin(), points.end(), [](const PointSummary& p) {
     return p.ensemble.lifetime.completed + p.ensemble.lifetime.censored == 0;
   });
-  if (any_life)
-    add(fmt::format("'{}' skip 1 using {}:{}:{} with points pt 5 ps 5 lc palette title 'lifetime (colour)'",
-                    kStatesFile, x, x + 1, life));
+  // Colour: the estimate, or its lower bound where no cluster ended (those also get a triangle).
+  if (any_life || any_beyond)
+    add(
+        fmt::format("'{}' skip 1 using {}:{}:(valid({}) ? ${} : ${}) with points pt 5 ps 5 lc palette title "
+                    "'lifetime (colour)'",
+                    kStatesFile, x, x + 1, life, life, life + 1));
   if (any_beyond)
     add(
         fmt::format("'{}' skip 1 using (${} == 1 ? ${} : NaN):{} with points pt 8 ps 3 lw 2 lc rgb 'black' "
