@@ -1,6 +1,8 @@
 #include "analysis/Ensemble.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <map>
 
 namespace granclock::analysis {
@@ -8,6 +10,11 @@ namespace granclock::analysis {
 const std::vector<std::string>& state_names() {
   static const std::vector<std::string> names{"ASY", "HOM", "OSC", "d-OSC", "SLOW", "undecided"};
   return names;
+}
+
+double shown_lifetime(const EnsemblePoint& e) {
+  const double v = std::isfinite(e.lifetime.mean) ? e.lifetime.mean : e.lifetime.ci.lo;
+  return v > 0 && std::isfinite(v) ? v : std::numeric_limits<double>::quiet_NaN();
 }
 
 std::string majority_state(const std::vector<std::string>& states) {

@@ -38,6 +38,10 @@ struct EnsemblePoint {
   bool lifetime_beyond_run = false;
 };
 
+// The lifetime a figure colours a point by: the estimate, or its lower bound where no cluster
+// ended; NaN where neither is positive (no cluster, or clusters of no duration).
+[[nodiscard]] double shown_lifetime(const EnsemblePoint& e);
+
 // The state more than half of `states` have, else "undecided".
 [[nodiscard]] std::string majority_state(const std::vector<std::string>& states);
 

@@ -176,16 +176,16 @@ FigureFiles phase_diagrams_figure(const fs::path& report_dir, const std::string&
 FigureFiles lifetime_figure(const fs::path& report_dir, const std::string& stem,
                             const std::vector<LifetimePoint>& points, const std::string& title) {
   const std::string data = stem + ".csv";
-  std::string csv = "v_prime,phi_h,lifetime,lifetime_lo,lifetime_hi,complete,censored,run_length,beyond_run\n";
+  std::string csv = "v_prime,phi_h,lifetime,lifetime_lo,lifetime_hi,complete,censored,run_length,beyond_run,shown\n";
   const auto num = [](double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string("NaN"); };
   bool any_life = false, any_beyond = false, any_none = false;
   double vmin = 0.3, vmax = 1.5;
   for (const auto& p : points) {
     const auto& e = p.ensemble;
-    csv += fmt::format("{},{},{},{},{},{},{},{},{}\n", p.v_prime, p.phi_h, num(e.lifetime.mean), num(e.lifetime.ci.lo),
-                       num(e.lifetime.ci.hi), e.lifetime.completed, e.lifetime.censored, e.run_length,
-                       e.lifetime_beyond_run ? 1 : 0);
-    any_life = any_life || std::isfinite(e.lifetime.mean);
+    csv += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", p.v_prime, p.phi_h, num(e.lifetime.mean),
+                       num(e.lifetime.ci.lo), num(e.lifetime.ci.hi), e.lifetime.completed, e.lifetime.censored,
+                       e.run_length, e.lifetime_beyond_run ? 1 : 0, num(analysis::shown_lifetime(e)));
+    any_life = any_life || std::isfinite(analysis::shown_lifetime(e));
     any_beyond = any_beyond || e.lifetime_beyond_run;
     any_none = any_none || e.lifetime.completed + e.lifetime.censored == 0;
     vmin = std::min(vmin, p.v_prime);
@@ -203,8 +203,8 @@ FigureFiles lifetime_figure(const fs::path& report_dir, const std::string& stem,
   std::string plots;
   const auto add = [&](const std::string& p) { plots += (plots.empty() ? "plot " : ", \\\n     ") + p; };
   // Colour: the estimate, or its lower bound where no cluster ended (those also get a triangle).
-  if (any_life || any_beyond)
-    add(fmt::format("'{}' skip 1 using 1:2:($3 == $3 ? $3 : $4) with points pt 5 ps 3 lc palette title 'lifetime'",
+  if (any_life)
+    add(fmt::format("'{}' skip 1 using ($10 == $10 ? $1 : NaN):2:10 with points pt 5 ps 3 lc palette title 'lifetime'",
                     data));
   if (any_beyond)
     add(

@@ -173,16 +173,17 @@ std::string states_table(const SweepPlan& plan, const std::vector<PointSummary>&
   for (const auto& a : plan.axes) t.append(",").append(csv_field(a.key));
   t += ",x,y,state,votes,replicas_complete,significant";
   for (const auto& name : analysis::state_names()) t += fmt::format(",n_{0},frac_{0},lo_{0},hi_{0}", name);
-  t += ",lifetime,lifetime_lo,lifetime_hi,lifetimes_complete,lifetimes_censored,run_length,lifetime_beyond_run\n";
+  t += ",lifetime,lifetime_lo,lifetime_hi,lifetimes_complete,lifetimes_censored,run_length,lifetime_beyond_run,"
+       "lifetime_shown\n";
   for (const auto& p : points) {
     const auto& e = p.ensemble;
     t += std::to_string(p.first->point);
     for (const auto& v : p.first->axis_values) t.append(",").append(csv_field(value_text(v)));
     t += fmt::format(",{},{},{},{},{},{}", p.x, p.y, e.majority, e.majority_runs, e.replicas, e.significant ? 1 : 0);
     for (const auto& sh : e.shares) t += fmt::format(",{},{},{},{}", sh.runs, sh.fraction, sh.ci.lo, sh.ci.hi);
-    t += fmt::format(",{},{},{},{},{},{},{}\n", number_or_empty(e.lifetime.mean), number_or_empty(e.lifetime.ci.lo),
+    t += fmt::format(",{},{},{},{},{},{},{},{}\n", number_or_empty(e.lifetime.mean), number_or_empty(e.lifetime.ci.lo),
                      number_or_empty(e.lifetime.ci.hi), e.lifetime.completed, e.lifetime.censored, e.run_length,
-                     e.lifetime_beyond_run ? 1 : 0);
+                     e.lifetime_beyond_run ? 1 : 0, number_or_empty(analysis::shown_lifetime(e)));
   }
   return t;
 }
@@ -283,19 +284,20 @@ std::string lifetime_body(const SweepPlan& plan, const Layout& l, const std::vec
   const int life = x + 6 + 4 * static_cast<int>(analysis::state_names().size());
   std::string plots;
   const auto add = [&](const std::string& p) { plots += (plots.empty() ? "plot " : ", \\\n     ") + p; };
-  const bool any_life = std::any_of(points.begin(), points.end(),
-                                    [](const PointSummary& p) { return std::isfinite(p.ensemble.lifetime.mean); });
+  const bool any_life = std::any_of(points.begin(), points.end(), [](const PointSummary& p) {
+    return std::isfinite(analysis::shown_lifetime(p.ensemble));
+  });
   const bool any_beyond =
       std::any_of(points.begin(), points.end(), [](const PointSummary& p) { return p.ensemble.lifetime_beyond_run; });
   const bool any_none = std::any_of(points.begin(), points.end(), [](const PointSummary& p) {
     return p.ensemble.lifetime.completed + p.ensemble.lifetime.censored == 0;
   });
   // Colour: the estimate, or its lower bound where no cluster ended (those also get a triangle).
-  if (any_life || any_beyond)
+  if (any_life)
     add(
-        fmt::format("'{}' skip 1 using {}:{}:(valid({}) ? ${} : ${}) with points pt 5 ps 5 lc palette title "
+        fmt::format("'{}' skip 1 using (valid({}) ? ${} : NaN):{}:{} with points pt 5 ps 5 lc palette title "
                     "'lifetime (colour)'",
-                    kStatesFile, x, x + 1, life, life, life + 1));
+                    kStatesFile, life + 7, x, x + 1, life + 7));
   if (any_beyond)
     add(
         fmt::format("'{}' skip 1 using (${} == 1 ? ${} : NaN):{} with points pt 8 ps 3 lw 2 lc rgb 'black' "

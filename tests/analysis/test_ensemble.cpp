@@ -75,3 +75,13 @@ TEST(Ensemble, LifetimesPoolAllReplicasAndSayWhenTheyExceedTheRun) {
   EXPECT_EQ(hom.lifetime.completed + hom.lifetime.censored, 0);
   EXPECT_FALSE(hom.lifetime_beyond_run);
 }
+
+TEST(Ensemble, AFigureColoursByTheEstimateOrItsLowerBoundAndNeverByZero) {
+  EXPECT_DOUBLE_EQ(shown_lifetime(summarise_ensemble({{"OSC", {10, 20}, {}, 100}})), 15.0);
+  const auto cut = summarise_ensemble({{"ASY", {}, {100}, 100}});
+  EXPECT_DOUBLE_EQ(shown_lifetime(cut), cut.lifetime.ci.lo);
+  EXPECT_GT(shown_lifetime(cut), 0);
+  // No cluster, or a cluster seen at the last sample only (duration 0): nothing a log scale can show.
+  EXPECT_TRUE(std::isnan(shown_lifetime(summarise_ensemble({{"HOM", {}, {}, 100}}))));
+  EXPECT_TRUE(std::isnan(shown_lifetime(summarise_ensemble({{"SLOW", {}, {0.0}, 100}}))));
+}

@@ -181,6 +181,20 @@ TEST(SweepCollect, SharesCarryWilsonIntervalsAndOnlyANearUnanimousMajorityIsSign
   EXPECT_NE(slurp(tmp / "phase_diagram_lifetime.svg").find("exceeds the run"), std::string::npos);
 }
 
+TEST(SweepCollect, LifetimeFigureIsDrawnWhenNoPointHasALifetimeToColour) {
+  // Only HOM (no cluster) and a cluster of no duration: a log colour scale has nothing to show,
+  // and the figure must still be drawn (gnuplot refuses an all-undefined or non-positive plot).
+  TempDir tmp;
+  const auto plan = parse_plan("[sweep]\nmodel = \"flux\"\naxes.drive.v_prime = [0.5, 1.0]\n", "p");
+  const auto runs = expand_plan(plan);
+  const RunStore store(tmp.path());
+  complete(store, runs[0], "HOM", 1);
+  complete(store, runs[1], "SLOW", 1, {}, {0.0});
+  const auto res = collect(plan, runs, store, true);
+  ASSERT_TRUE(res.plotted) << res.plot_note;
+  EXPECT_TRUE(fs::exists(tmp / "phase_diagram_lifetime.png"));
+}
+
 TEST(SweepCollect, CollectingTwiceGivesTheSameTable) {
   TempDir tmp;
   const auto plan = parse_plan(kPlan, "p.toml");
