@@ -24,6 +24,7 @@
 #include "report/ReproduceReport.hpp"
 #include "sweep/LocalRunner.hpp"
 #include "sweep/Plan.hpp"
+#include "sweep/Refine.hpp"
 #include "sweep/RunStore.hpp"
 #include "sweep/Slurm.hpp"
 
@@ -121,8 +122,8 @@ std::vector<report::RunResult> md_sweep(const fs::path& dir, const report::MdSwe
   const std::string text = report::plan_text(spec);
   write_file_atomic(plan_file, text);
   const auto plan = sweep::parse_plan(text, plan_file.string());
-  const auto runs = sweep::expand_plan(plan);
   const sweep::RunStore store(dir / "sweeps" / spec.name);
+  auto runs = sweep::all_runs(plan, store);  // with the points a refinement added before
   const fs::path exe = sweep::self_executable();
   if (o.slurm && !o.no_run) {
     // Through `granclock sweep --slurm`, so the job array is the sweep machinery's own.
@@ -142,11 +143,23 @@ std::vector<report::RunResult> md_sweep(const fs::path& dir, const report::MdSwe
     lo.jobs = jobs;
     lo.redraw = ::isatty(STDERR_FILENO) != 0;
     lo.label = "reproduce: " + spec.name;
-    const auto r = sweep::run_local(plan, runs, store, lo);
-    if (r.signal) stopped(r.signal);
-    if (r.failed > 0 || r.failed_before > 0) {
-      fmt::print(stderr, "reproduce: {} run(s) of {} failed (see {}); the report shows the others\n",
-                 r.failed + r.failed_before, spec.name, store.dir().string());
+    // With refine_v_step: rounds of bisection in v' where neighbouring majorities differ (sweep --refine).
+    for (int round = 0;; ++round) {
+      const auto r = sweep::run_local(plan, runs, store, lo);
+      if (r.signal) stopped(r.signal);
+      if (r.failed > 0 || r.failed_before > 0) {
+        fmt::print(stderr, "reproduce: {} run(s) of {} failed (see {}); the report shows the others\n",
+                   r.failed + r.failed_before, spec.name, store.dir().string());
+      }
+      if (spec.refine_v_step <= 0) break;
+      const auto refine = sweep::parse_refine(fmt::format("drive.v_prime:{}", spec.refine_v_step), plan);
+      const auto fresh = sweep::refinement_points(plan, runs, sweep::point_majorities(runs, store), refine);
+      if (fresh.empty()) break;
+      fmt::print(stderr, "reproduce: {}: refine round {}: {} new point(s) in v' (down to {:g})\n", spec.name, round + 1,
+                 fresh.size(), spec.refine_v_step);
+      sweep::add_refined_points(plan, store, fresh);
+      runs = sweep::all_runs(plan, store);
+      store.write_manifest(plan, runs);
     }
   }
   std::vector<report::RunResult> out;

@@ -56,8 +56,9 @@ ReproduceScale reproduce_scale(const std::string& name) {
     s.reference_rate = 1.68e6;
   } else if (name == "paper") {
     s.summary =
-        "Paper scale: MD runs of 1e5 time units (the first 1e4 skipped) on a 9 x 6 grid of v' and phi_h, "
-        "a v' step of 0.025 for the flux model.";
+        "Paper scale: MD runs of 1e5 time units (the first 1e4 skipped) on a 9 x 6 grid of v' and phi_h, 3 "
+        "replicas per point, the grid refined in v' down to 0.0125 wherever neighbouring points differ in state; "
+        "10 replicas of each of the three states; a v' step of 0.025 for the flux model.";
     s.flux_v_per_unit = 40;
     s.md_states.t_end = 1e5;
     s.md_states.t_skip = 1e4;
@@ -69,7 +70,8 @@ ReproduceScale reproduce_scale(const std::string& name) {
     s.md_grid.t_end = 1e5;
     s.md_grid.t_skip = 1e4;
     s.md_grid.replicas = 3;
-    s.md_states.replicas = 10;  // the oscillating run's replicas give the order statistics their step pairs
+    s.md_grid.refine_v_step = 0.0125;  // resolves the OSC window (one column of the 0.05 grid before)
+    s.md_states.replicas = 10;         // the oscillating run's replicas give the order statistics their step pairs
   } else if (name == "test") {
     s.summary =
         "Test scale: a few seconds of everything (200 spheres, MD runs of 3000 time units, a coarse flux "
@@ -86,7 +88,8 @@ ReproduceScale reproduce_scale(const std::string& name) {
     s.md_states.snapshot_every = 10;
     s.md_grid.v_prime = {0.6, 0.8};
     s.md_grid.phi_h = {0.2, 0.6};
-    s.md_grid.replicas = 2;  // exercises the ensembles (pies, shares)
+    s.md_grid.replicas = 2;         // exercises the ensembles (pies, shares)
+    s.md_grid.refine_v_step = 0.1;  // and the refinement: 0.7 between 0.6 and 0.8 where they differ
   } else {
     throw ConfigError(fmt::format("--scale {}: unknown (known: quick, paper, test)", name));
   }

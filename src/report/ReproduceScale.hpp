@@ -18,6 +18,7 @@ struct MdSweepSpec {
   int N0 = 0;                    // 0: the default (1600)
   int replicas = 1;              // runs per point (sweep.replicas), each with its own seed
   std::uint64_t seed = 0;        // run.seed of the plan (the master seed the replicas' seeds derive from)
+  double refine_v_step = 0;      // > 0: bisect in v' where neighbouring majorities differ, down to this
   long long snapshot_every = 0;  // md.snapshot_every (samples); 0: none
 };
 

@@ -153,6 +153,10 @@ TEST(ReproduceCli, TestScaleReportIsCompleteAndItsClaimsFollowTheData) {
   for (const char* s : {"Fig. 1(a)", "Fig. 1(d)", "Fig. 2(a)", "Fig. 3(a)", "Fig. 3(b)", "claims", "wall time"})
     EXPECT_NE(html.find(s), std::string::npos) << s;
 
+  // The grid was refined in v' (test scale: step 0.1) where neighbouring majorities differ.
+  EXPECT_EQ(read_file(dir / "sweeps" / "md_phase_diagram" / "refined_points.csv"),
+            "drive.v_prime,gas.phi_h\n0.7,0.2\n0.7,0.6\n");
+
   // The claims table: ten verdicts, read from the data.
   auto v = verdicts(dir);
   ASSERT_EQ(v.size(), 10u) << read_file(dir / "report.md");
@@ -167,7 +171,7 @@ TEST(ReproduceCli, TestScaleReportIsCompleteAndItsClaimsFollowTheData) {
   // Drawn from earlier runs: it says so, with their age, instead of a wall time of its own.
   const std::string redrawn = read_file(dir / "report.md");
   EXPECT_NE(redrawn.find("Drawn with `--no-run`"), std::string::npos);
-  EXPECT_NE(redrawn.find("its 11 MD runs finished"), std::string::npos);
+  EXPECT_NE(redrawn.find("its 15 MD runs finished"), std::string::npos);  // 3 states, 8 grid, 4 refined
   EXPECT_EQ(redrawn.find("wall time"), std::string::npos);
   v = verdicts(dir);
   EXPECT_EQ(v[1], "reproduced");
