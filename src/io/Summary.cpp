@@ -84,6 +84,18 @@ nlohmann::json clustering_json(const analysis::ClusteringSummary& s) {
   return j;
 }
 
+analysis::ReplicaResult replica_result(const nlohmann::json& summary) {
+  analysis::ReplicaResult r;
+  r.state = summary.value("state", "undecided");
+  if (summary.contains("cluster_lifetimes")) {
+    r.complete = summary["cluster_lifetimes"].value("complete", std::vector<double>{});
+    r.censored = summary["cluster_lifetimes"].value("censored", std::vector<double>{});
+  }
+  const auto t = summary.value("t_analysed", std::vector<double>{});
+  if (t.size() == 2) r.analysed = t[1] - t[0];
+  return r;
+}
+
 nlohmann::json dissolutions_json(const std::vector<analysis::Dissolution>& list) {
   const auto num = [](double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); };
   auto entries = nlohmann::json::array();

@@ -15,6 +15,7 @@
 #include "analysis/Ensemble.hpp"
 #include "analysis/Statistics.hpp"
 #include "io/ConfigFile.hpp"
+#include "io/Summary.hpp"
 #include "render/CellRender.hpp"
 #include "render/XyzSnapshot.hpp"
 #include "report/Figures.hpp"
@@ -292,19 +293,6 @@ void beyond_section(Document& doc, const fs::path& dir, const ReproduceData& d) 
   doc.table({"model", "oscillating v' at φ_h = 0.2 (each on its own grid)"}, model_rows);
 }
 
-// A run's part in its point's ensemble: its state and its clusters' lifetimes (MODEL.md §6.4).
-analysis::ReplicaResult replica_of(const RunResult& r) {
-  analysis::ReplicaResult x;
-  x.state = state_of(r);
-  if (r.summary.contains("cluster_lifetimes")) {
-    x.complete = r.summary["cluster_lifetimes"].value("complete", std::vector<double>{});
-    x.censored = r.summary["cluster_lifetimes"].value("censored", std::vector<double>{});
-  }
-  const auto t = r.summary.value("t_analysed", std::vector<double>{0.0, 0.0});
-  if (t.size() == 2) x.analysed = t[1] - t[0];
-  return x;
-}
-
 // The MD's points as ensembles: the grid's, then the states sweep's the grid lacks (as md_phase_points).
 std::vector<LifetimePoint> md_ensembles(const ReproduceData& d) {
   std::vector<LifetimePoint> out;
@@ -323,7 +311,7 @@ std::vector<LifetimePoint> md_ensembles(const ReproduceData& d) {
       } else if (only_new && k < before) {
         continue;  // the grid has this point
       }
-      if (r.complete) replicas[k].push_back(replica_of(r));
+      if (r.complete) replicas[k].push_back(replica_result(r.summary));
     }
   };
   add(d.md_grid, false);

@@ -9,6 +9,7 @@
 #include "analysis/Ensemble.hpp"
 #include "io/ConfigFile.hpp"
 #include "io/Plot.hpp"
+#include "io/Summary.hpp"
 
 namespace granclock::sweep {
 
@@ -117,19 +118,6 @@ struct StateStyle {
 // Paper Fig. 1(d) style: one marker shape and colour per state (analysis::state_names() order).
 constexpr StateStyle kStyles[] = {{"ASY", 5, "#d62728"},    {"HOM", 7, "#1f77b4"},   {"OSC", 9, "#2ca02c"},
                                   {"d-OSC", 11, "#9467bd"}, {"SLOW", 13, "#ff7f0e"}, {"undecided", 2, "#7f7f7f"}};
-
-// What collect needs of one complete run's summary.json.
-analysis::ReplicaResult replica_of(const nlohmann::json& summary) {
-  analysis::ReplicaResult r;
-  r.state = summary.value("state", "undecided");
-  if (summary.contains("cluster_lifetimes")) {
-    r.complete = summary["cluster_lifetimes"].value("complete", std::vector<double>{});
-    r.censored = summary["cluster_lifetimes"].value("censored", std::vector<double>{});
-  }
-  if (summary.contains("t_analysed") && summary["t_analysed"].size() == 2)
-    r.analysed = summary["t_analysed"][1].get<double>() - summary["t_analysed"][0].get<double>();
-  return r;
-}
 
 nlohmann::json read_summary(const RunStore& store, const SweepRun& run) {
   try {
@@ -333,7 +321,7 @@ CollectResult collect(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
     }
     const nlohmann::json summary = read_summary(store, run);
     const auto completion = store.completion(run).value_or(nlohmann::json::object());
-    const auto replica = replica_of(summary);
+    const auto replica = replica_result(summary);
     const auto species_switches = [&](const char* name) {
       return summary.contains(name) ? cell(field(summary[name], "switches")) : std::string();
     };
