@@ -133,10 +133,11 @@ void decide_state(ClusteringSummary& s, const ClusteringParams& p) {
   }
   s.lifetime_series = "all";
   if (s.episodes.empty()) {
-    if (s.heavy && !s.heavy->episodes.empty())
+    if (s.heavy && !s.heavy->episodes.empty()) {
       s.lifetime_series = "heavy";
-    else if (s.light && !s.light->episodes.empty())
+    } else if (s.light && !s.light->episodes.empty()) {
       s.lifetime_series = "light";
+    }
   }
   if (anchor && moving_species) {
     for (const auto& [name, sp] : species)

@@ -124,9 +124,10 @@ double chi_square_pdf(double x, double dof) {
 }
 
 void check_durations(const std::vector<double>& v, const char* which) {
-  for (const double t : v)
+  for (const double t : v) {
     if (!std::isfinite(t) || t < 0)
       invalid(std::string("exponential_lifetime: ") + which + " duration must be finite and >= 0, got " + num(t));
+  }
 }
 
 }  // namespace
@@ -196,9 +197,10 @@ double chi_square_quantile(double p, double dof) {
 
 Interval wilson_interval(int successes, int trials, double level) {
   check_level(level, "wilson_interval");
-  if (trials < 0 || successes < 0 || successes > trials)
+  if (trials < 0 || successes < 0 || successes > trials) {
     invalid("wilson_interval: need 0 <= successes <= trials, got " + std::to_string(successes) + " of " +
             std::to_string(trials));
+  }
   if (trials == 0) return {0, 1};
   // Inverting the score test |p_hat - p| <= z sqrt(p (1 - p) / n) for p gives the quadratic whose roots are
   //   (p_hat + z^2 / 2n  -+  z sqrt(p_hat (1 - p_hat) / n + z^2 / 4n^2)) / (1 + z^2 / n).
@@ -253,9 +255,10 @@ LogRankResult log_rank_test(const SurvivalSample& a, const SurvivalSample& b) {
   all.reserve(a.time.size() + b.time.size());
   // (By position, not by address: a and b may be the same object.)
   const auto add = [&all](const SurvivalSample& s, bool first) {
-    if (s.time.size() != s.event.size())
+    if (s.time.size() != s.event.size()) {
       invalid("log_rank_test: " + std::to_string(s.time.size()) + " times but " + std::to_string(s.event.size()) +
               " event flags");
+    }
     for (std::size_t i = 0; i < s.time.size(); ++i) {
       if (!std::isfinite(s.time[i])) invalid("log_rank_test: time must be finite, got " + num(s.time[i]));
       all.push_back({s.time[i], first, s.event[i]});
@@ -315,7 +318,7 @@ TrendTest mann_kendall(const std::vector<double>& x) {
   for (std::size_t i = 0; i < sorted.size();) {
     std::size_t j = i;
     while (j < sorted.size() && sorted[j] == sorted[i]) ++j;
-    const double t = static_cast<double>(j - i);
+    const auto t = static_cast<double>(j - i);
     tie_term += t * (t - 1) * (2 * t + 5);
     tied_pairs += t * (t - 1) / 2;
     i = j;

@@ -194,7 +194,7 @@ void run_slurm(const SweepOptions& o, const SweepPlan& plan, const std::vector<S
 
 // Rounds of local runs and refinement until no neighbours with different majorities are more than
 // STEP apart; each round's points are recorded before they run, so a stopped refinement resumes.
-void run_refine(const SweepOptions& o, const SweepPlan& plan, const RunStore& store, LocalOptions lo) {
+void run_refine(const SweepOptions& o, const SweepPlan& plan, const RunStore& store, const LocalOptions& lo) {
   const RefineSpec spec = parse_refine(o.refine, plan);
   for (int round = 0;; ++round) {
     const auto runs = all_runs(plan, store);

@@ -131,9 +131,10 @@ ClaimResult threshold_falls(const std::vector<StatePoint>& points, const std::ve
     found += fmt::format("{}phi_h = {:g}: {}", found.empty() ? "" : "; ", phi, where);
   }
   std::vector<StatePoint> used;
-  for (const auto& p : points)
+  for (const auto& p : points) {
     for (double phi : phis)
       if (std::abs(p.phi_h - phi) <= kPhiTol) used.push_back(p);
+  }
   found = "OSC threshold " + found + " (" + power_text(used) + ")";
   bool ordered = iv.size() >= 2, contradicted = false;
   for (std::size_t k = 0; k + 1 < iv.size(); ++k) {

@@ -57,6 +57,7 @@ std::string layer_plots(const std::string& data, const std::string& model, const
 // grid's smallest v' step.
 std::string pie_plots(const fs::path& report_dir, const std::string& stem, const std::vector<StatePoint>& pts) {
   std::vector<double> v;
+  v.reserve(pts.size());
   for (const auto& p : pts) v.push_back(p.v_prime);
   std::sort(v.begin(), v.end());
   double step = 0.05;
@@ -87,11 +88,12 @@ std::string pie_plots(const fs::path& report_dir, const std::string& stem, const
         "lc rgb '{}' title '{}'",
         plots.empty() ? "" : ", \\\n     ", data, st.state, st.colour, st.state);
   }
-  if (std::any_of(pts.begin(), pts.end(), [](const StatePoint& p) { return p.significant; }))
+  if (std::any_of(pts.begin(), pts.end(), [](const StatePoint& p) { return p.significant; })) {
     plots += fmt::format(
         ", \\\n     '{}' skip 1 using ($7 == 1 ? $1 : NaN):2:3 with circles fs empty border lw 2 lc rgb 'black' "
         "title 'significant majority'",
         data);
+  }
   return plots;
 }
 
@@ -203,19 +205,22 @@ FigureFiles lifetime_figure(const fs::path& report_dir, const std::string& stem,
   std::string plots;
   const auto add = [&](const std::string& p) { plots += (plots.empty() ? "plot " : ", \\\n     ") + p; };
   // Colour: the estimate, or its lower bound where no cluster ended (those also get a triangle).
-  if (any_life)
+  if (any_life) {
     add(fmt::format("'{}' skip 1 using ($10 == $10 ? $1 : NaN):2:10 with points pt 5 ps 3 lc palette title 'lifetime'",
                     data));
-  if (any_beyond)
+  }
+  if (any_beyond) {
     add(
         fmt::format("'{}' skip 1 using ($9 == 1 ? $1 : NaN):2 with points pt 8 ps 2.5 lw 2 lc rgb 'black' "
                     "title 'exceeds the run: no change seen'",
                     data));
-  if (any_none)
+  }
+  if (any_none) {
     add(
         fmt::format("'{}' skip 1 using ($6 + $7 == 0 ? $1 : NaN):2 with points pt 2 ps 2 lw 2 lc rgb 'gray50' "
                     "title 'no cluster'",
                     data));
+  }
   body += plots.empty() ? "set label 1 'no MD point complete yet' at graph 0.3, 0.5\nplot NaN notitle\n" : plots + "\n";
   draw_gnuplot(report_dir, stem,
                "# Fig. 1(d), second panel: the mean cluster lifetime of the MD (censored exponential estimate over\n"

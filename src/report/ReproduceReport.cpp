@@ -336,10 +336,12 @@ void ensemble_table(Document& doc, const std::vector<LifetimePoint>& pts) {
   for (const auto& p : pts) {
     const auto& e = p.ensemble;
     std::string shares;
-    for (const auto& sh : e.shares)
-      if (sh.runs > 0)
+    for (const auto& sh : e.shares) {
+      if (sh.runs > 0) {
         shares +=
             fmt::format("{}{} {} [{:.2f}, {:.2f}]", shares.empty() ? "" : "; ", sh.state, sh.runs, sh.ci.lo, sh.ci.hi);
+      }
+    }
     rows.push_back({fmt::format("{:g}", p.phi_h), fmt::format("{:g}", p.v_prime), std::to_string(e.replicas), shares,
                     fmt::format("{}{}", e.majority, e.significant ? " (significant)" : ""), lifetime_text(e)});
   }
@@ -609,8 +611,7 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
       d.scale.md_states.t_skip));
   std::vector<std::vector<std::string>> state_rows;
   const char* letters = "abc";
-  for (std::size_t i = 0; i < d.md_states.size(); ++i) {
-    const auto& r = d.md_states[i];
+  for (const auto& r : d.md_states) {
     state_rows.push_back({r.label, run_row_state(r), r.complete ? num_or_dash(r.summary, "clustered_fraction") : "–",
                           r.complete ? num_or_dash(r.summary, "mean_max_fraction") : "–", sequence_text(r)});
     if (!r.complete || r.replica != 0) continue;  // one figure per state: the first replica

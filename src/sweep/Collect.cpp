@@ -82,6 +82,7 @@ Span span_of(const SweepPlan& plan, const PlotAxis& ax) {
   }
   double pad = hi > lo ? 0.06 * (hi - lo) : (lo != 0 ? 0.1 * std::abs(lo) : 0.5);
   std::vector<double> v;
+  v.reserve(vals.size());
   for (const auto& x : vals) v.push_back(ax.position(plan, x));
   std::sort(v.begin(), v.end());
   for (std::size_t i = 1; i < v.size(); ++i)  // room for a marker (a pie) at the edges
@@ -250,11 +251,12 @@ std::string pies_body(const SweepPlan& plan, const Layout& l, const std::vector<
   }
   const bool any_significant =
       std::any_of(points.begin(), points.end(), [](const PointSummary& p) { return p.ensemble.significant; });
-  if (any_significant)
+  if (any_significant) {
     add(
         fmt::format("'{}' skip 1 using ($7 == 1 ? $1 : NaN):2:3 with circles fs empty border lw 3 lc rgb 'black' "
                     "title 'significant majority (95 %)'",
                     kWedgesFile));
+  }
   return body + plots + "\n";
 }
 
@@ -281,21 +283,24 @@ std::string lifetime_body(const SweepPlan& plan, const Layout& l, const std::vec
     return p.ensemble.lifetime.completed + p.ensemble.lifetime.censored == 0;
   });
   // Colour: the estimate, or its lower bound where no cluster ended (those also get a triangle).
-  if (any_life)
+  if (any_life) {
     add(
         fmt::format("'{}' skip 1 using (valid({}) ? ${} : NaN):{}:{} with points pt 5 ps 5 lc palette title "
                     "'lifetime (colour)'",
                     kStatesFile, life + 7, x, x + 1, life + 7));
-  if (any_beyond)
+  }
+  if (any_beyond) {
     add(
         fmt::format("'{}' skip 1 using (${} == 1 ? ${} : NaN):{} with points pt 8 ps 3 lw 2 lc rgb 'black' "
                     "title 'exceeds the run: no change seen'",
                     kStatesFile, life + 6, x, x + 1));
-  if (any_none)
+  }
+  if (any_none) {
     add(
         fmt::format("'{}' skip 1 using (${} + ${} == 0 ? ${} : NaN):{} with points pt 2 ps 2 lw 2 lc rgb '#7f7f7f' "
                     "title 'no cluster'",
                     kStatesFile, life + 3, life + 4, x, x + 1));
+  }
   return body + plots + "\n";
 }
 

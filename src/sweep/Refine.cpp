@@ -40,9 +40,10 @@ std::vector<std::vector<ConfigValue>> load_refined(const SweepPlan& plan, const 
   std::getline(in, header);
   std::string want;
   for (const auto& a : plan.axes) want += (want.empty() ? "" : ",") + a.key;
-  if (header != want)
+  if (header != want) {
     throw std::runtime_error(fmt::format("'{}': its columns '{}' are not the plan's axes '{}' (another plan's sweep?)",
                                          file.string(), header, want));
+  }
   std::vector<std::vector<ConfigValue>> points;
   for (std::string line; std::getline(in, line);) {
     if (line.empty()) continue;
@@ -62,16 +63,18 @@ RefineSpec parse_refine(const std::string& text, const SweepPlan& plan) {
   std::string numeric_axes;
   for (const auto& a : plan.axes)
     if (numeric(a)) numeric_axes += (numeric_axes.empty() ? "" : ", ") + a.key;
-  if (colon == std::string::npos)
+  if (colon == std::string::npos) {
     throw ConfigError(fmt::format("--refine '{}': expected AXIS:STEP, e.g. drive.v_prime:0.0125 (numeric axes: {})",
                                   text, numeric_axes.empty() ? "none" : numeric_axes));
+  }
   RefineSpec spec;
   const std::string key = text.substr(0, colon), step = text.substr(colon + 1);
   for (std::size_t a = 0; a < plan.axes.size(); ++a)
     if (plan.axes[a].key == key && numeric(plan.axes[a])) spec.axis = static_cast<int>(a);
-  if (spec.axis < 0)
+  if (spec.axis < 0) {
     throw ConfigError(fmt::format("--refine '{}': '{}' is not a numeric axis of the plan (numeric axes: {})", text, key,
                                   numeric_axes.empty() ? "none" : numeric_axes));
+  }
   std::size_t used = 0;
   try {
     spec.step = std::stod(step, &used);

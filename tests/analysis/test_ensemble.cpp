@@ -13,6 +13,7 @@ namespace {
 
 std::vector<ReplicaResult> replicas(const std::vector<std::string>& states, double analysed = 100) {
   std::vector<ReplicaResult> r;
+  r.reserve(states.size());
   for (const auto& s : states) r.push_back({s, {}, {analysed}, analysed});
   return r;
 }
@@ -45,7 +46,7 @@ TEST(Ensemble, AMajorityIsSignificantOnlyWhenItsIntervalIsAboveOneHalf) {
   EXPECT_TRUE(summarise_ensemble(replicas({"ASY", "ASY", "ASY", "ASY"})).significant);
   std::vector<std::string> eight(8, "HOM"), nine(9, "HOM");
   eight.insert(eight.end(), {"OSC", "OSC"});
-  nine.push_back("OSC");
+  nine.emplace_back("OSC");
   const auto e8 = summarise_ensemble(replicas(eight)), e9 = summarise_ensemble(replicas(nine));
   EXPECT_EQ(e8.majority, "HOM");
   EXPECT_FALSE(e8.significant);

@@ -57,8 +57,8 @@ TEST(Statistics, NormalQuantileKnownValues) {
 // Rounding x alone moves Phi by ~x^2 * 1e-16 relative (x ~ 37 at 1e-300), hence 1e-12.
 TEST(Statistics, NormalQuantileRoundTripsThroughErfc) {
   std::vector<double> ps;
-  for (double p = 1e-300; p < 0.4; p *= 7.3) ps.push_back(p);
-  for (double p = 0.01; p < 1; p += 0.0137) ps.push_back(p);
+  for (int k = 0; 1e-300 * std::pow(7.3, k) < 0.4; ++k) ps.push_back(1e-300 * std::pow(7.3, k));
+  for (int k = 0; 0.01 + 0.0137 * k < 1; ++k) ps.push_back(0.01 + 0.0137 * k);
   for (const double p : ps) {
     const double x = normal_quantile(p);
     EXPECT_LT(rel_err(phi(x), p), 1e-12) << "p = " << p;
@@ -82,7 +82,8 @@ TEST(Statistics, RegularizedGammaPKnownValues) {
   EXPECT_NEAR(regularized_gamma_p(2.5, 30), 0.9999999999878454, 1e-15);
   EXPECT_LT(rel_err(regularized_gamma_p(1000, 1010), 0.6276789447369947), 1e-11);
   // Closed forms across the branch switch: P(1, x) = 1 - e^-x, P(1/2, x) = erf(sqrt x).
-  for (double x = 0.01; x < 60; x *= 1.37) {
+  for (int k = 0; 0.01 * std::pow(1.37, k) < 60; ++k) {
+    const double x = 0.01 * std::pow(1.37, k);
     EXPECT_NEAR(regularized_gamma_p(1, x), -std::expm1(-x), 1e-15) << x;
     EXPECT_NEAR(regularized_gamma_p(0.5, x), std::erf(std::sqrt(x)), 1e-15) << x;
   }
@@ -132,14 +133,16 @@ TEST(Statistics, ChiSquareQuantileTabulatedValues) {
 TEST(Statistics, ChiSquareQuantileRoundTripsThroughCdf) {
   const double ps[] = {1e-10, 1e-3, 0.025, 0.3, 0.5, 0.8, 0.975, 0.9999};
   std::vector<double> dofs;
+  dofs.reserve(2004);
   for (int k = 1; k <= 2000; ++k) dofs.push_back(k);
   for (const double k : {0.3, 1.5, 7.25, 333.3}) dofs.push_back(k);
-  for (const double k : dofs)
+  for (const double k : dofs) {
     for (const double p : ps) {
       const double x = chi_square_quantile(p, k);
       ASSERT_TRUE(std::isfinite(x) && x > 0) << "p = " << p << ", dof = " << k;
       ASSERT_LE(std::fabs(chi_square_cdf(x, k) - p), 1e-11 * std::min(p, 1 - p)) << "p = " << p << ", dof = " << k;
     }
+  }
 }
 
 // ---- wilson_interval -------------------------------------------------------------------------
@@ -412,6 +415,7 @@ TEST(Statistics, LogRankDetectsATwofoldDifference) {
 // z = (45 - 1) / sqrt(125) = 3.935479640399630, p = erfc(z / sqrt 2) = 8.303070332644973e-5.
 TEST(Statistics, MannKendallMonotoneSeries) {
   std::vector<double> x;
+  x.reserve(10);
   for (int i = 0; i < 10; ++i) x.push_back(0.5 * i * i + 1);  // monotone, not linear: only ranks count
   const TrendTest up = mann_kendall(x);
   EXPECT_EQ(up.n, 10);
