@@ -598,10 +598,13 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
     claim_rows.push_back({std::to_string(k++), c.claim, c.result.found, verdict_cell(c.result.verdict)});
   doc.table({"#", "claim", "found here", "verdict"}, claim_rows);
   doc.paragraph(
-      "Rules: the OSC threshold at a given φ_h lies between the highest ASY v' and the lowest OSC v' of the grid; "
-      "it falls when these intervals are strictly ordered. Light-first uses a sign test (p < 0.05) over every "
-      "cluster dissolution of every MD run. The order comparison pools the step pairs of all oscillating MD runs "
-      "and of all noisy flux-model seeds (two-proportion z test: |z| < 2 agree, |z| > 3 disagree).");
+      "Rules: an MD point's state is the state of more than half of its replicas (else undecided; d-OSC and SLOW "
+      "never count as OSC or ASY). The OSC threshold at a given φ_h lies between the highest ASY v' and the lowest "
+      "OSC v' of the grid; it falls when these intervals are strictly ordered. Light-first uses a sign test "
+      "(p < 0.05) over every cluster dissolution of every MD run. The order comparison pools the step pairs of all "
+      "oscillating MD runs and of all noisy flux-model seeds (two-proportion z test: |z| < 2 agree, |z| > 3 "
+      "disagree). The shortening interval pools the Mann–Kendall statistics of the dwell times of every "
+      "oscillating MD run (p < 0.05).");
 
   // ---- Fig. 1(a-c).
   doc.heading(2, "Fig. 1(a–c): the three states of the MD", "fig1");
