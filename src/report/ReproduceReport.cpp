@@ -293,30 +293,58 @@ void beyond_section(Document& doc, const fs::path& dir, const ReproduceData& d) 
   doc.table({"model", "oscillating v' at φ_h = 0.2 (each on its own grid)"}, model_rows);
 }
 
-// The MD's points as ensembles: the grid's, then the states sweep's the grid lacks (as md_phase_points).
-std::vector<LifetimePoint> md_ensembles(const ReproduceData& d) {
+bool same_point(const LifetimePoint& p, double v_prime, double phi_h) {
+  return std::abs(p.v_prime - v_prime) < 1e-12 && std::abs(p.phi_h - phi_h) < 1e-12;
+}
+
+// Runs grouped into points by (v', phi_h), in the order the runs first name them, each with the
+// ensemble of its complete replicas (replicas == 0 while none is complete).
+std::vector<LifetimePoint> point_ensembles(const std::vector<RunResult>& runs) {
   std::vector<LifetimePoint> out;
   std::vector<std::vector<analysis::ReplicaResult>> replicas;
-  const auto add = [&](const std::vector<RunResult>& runs, bool only_new) {
-    const std::size_t before = out.size();
-    for (const auto& r : runs) {
-      const double v = r.config.drive.v_prime, phi = r.config.gas.phi_h;
-      const auto same = [&](const LifetimePoint& p) {
-        return std::abs(p.v_prime - v) < 1e-12 && std::abs(p.phi_h - phi) < 1e-12;
-      };
-      auto k = static_cast<std::size_t>(std::find_if(out.begin(), out.end(), same) - out.begin());
-      if (k == out.size()) {
-        out.push_back({v, phi, {}});
-        replicas.emplace_back();
-      } else if (only_new && k < before) {
-        continue;  // the grid has this point
-      }
-      if (r.complete) replicas[k].push_back(replica_result(r.summary));
+  for (const auto& r : runs) {
+    const double v = r.config.drive.v_prime, phi = r.config.gas.phi_h;
+    const auto k = static_cast<std::size_t>(
+        std::find_if(out.begin(), out.end(), [&](const LifetimePoint& p) { return same_point(p, v, phi); }) -
+        out.begin());
+    if (k == out.size()) {
+      out.push_back({v, phi, {}});
+      replicas.emplace_back();
     }
-  };
-  add(d.md_grid, false);
-  add(d.md_states, true);
+    if (r.complete) replicas[k].push_back(replica_result(r.summary));
+  }
   for (std::size_t i = 0; i < out.size(); ++i) out[i].ensemble = analysis::summarise_ensemble(replicas[i]);
+  return out;
+}
+
+// The MD phase diagram's points: the grid's, then those of the states sweep the grid lacks.
+std::vector<LifetimePoint> md_point_ensembles(const ReproduceData& d) {
+  auto pts = point_ensembles(d.md_grid);
+  for (const auto& p : point_ensembles(d.md_states)) {
+    const bool in_grid =
+        std::any_of(pts.begin(), pts.end(), [&](const LifetimePoint& q) { return same_point(q, p.v_prime, p.phi_h); });
+    if (!in_grid) pts.push_back(p);
+  }
+  return pts;
+}
+
+// A point as the claims and the phase diagram see it: its majority, or "pending" without a complete run.
+StatePoint state_point(const LifetimePoint& p) {
+  StatePoint s{p.v_prime, p.phi_h, "pending"};
+  const auto& e = p.ensemble;
+  if (e.replicas == 0) return s;
+  s.state = e.majority;
+  s.replicas = e.replicas;
+  s.votes = e.majority_runs;
+  s.significant = e.significant;
+  for (const auto& sh : e.shares)
+    if (sh.runs > 0) s.shares.emplace_back(sh.state, sh.runs);
+  return s;
+}
+
+// The MD's points with a complete run, as ensembles (Fig. 1(d)'s lifetimes and table).
+std::vector<LifetimePoint> md_ensembles(const ReproduceData& d) {
+  auto out = md_point_ensembles(d);
   out.erase(std::remove_if(out.begin(), out.end(), [](const LifetimePoint& p) { return p.ensemble.replicas == 0; }),
             out.end());
   return out;
@@ -478,45 +506,14 @@ std::string run_row_state(const RunResult& r) {
 }  // namespace
 
 std::vector<StatePoint> state_points(const std::vector<RunResult>& runs) {
-  // One point per (v', phi_h), in the order the runs first name them; its replicas vote.
   std::vector<StatePoint> pts;
-  std::vector<std::vector<std::string>> votes;
-  for (const auto& r : runs) {
-    const double v = r.config.drive.v_prime, phi = r.config.gas.phi_h;
-    auto it = std::find_if(pts.begin(), pts.end(), [&](const StatePoint& p) {
-      return std::abs(p.v_prime - v) < 1e-12 && std::abs(p.phi_h - phi) < 1e-12;
-    });
-    if (it == pts.end()) {
-      pts.push_back({v, phi, "pending"});
-      votes.emplace_back();
-      it = pts.end() - 1;
-    }
-    if (r.complete) votes[static_cast<std::size_t>(it - pts.begin())].push_back(state_of(r));
-  }
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    if (votes[i].empty()) continue;
-    std::vector<analysis::ReplicaResult> replicas;
-    for (const auto& s : votes[i]) replicas.push_back({s, {}, {}, 0});
-    const auto e = analysis::summarise_ensemble(replicas);
-    auto& p = pts[i];
-    p.state = e.majority;
-    p.replicas = e.replicas;
-    p.votes = e.majority_runs;
-    p.significant = e.significant;
-    for (const auto& sh : e.shares)
-      if (sh.runs > 0) p.shares.emplace_back(sh.state, sh.runs);
-  }
+  for (const auto& p : point_ensembles(runs)) pts.push_back(state_point(p));
   return pts;
 }
 
 std::vector<StatePoint> md_phase_points(const ReproduceData& d) {
-  auto pts = state_points(d.md_grid);
-  for (const auto& p : state_points(d.md_states)) {
-    const bool in_grid = std::any_of(pts.begin(), pts.end(), [&](const StatePoint& q) {
-      return std::abs(q.v_prime - p.v_prime) < 1e-12 && std::abs(q.phi_h - p.phi_h) < 1e-12;
-    });
-    if (!in_grid) pts.push_back(p);
-  }
+  std::vector<StatePoint> pts;
+  for (const auto& p : md_point_ensembles(d)) pts.push_back(state_point(p));
   return pts;
 }
 

@@ -75,16 +75,12 @@ struct Span {
 Span span_of(const SweepPlan& plan, const PlotAxis& ax) {
   if (ax.axis < 0) return {-1, 1};
   const auto& vals = plan.axes[static_cast<std::size_t>(ax.axis)].values;
-  double lo = ax.position(plan, vals.front()), hi = lo;
-  for (const auto& v : vals) {
-    lo = std::min(lo, ax.position(plan, v));
-    hi = std::max(hi, ax.position(plan, v));
-  }
-  double pad = hi > lo ? 0.06 * (hi - lo) : (lo != 0 ? 0.1 * std::abs(lo) : 0.5);
   std::vector<double> v;
   v.reserve(vals.size());
   for (const auto& x : vals) v.push_back(ax.position(plan, x));
   std::sort(v.begin(), v.end());
+  const double lo = v.front(), hi = v.back();
+  double pad = hi > lo ? 0.06 * (hi - lo) : (lo != 0 ? 0.1 * std::abs(lo) : 0.5);
   for (std::size_t i = 1; i < v.size(); ++i)  // room for a marker (a pie) at the edges
     if (v[i] > v[i - 1]) pad = std::max(pad, std::min(0.5 * (v[i] - v[i - 1]), 0.15 * (hi - lo)));
   return {lo - pad, hi + pad};

@@ -367,15 +367,15 @@ TEST(Statistics, LogRankIdenticalSamplesAndDegenerateCases) {
 
 namespace {
 
+// The durations of censored_exponential as survival data (the log-rank test sorts by time, so
+// listing the complete ones first changes nothing).
 SurvivalSample survival_sample(std::mt19937_64& rng, int n, double mean, double horizon) {
-  std::exponential_distribution<double> life(1 / mean);
-  std::uniform_real_distribution<double> stop(0, horizon);
+  const Durations d = censored_exponential(rng, n, mean, horizon);
   SurvivalSample s;
-  for (int i = 0; i < n; ++i) {
-    const double t = life(rng), c = stop(rng);
-    s.time.push_back(std::min(t, c));
-    s.event.push_back(t <= c);
-  }
+  s.time = d.complete;
+  s.time.insert(s.time.end(), d.censored.begin(), d.censored.end());
+  s.event.assign(d.complete.size(), true);
+  s.event.resize(s.time.size(), false);
   return s;
 }
 

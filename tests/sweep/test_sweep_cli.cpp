@@ -277,12 +277,7 @@ t_skip = 10000.0
   // Run again: nothing new runs (every history has one start), and --collect alone sees them too.
   const auto again = run({"sweep", plan, "--out", out.string(), "--refine", "drive.v_prime:0.1"}, tmp);
   ASSERT_EQ(again.exit_status, 0) << again.output;
-  for (const auto& d : fs::directory_iterator(out / "runs")) {
-    const auto history = slurp(d.path() / "history.log");
-    std::size_t starts = 0;
-    for (auto pos = history.find(" start "); pos != std::string::npos; pos = history.find(" start ", pos + 1)) ++starts;
-    EXPECT_EQ(starts, 1u) << d.path();
-  }
+  for (const auto& d : fs::directory_iterator(out / "runs")) EXPECT_EQ(history_count(d.path(), "start"), 1) << d.path();
   ASSERT_EQ(run({"sweep", plan, "--out", out.string(), "--collect", "--no-plot"}, tmp).exit_status, 0);
   EXPECT_EQ(slurp(out / "phase_diagram.csv"), table);
   // Bad refinements name the option: exit status 2.
