@@ -1,8 +1,15 @@
-// `granclock analyze DIR` (recompute summary.json) and `granclock plot DIR` (draw counts).
+// `granclock analyze DIR` (recompute summary.json), `granclock window-noise DIR` (the flux noise
+// amplitude K from the MD's crossings; registered with analyze) and `granclock plot DIR` (draw counts).
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "analysis/WindowNoise.hpp"
 #include "cli/Commands.hpp"
 #include "io/CountsCsv.hpp"
+#include "io/MdOutputs.hpp"
 #include "io/OutputLayout.hpp"
 #include "io/Plot.hpp"
 #include "io/RunOutput.hpp"
@@ -23,9 +30,121 @@ Config checked_run_config(const std::filesystem::path& dir) {
   return cfg;
 }
 
+// ---- window-noise ------------------------------------------------------------------------------
+
+// An MD run directory's crossings, 0-based; a damaged crossings.csv is a bad input (exit 2).
+std::vector<analysis::WindowCrossing> run_crossings(const std::filesystem::path& dir) {
+  std::vector<CrossingRecord> rows;
+  try {
+    rows = read_crossings_csv(dir / layout::kCrossings.name);
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(e.what());
+  }
+  std::vector<analysis::WindowCrossing> crossings;
+  crossings.reserve(rows.size());
+  for (const CrossingRecord& r : rows) crossings.push_back({r.t, r.species, r.from - 1, r.to - 1});
+  return crossings;
+}
+
+constexpr double kNaN = analysis::NoiseEstimate::kNaN;
+
+// "1.234 +- 0.012", or "1.234" where no error could be given, "-" where there is no estimate.
+std::string with_error(double value, double error) {
+  if (std::isnan(value)) return "-";
+  return std::isnan(error) ? fmt::format("{:.3f}", value) : fmt::format("{:.3f} +- {:.3f}", value, error);
+}
+
+std::string amplitude_with_interval(const analysis::NoiseEstimate& e) {
+  if (std::isnan(e.K)) return "-";
+  if (std::isnan(e.K_ci.lo)) return fmt::format("{:.3f}", e.K);
+  return fmt::format("{:.3f} [{:.3f}, {:.3f}]", e.K, e.K_ci.lo, e.K_ci.hi);
+}
+
+void print_noise_table(const std::vector<analysis::WindowNoiseRow>& rows, const analysis::WindowNoiseParams& p) {
+  for (int species = 0; species < 2; ++species) {
+    fmt::print("{}: {} windows, t = {} .. {}; K^2 = sum (net_j - net_j+1)^2 / sum (total_j + total_j+1)\n",
+               layout::species_name(species), rows.front().windows, p.t_skip, p.t_end);
+    fmt::print("{:>8} {:>9} {:>18} {:>24} {:>8} {:>18} {:>18}\n", "dt", "intervals", "K^2", "K [95%]", "plain",
+               fmt::format("cluster (>{})", p.f_c), "spread");
+    for (const auto& r : rows) {
+      if (r.species != species) continue;
+      fmt::print("{:>8} {:>9} {:>18} {:>24} {:>8} {:>18} {:>18}\n", r.dt, r.intervals,
+                 with_error(r.all.K2, r.all.K2_err), amplitude_with_interval(r.all), with_error(r.all.K2_plain, kNaN),
+                 with_error(r.cluster.K2, r.cluster.K2_err), with_error(r.spread.K2, r.spread.K2_err));
+    }
+  }
+}
+
+std::string noise_csv(const std::vector<analysis::WindowNoiseRow>& rows) {
+  std::string text = "species,dt,state,intervals,pairs,blocks,mean_total,K2,K2_err,K,K_err,K_lo,K_hi,K2_plain\n";
+  for (const auto& r : rows) {
+    for (const auto& [state, e] : {std::pair<const char*, const analysis::NoiseEstimate&>{"all", r.all},
+                                   {"cluster", r.cluster},
+                                   {"spread", r.spread}}) {
+      text += fmt::format("{},{:.17g},{},{},{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
+                          layout::species_name(r.species), r.dt, state, e.intervals, e.pairs, e.blocks_seen,
+                          e.mean_total, e.K2, e.K2_err, e.K, e.K_err, e.K_ci.lo, e.K_ci.hi, e.K2_plain);
+    }
+  }
+  return text;
+}
+
+// The estimator's parameters for a run: its cell, its analysed time, its cluster threshold.
+analysis::WindowNoiseParams noise_params(const Config& cfg, const CountSeries& counts, const std::vector<double>& dts) {
+  analysis::WindowNoiseParams p;
+  p.K = cfg.cell.K;
+  p.cyclic = cfg.cell.cyclic;
+  p.t_skip = cfg.run.t_skip;
+  // A run stopped early has crossings only up to its last sample.
+  p.t_end = counts.t.empty() ? cfg.run.t_end : std::min(cfg.run.t_end, counts.t.back());
+  p.dts = dts;
+  p.f_c = cfg.analysis.f_c;
+  return p;
+}
+
+void run_window_noise(const std::filesystem::path& dir, const std::vector<double>& dts, const std::string& out) {
+  for (const double dt : dts) {
+    if (!(dt > 0) || !std::isfinite(dt)) throw ConfigError(fmt::format("--dt: interval length {} (must be > 0)", dt));
+  }
+  ConfigSource src;
+  src.file = dir / layout::kConfig.name;
+  const Config cfg = load_config(src);
+  const CountSeries counts = read_counts_csv(dir / layout::kCounts.name, cfg.cell.K);
+  const analysis::WindowNoiseParams p = noise_params(cfg, counts, dts);
+  std::vector<analysis::WindowNoiseRow> rows;
+  try {
+    rows = analysis::measure_window_noise(run_crossings(dir), counts, p);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(fmt::format("{}: {}", dir.string(), e.what()));
+  }
+  print_noise_table(rows, p);
+  if (!out.empty()) {
+    write_file_atomic(out, noise_csv(rows));
+    fmt::print("wrote {}\n", out);
+  }
+}
+
+// Registered from register_analyze_command: it is an analysis of a run directory too.
+void register_window_noise_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "window-noise", "the flux model's noise amplitude K measured from an MD run's window crossings (MODEL.md 5.8)");
+  auto dir = std::make_shared<std::string>();
+  auto dts = std::make_shared<std::vector<double>>(std::vector<double>{10, 30, 100, 300, 1000});
+  auto out = std::make_shared<std::string>();
+  cmd->add_option("dir", *dir, "MD run directory (config.toml, counts.csv, crossings.csv)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--dt", *dts, "interval lengths, comma-separated (default 10,30,100,300,1000)")->delimiter(',');
+  cmd->add_option("--out", *out, "also write the table as CSV to FILE");
+  cmd->callback([dir, dts, out] { run_window_noise(*dir, *dts, *out); });
+}
+
 }  // namespace
 
 void register_analyze_command(CLI::App& app) {
+  register_window_noise_command(app);
   auto* cmd = app.add_subcommand("analyze", "recompute DIR/summary.json from DIR/counts.csv and DIR/config.toml");
   auto dir = std::make_shared<std::string>();
   cmd->add_option("dir", *dir, "run directory")->required()->check(CLI::ExistingDirectory);

@@ -3,3 +3,4 @@ granclock_add_test(test_dissolution SOURCES test_dissolution.cpp LIBS granclock:
 granclock_add_test(test_ensemble SOURCES test_ensemble.cpp LIBS granclock::analysis LABELS analysis)
 granclock_add_test(test_statistics SOURCES test_statistics.cpp LIBS granclock::analysis LABELS analysis)
 granclock_add_test(test_window_flux SOURCES test_window_flux.cpp LIBS granclock::analysis LABELS analysis)
+granclock_add_test(test_window_noise SOURCES test_window_noise.cpp LIBS granclock::analysis LABELS analysis)

@@ -4,14 +4,17 @@
 #include "CommandRun.hpp"
 
 #include <sys/wait.h>
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "analysis/WindowNoise.hpp"
 #include "flux/FluxRun.hpp"
 #include "io/ConfigFile.hpp"
 #include "io/CountsCsv.hpp"
+#include "io/MdOutputs.hpp"
 #include "io/Summary.hpp"
 
 using namespace granclock;
@@ -170,6 +173,87 @@ TEST(CliPlot, DrawsTheCountsOfARunDirectory) {
   const auto bad = run("plot " + dir.string());
   EXPECT_EQ(bad.status, 2) << bad.output;
   EXPECT_NE(bad.output.find("counts.csv"), std::string::npos) << bad.output;
+  fs::remove_all(dir);
+}
+
+namespace {
+
+// The comma-separated fields of each line of a CSV file after its header.
+std::vector<std::vector<std::string>> csv_rows(const fs::path& file) {
+  std::istringstream in(read_file(file));
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::istringstream row(line);
+    for (std::string f; std::getline(row, f, ',');) fields.push_back(f);
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+}  // namespace
+
+// `granclock window-noise DIR` on a short MD run: a table for both species, and a CSV whose numbers
+// are the library's on the run's own files (analysis::measure_window_noise, MODEL.md 5.8); bad input
+// exits 2 naming what is wrong.
+TEST(CliWindowNoise, MeasuresAnMdRunsNoiseAsTheLibraryDoes) {
+  const auto dir = fresh_dir("window_noise");
+  ASSERT_EQ(run("md --set gas.N0=600 --set run.t_end=300 --set run.dt_sample=8 --set run.t_skip=0 "
+                "--set md.progress_interval=0 --no-plot --out " +
+                dir.string())
+                .status,
+            0);
+  const auto csv = dir / "noise.csv";
+  const auto r = run("window-noise " + dir.string() + " --dt 5,20 --out " + csv.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* part : {"light:", "heavy:", "K [95%]", "plain", "cluster (>0.6)"})
+    EXPECT_NE(r.output.find(part), std::string::npos) << part << "\n" << r.output;
+
+  ConfigSource src;
+  src.file = dir / "config.toml";
+  const Config cfg = load_config(src);
+  const CountSeries counts = read_counts_csv(dir / "counts.csv", cfg.cell.K);
+  std::vector<analysis::WindowCrossing> crossings;
+  for (const auto& c : read_crossings_csv(dir / "crossings.csv"))
+    crossings.push_back({c.t, c.species, c.from - 1, c.to - 1});
+  ASSERT_GT(crossings.size(), 100u) << "the run should see window crossings";
+  analysis::WindowNoiseParams p;
+  p.K = cfg.cell.K;
+  p.cyclic = cfg.cell.cyclic;
+  p.t_skip = cfg.run.t_skip;
+  p.t_end = std::min(cfg.run.t_end, counts.t.back());  // as the command does
+  p.dts = {5, 20};
+  p.f_c = cfg.analysis.f_c;
+  const auto expected = analysis::measure_window_noise(crossings, counts, p);
+  const auto rows = csv_rows(csv);
+  ASSERT_EQ(rows.size(), 3 * expected.size());  // all, cluster, spread per species and dt
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    const auto& all = rows[3 * i];  // species,dt,state,intervals,pairs,blocks,mean_total,K2,K2_err,K,...
+    ASSERT_EQ(all.size(), 14u);
+    EXPECT_EQ(all[0], expected[i].species == 0 ? "light" : "heavy");
+    EXPECT_EQ(all[2], "all");
+    EXPECT_EQ(std::stoul(all[3]), expected[i].intervals);
+    EXPECT_DOUBLE_EQ(std::stod(all[7]), expected[i].all.K2) << i;
+    EXPECT_DOUBLE_EQ(std::stod(all[8]), expected[i].all.K2_err) << i;
+    EXPECT_DOUBLE_EQ(std::stod(all[13]), expected[i].all.K2_plain) << i;
+  }
+
+  const auto bad_dt = run("window-noise " + dir.string() + " --dt 10,0");
+  EXPECT_EQ(bad_dt.status, 2) << bad_dt.output;
+  EXPECT_NE(bad_dt.output.find("--dt"), std::string::npos) << bad_dt.output;
+  const auto too_long = run("window-noise " + dir.string() + " --dt 1000");  // longer than the run: no estimate
+  EXPECT_EQ(too_long.status, 0) << too_long.output;
+  write_file_atomic(dir / "crossings.csv", read_file(dir / "crossings.csv") + "12.5,3,light,1\n");
+  const auto damaged = run("window-noise " + dir.string());
+  EXPECT_EQ(damaged.status, 2) << damaged.output;
+  EXPECT_NE(damaged.output.find("crossings.csv:" + std::to_string(crossings.size() + 2) + ":"), std::string::npos)
+      << damaged.output;
+  fs::remove(dir / "crossings.csv");
+  const auto missing = run("window-noise " + dir.string());
+  EXPECT_EQ(missing.status, 2) << missing.output;
+  EXPECT_NE(missing.output.find("crossings.csv"), std::string::npos) << missing.output;
   fs::remove_all(dir);
 }
 
