@@ -21,6 +21,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Odeint
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # header-only: eigenvalues, QR (flux/Dynamics)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)  # checkpoint checksums (libxxhash-dev)

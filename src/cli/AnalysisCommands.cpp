@@ -126,7 +126,8 @@ void run_window_noise(const std::filesystem::path& dir, const std::vector<double
   }
 }
 
-// Registered from register_analyze_command: it is an analysis of a run directory too.
+}  // namespace
+
 void register_window_noise_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "window-noise", "the flux model's noise amplitude K measured from an MD run's window crossings (MODEL.md 5.8)");
@@ -141,10 +142,7 @@ void register_window_noise_command(CLI::App& app) {
   cmd->callback([dir, dts, out] { run_window_noise(*dir, *dts, *out); });
 }
 
-}  // namespace
-
 void register_analyze_command(CLI::App& app) {
-  register_window_noise_command(app);
   auto* cmd = app.add_subcommand("analyze", "recompute DIR/summary.json from DIR/counts.csv and DIR/config.toml");
   auto dir = std::make_shared<std::string>();
   cmd->add_option("dir", *dir, "run directory")->required()->check(CLI::ExistingDirectory);

@@ -10,6 +10,7 @@ add_library(granclock_app STATIC
   ${GRANCLOCK_VERSION_CPP}
   RunOptions.cpp
   ConfigCommand.cpp
+  CyclesCommand.cpp
   FluxCommands.cpp
   AnalysisCommands.cpp
   ReproduceCommand.cpp

@@ -31,7 +31,10 @@ nlohmann::json run_flux_to_dir(const Config& cfg, const std::filesystem::path& d
 
 void register_flux_command(CLI::App& app);
 void register_stability_command(CLI::App& app);
+void register_cycles_command(CLI::App& app);   // cli/CyclesCommand.cpp
+void register_hopping_command(CLI::App& app);  // cli/CyclesCommand.cpp
 void register_analyze_command(CLI::App& app);
+void register_window_noise_command(CLI::App& app);  // cli/AnalysisCommands.cpp
 void register_plot_command(CLI::App& app);
 void register_reproduce_command(CLI::App& app);
 void register_sweep_command(CLI::App& app);

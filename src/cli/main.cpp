@@ -14,7 +14,10 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   app.set_version_flag("--version", std::string("granclock ") + version_text());
   cli::register_flux_command(app);
   cli::register_stability_command(app);
+  cli::register_cycles_command(app);
+  cli::register_hopping_command(app);
   cli::register_analyze_command(app);
+  cli::register_window_noise_command(app);
   cli::register_plot_command(app);
   cli::register_reproduce_command(app);
   cli::register_sweep_command(app);

@@ -58,7 +58,7 @@ ReproduceScale reproduce_scale(const std::string& name) {
     s.summary =
         "Paper scale: MD runs of 1e5 time units (the first 1e4 skipped) on a 9 x 6 grid of v' and phi_h, 3 "
         "replicas per point, the grid refined in v' down to 0.0125 wherever neighbouring points differ in state; "
-        "10 replicas of each of the three states; a v' step of 0.025 for the flux model.";
+        "24 replicas of each of the three states; a v' step of 0.025 for the flux model.";
     s.flux_v_per_unit = 40;
     s.md_states.t_end = 1e5;
     s.md_states.t_skip = 1e4;
@@ -71,7 +71,10 @@ ReproduceScale reproduce_scale(const std::string& name) {
     s.md_grid.t_skip = 1e4;
     s.md_grid.replicas = 3;
     s.md_grid.refine_v_step = 0.0125;  // resolves the OSC window (one column of the 0.05 grid before)
-    s.md_states.replicas = 10;         // the oscillating run's replicas give the order statistics their step pairs
+    // The oscillating point's replicas give the order statistics their step pairs: 10 replicas of 1e5
+    // gave 48 (4.8 per run, 2026-12-21), so 24 give about 115, above the 100 a reversal fraction
+    // needs to be known to +-0.1.
+    s.md_states.replicas = 24;
   } else if (name == "test") {
     s.summary =
         "Test scale: a few seconds of everything (200 spheres, MD runs of 3000 time units, a coarse flux "

@@ -107,6 +107,39 @@ TEST(CliFlux, StabilityPrintsPrediction) {
   EXPECT_NE(s.output.find("prediction: stable"), std::string::npos) << s.output;
 }
 
+TEST(CliCycles, FindsBothCyclesContinuesThemAndWritesTheirFiles) {
+  const auto dir = fresh_dir("cycles");
+  // A narrow range: the branch stops at both ends of it (the stable cycle outlives it on both sides).
+  const auto r = run("cycles --continue drive.v_prime:0.845:0.86 --lyapunov --out " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto j = nlohmann::json::parse(read_file(dir / "cycles.json"));
+  ASSERT_EQ(j["cycles"].size(), 2U);
+  EXPECT_NE(j["cycles"][0]["direction"], j["cycles"][1]["direction"]);
+  EXPECT_NEAR(j["cycles"][0]["period"].get<double>(), j["cycles"][1]["period"].get<double>(), 1e-3);
+  EXPECT_TRUE(j["cycles"][0]["stable"].get<bool>());
+  EXPECT_NEAR(j["lyapunov"]["exponents"][0].get<double>(), 0.0, 1e-9);
+  ASSERT_EQ(j["continuation"].size(), 2U);
+  for (const auto& c : j["continuation"]) {
+    EXPECT_EQ(c["lower"]["kind"], "beyond range") << c.dump();
+    EXPECT_EQ(c["upper"]["kind"], "beyond range") << c.dump();
+  }
+  EXPECT_TRUE(fs::exists(dir / "cycle_paths.csv"));
+  EXPECT_TRUE(fs::exists(dir / "branch_1-2-3.csv"));
+  EXPECT_NE(r.output.find("Floquet multipliers"), std::string::npos) << r.output;
+}
+
+TEST(CliCycles, BadContinuationExitsTwoNamingTheProblem) {
+  for (const auto& [args, says] : std::vector<std::pair<std::string, std::string>>{
+           {"cycles --continue drive.v_prime:0.9:0.8", "FROM must be below TO"},
+           {"cycles --continue drive.v_prime", "KEY:FROM:TO"},
+           {"cycles --continue cell.K:1:5", "not a real configuration key"},
+           {"cycles --continue drive.v_prime:0.9:1.0", "must contain its value"}}) {
+    const auto r = run(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(says), std::string::npos) << args << "\n" << r.output;
+  }
+}
+
 // A new run never overwrites another's outputs silently: --out DIR holding a run is refused (exit 2,
 // naming --force), whether its configuration is the same or not; --force overwrites.
 TEST(CliFlux, RefusesAnOutDirHoldingARunUnlessForced) {

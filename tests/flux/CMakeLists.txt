@@ -4,3 +4,8 @@ granclock_add_test(test_flux_laws SOURCES test_flux_laws.cpp LIBS ${libs} LABELS
 granclock_add_test(test_flux_run SOURCES test_flux_run.cpp LIBS ${libs} LABELS flux)
 granclock_add_test(test_stability SOURCES test_stability.cpp LIBS ${libs} LABELS flux)
 granclock_add_test(test_paper_claims SOURCES test_paper_claims.cpp LIBS ${libs} LABELS flux physics)
+granclock_add_test(test_dynamics SOURCES test_dynamics.cpp LIBS ${libs} LABELS flux)
+granclock_add_test(test_periodic_orbit SOURCES test_periodic_orbit.cpp LIBS ${libs} LABELS flux)
+granclock_add_test(test_continuation SOURCES test_continuation.cpp LIBS ${libs} LABELS flux)
+granclock_add_test(test_attractors SOURCES test_attractors.cpp LIBS ${libs} LABELS flux physics)
+granclock_add_test(test_hopping SOURCES test_hopping.cpp LIBS ${libs} LABELS flux)

@@ -1,0 +1,82 @@
+#pragma once
+// The flux model's attractors (docs/MODEL.md §5.6): its limit cycles in both directions of the ring,
+// their Floquet multipliers, their continuation in a parameter with the bifurcations where they are
+// born and die, and the largest Lyapunov exponent on the attractor. The flux model of a Config, in
+// reduced coordinates (flux/Dynamics.hpp); the tools themselves are flux/PeriodicOrbit and
+// flux/Continuation.
+#include <string>
+#include <vector>
+
+#include "flux/Continuation.hpp"
+
+namespace granclock::flux {
+
+struct CycleSearch {
+  double t_transient = 2e5;  // run from the start before looking for a return
+  double t_search = 4e5;     // how long to look (the period diverges at the ASY edge)
+  double dt = 10;            // sampling of the search
+};
+
+struct FluxCycle {
+  std::string direction;  // "1-2-3" (the cluster moves to the next compartment) or "3-2-1"
+  PeriodicOrbit orbit;
+  double amplitude = 0;     // peak-to-peak of compartment 1's share of all spheres
+  std::vector<State> path;  // full states at equal steps over one period, from orbit.z0
+};
+
+// From the two starts of the flux model (all spheres in compartment 1 with flux.initial_asymmetry
+// = +1 and -1 light sphere moved to a neighbour): the cycle each one reaches, if any. A start that
+// settles (ASY or HOM) or whose shooting does not converge gives no cycle; `notes` says which.
+struct FluxAttractors {
+  std::vector<FluxCycle> cycles;
+  std::vector<std::string> notes;
+};
+[[nodiscard]] FluxAttractors find_flux_cycles(const Config& cfg, const CycleSearch& search = {});
+
+// The flux model as a family in one real configuration key (e.g. drive.v_prime, gas.phi_h: a
+// change of phi_h moves spheres between the species continuously, N_h = phi_h N0 unrounded).
+[[nodiscard]] SystemFamily flux_family(const Config& cfg, const std::string& key);
+
+// Where a stable cycle ends as the parameter moves one way, and by which bifurcation:
+//   "Hopf": the cycle shrinks onto the homogeneous state (checked: that state's oscillatory mode
+//           crosses zero growth rate near there);
+//   "SNIC" / "homoclinic": the period diverges; SNIC when no equilibrium lies near the orbit's
+//           slowest point at its last p (a saddle-node is about to appear on it) and the period
+//           fits 1/sqrt|p - p_c| better than ln|p - p_c|, homoclinic when a saddle is there;
+//   "fold of cycles": the branch turns back (a saddle-node of cycles: it meets an unstable cycle);
+//   "torus", "period doubling", "branch point of cycles": a multiplier leaves the unit circle;
+//   "beyond range": still stable at the end of the range; "not converged": continuation failed.
+struct CycleEnd {
+  double p = 0;
+  std::string kind;
+  std::string evidence;  // the numbers behind the verdict, in words
+};
+
+struct FluxCycleBranch {
+  std::string key;
+  std::string direction;
+  std::vector<BranchPoint> points;  // sorted by p, stable and unstable parts
+  std::vector<BifurcationEvent> events;
+  CycleEnd lower, upper;  // ends of the stable cycle below and above the start
+};
+// period_max: where a diverging period stops the branch (0: 20 periods of the start).
+[[nodiscard]] FluxCycleBranch continue_flux_cycle(const Config& cfg, const std::string& key, double p_min, double p_max,
+                                                  const FluxCycle& start, const ContinuationProgress& progress = {},
+                                                  double period_max = 0);
+
+// The homogeneous state N_s,k = N_s / K continued in a key over [p_min, p_max]: where it changes
+// stability, and how (a real eigenvalue: "branch point", the onset of clustering; a complex pair: "Hopf").
+[[nodiscard]] std::vector<BifurcationEvent> homogeneous_bifurcations(const Config& cfg, const std::string& key,
+                                                                     double p_min, double p_max);
+
+// The largest Lyapunov exponent of the deterministic flux model on the attractor reached from the
+// start (flux.initial_asymmetry), with its error (Benettin, flux/PeriodicOrbit.hpp).
+struct AttractorLyapunov {
+  LyapunovSpectrum spectrum;
+  double t_renorm = 0;
+  [[nodiscard]] double largest() const { return spectrum.exponents.front(); }
+  [[nodiscard]] double error() const { return spectrum.errors.front(); }
+};
+[[nodiscard]] AttractorLyapunov flux_lyapunov(const Config& cfg, double t_transient, double t_total, double t_renorm);
+
+}  // namespace granclock::flux
