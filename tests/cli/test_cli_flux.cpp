@@ -140,6 +140,17 @@ TEST(CliCycles, BadContinuationExitsTwoNamingTheProblem) {
   }
 }
 
+TEST(CliHopping, PrintsTheMapAndTheKThatAgreeWithTheMd) {
+  const auto r = run("hopping --K 0,2.8 --seeds 1 --set run.t_end=150000 --set run.t_skip=10000 --md-reversals 0/30");
+  ASSERT_EQ(r.status, 0) << r.output;
+  // No noise: no reversal, as 0 of 30 in the "MD": K = 0 agrees, K = 2.8 (about half reversed) does not.
+  EXPECT_NE(r.output.find("agrees (two-proportion |z| < 2) at K = 0\n"), std::string::npos) << r.output;
+  for (const auto* bad : {"--md-reversals 5/3", "--md-reversals five", "--K -1", "--seeds 0"}) {
+    const auto b = run(std::string("hopping ") + bad);
+    EXPECT_EQ(b.status, 2) << bad << "\n" << b.output;
+  }
+}
+
 // A new run never overwrites another's outputs silently: --out DIR holding a run is refused (exit 2,
 // naming --force), whether its configuration is the same or not; --force overwrites.
 TEST(CliFlux, RefusesAnOutDirHoldingARunUnlessForced) {
