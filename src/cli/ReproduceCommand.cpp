@@ -15,8 +15,10 @@
 
 #include "cli/Commands.hpp"
 #include "cli/Version.hpp"
+#include "flux/Attractors.hpp"
 #include "flux/FluxLaws.hpp"
 #include "flux/FluxRun.hpp"
+#include "flux/Hopping.hpp"
 #include "flux/Stability.hpp"
 #include "io/ConfigFile.hpp"
 #include "io/Summary.hpp"
@@ -111,6 +113,44 @@ report::RunResult flux_run(const Config& c, const fs::path& dir, const std::stri
   fmt::print(stderr, "reproduce: stopped by signal {}; run the same command again to resume\n", sig);
   std::fflush(nullptr);
   std::exit(128 + sig);
+}
+
+// The deterministic model's cycles at `at` (Fig. 3's point), their continuation in v', the
+// Lyapunov exponent, and the noisy model's hopping against K (docs/MODEL.md §5.9-5.10).
+report::AttractorData gather_attractors(const Config& at, const report::ReproduceScale& scale, std::uint64_t seed,
+                                        int jobs) {
+  report::AttractorData a;
+  Config c = at;
+  c.flux.noise_K = 0;
+  a.computed = true;
+  a.v_prime = c.drive.v_prime;
+  a.phi_h = c.gas.phi_h;
+  a.continue_from = scale.cycle_v_from;
+  a.continue_to = scale.cycle_v_to;
+  a.cycles = flux::find_flux_cycles(c);
+  if (!a.cycles.cycles.empty()) {
+    const auto& first = a.cycles.cycles.front();
+    const double T = first.orbit.T;
+    const auto ly = flux::flux_lyapunov(c, 2e5, 40 * T, T / 20);
+    a.lyapunov = ly.largest();
+    a.lyapunov_error = ly.error();
+    a.lyapunov_second = ly.spectrum.exponents.at(1);
+    a.lyapunov_time = ly.spectrum.time;
+    // One direction: the other is its mirror image (the same multipliers; tests/flux/test_periodic_orbit).
+    if (a.continue_from < a.v_prime && a.v_prime < a.continue_to) {
+      a.branches.push_back(flux::continue_flux_cycle(c, "drive.v_prime", a.continue_from, a.continue_to, first, {},
+                                                     scale.cycle_period_factor * T));
+    }
+  }
+  a.homogeneous = flux::homogeneous_bifurcations(c, "drive.v_prime", a.continue_from, a.continue_to);
+  Config h = c;
+  h.run.t_end = scale.hopping_t_end;
+  h.run.t_skip = std::min(2e4, 0.1 * scale.hopping_t_end);
+  h.run.seed = seed * 1000 + 100;  // apart from Fig. 3's noisy seeds 1, 2, ...
+  a.hopping = flux::hopping_map(h, scale.hopping_K, scale.hopping_seeds, clustering_params(h), jobs);
+  a.hopping_seeds = scale.hopping_seeds;
+  a.hopping_t_end = scale.hopping_t_end;
+  return a;
 }
 
 // One MD sweep of the report: its plan written to DIR/plans, run (locally, or submitted to Slurm,
@@ -285,6 +325,11 @@ void reproduce(const ReproduceOptions& o) {
     c.run.seed = o.seed * 1000 + static_cast<std::uint64_t>(seed);  // master seed 0: seeds 1, 2, ...
     d.flux_noisy.push_back(flux_run(c, dir / "flux" / fmt::format("noisy_seed{}", seed), fmt::format("seed {}", seed)));
   }
+  fmt::print(stderr,
+             "reproduce: the flux model's cycles at v' = {:g} (Floquet, Lyapunov, continuation in v') and "
+             "hopping against K ({} values, {} seeds each)\n",
+             det.drive.v_prime, scale.hopping_K.size(), scale.hopping_seeds);
+  d.attractors = gather_attractors(det, scale, o.seed, jobs);
 
   // [3], [4] MD sweeps.
   const std::string how = o.no_run  ? "not run (--no-run): the report shows the runs already complete"

@@ -250,4 +250,54 @@ ClaimResult interval_decreases(const std::vector<std::vector<double>>& dwell_ser
   return {Verdict::NotDetermined, found};
 }
 
+ClaimResult two_stable_cycles_no_chaos(const std::vector<CycleFacts>& cycles, double lyapunov, double lyapunov_error) {
+  std::string found;
+  int good = 0;
+  bool unstable = false;
+  std::vector<std::string> directions;
+  for (const auto& c : cycles) {
+    found += fmt::format("{}{}: {}", found.empty() ? "" : "; ", c.direction,
+                         !c.converged ? std::string("not converged")
+                                      : fmt::format("{} (largest |mu| = {:.3g})", c.stable ? "stable" : "unstable",
+                                                    c.largest_multiplier));
+    if (!c.converged) continue;
+    unstable |= !c.stable;
+    if (c.stable && std::find(directions.begin(), directions.end(), c.direction) == directions.end()) {
+      directions.push_back(c.direction);
+      ++good;
+    }
+  }
+  if (cycles.empty()) found = "no limit cycle found";
+  const bool have_exponent = std::isfinite(lyapunov) && std::isfinite(lyapunov_error);
+  if (have_exponent) found += fmt::format("; largest Lyapunov exponent {:.2e} ± {:.1e}", lyapunov, lyapunov_error);
+  if (have_exponent && lyapunov > 3 * lyapunov_error) return {Verdict::NotReproduced, found + " (chaos)"};
+  if (unstable) return {Verdict::NotReproduced, found};
+  if (good < 2 || !have_exponent) return {Verdict::NotDetermined, found};
+  return {Verdict::Reproduced, found};
+}
+
+ClaimResult noise_induces_hopping(const std::vector<HoppingFacts>& map) {
+  const HoppingFacts* quiet = nullptr;
+  const HoppingFacts* loud = nullptr;
+  for (const auto& h : map) {
+    if (h.K == 0) quiet = &h;
+    if (h.K > 0 && (loud == nullptr || h.K > loud->K)) loud = &h;
+  }
+  std::string found;
+  if (quiet != nullptr)
+    found = fmt::format("K = 0: {} reversals in {} step pairs", quiet->reversals, quiet->step_pairs);
+  if (loud != nullptr) {
+    const auto ci = analysis::wilson_interval(loud->reversals, std::max(1, loud->step_pairs));
+    found += fmt::format("{}K = {:g}: {} in {} ({:.2f} [{:.2f}, {:.2f}])", found.empty() ? "" : "; ", loud->K,
+                         loud->reversals, loud->step_pairs,
+                         loud->step_pairs ? double(loud->reversals) / loud->step_pairs : 0.0, ci.lo, ci.hi);
+  }
+  if (quiet == nullptr || loud == nullptr) return {Verdict::NotDetermined, found.empty() ? "no hopping map" : found};
+  if (quiet->reversals > 0) return {Verdict::NotReproduced, found + "; the noise-free model reverses"};
+  if (loud->reversals == 0 && loud->step_pairs >= 30) return {Verdict::NotReproduced, found + "; no hop with noise"};
+  const bool hops = loud->step_pairs > 0 && analysis::wilson_interval(loud->reversals, loud->step_pairs).lo > 0;
+  if (quiet->step_pairs < 10 || !hops) return {Verdict::NotDetermined, found};
+  return {Verdict::Reproduced, found};
+}
+
 }  // namespace granclock::report

@@ -86,4 +86,28 @@ StepStats& operator+=(StepStats& a, const StepStats& b);
 // fewer than 3 dwells carry no trend.
 [[nodiscard]] ClaimResult interval_decreases(const std::vector<std::vector<double>>& dwell_series);
 
+// "Two stable limit cycles" and "no chaotic behaviour" of the deterministic flux model. Input: the
+// cycles found (their direction, whether shooting converged and whether every non-trivial Floquet
+// multiplier is inside the unit circle) and the largest Lyapunov exponent on the attractor with its
+// standard error. Reproduced when two converged, stable cycles of opposite direction exist and the
+// exponent is not positive beyond 3 errors; not reproduced when it is (chaos), or when a converged
+// cycle is unstable; not determined without two converged cycles or an exponent.
+struct CycleFacts {
+  std::string direction;
+  bool converged = false, stable = false;
+  double largest_multiplier = 0;
+};
+[[nodiscard]] ClaimResult two_stable_cycles_no_chaos(const std::vector<CycleFacts>& cycles, double lyapunov,
+                                                     double lyapunov_error);
+
+// "Noise makes the system jump from one limit cycle to the other": without noise no reversal (at
+// least 10 step pairs), with noise (the largest K of the map) a reversal fraction whose 95 % Wilson
+// interval excludes 0. Reproduced when both hold, not reproduced when the noise-free model reverses
+// or the noisy one never does with at least 30 step pairs; not determined otherwise.
+struct HoppingFacts {
+  double K = 0;
+  int step_pairs = 0, reversals = 0;
+};
+[[nodiscard]] ClaimResult noise_induces_hopping(const std::vector<HoppingFacts>& map);
+
 }  // namespace granclock::report

@@ -547,6 +547,11 @@ std::vector<ClaimRow> evaluate_claims(const ReproduceData& d) {
                   direction_from_asymmetry(steps_of(d.flux_det), steps_of(d.flux_reversed))});
   rows.push_back({"Flux model: with noise (K = 2.8) the order becomes irregular like the MD's (Fig. 3b)",
                   noise_irregular_like_md(noisy_step_stats(d), md_step_stats(d))});
+  rows.push_back(
+      {"Flux model: deterministic, it has two stable limit cycles (1-2-3 and 3-2-1) and no chaos",
+       two_stable_cycles_no_chaos(cycle_facts(d.attractors), d.attractors.lyapunov, d.attractors.lyapunov_error)});
+  rows.push_back({"Flux model: noise makes it hop from one limit cycle to the other",
+                  noise_induces_hopping(hopping_facts(d.attractors))});
   rows.push_back({"Flux model: its OSC threshold falls with φ_h over 0.1–0.3 (the MD claim, on the model)",
                   threshold_falls(d.flux_points, {0.1, 0.2, 0.3})});
   rows.push_back({"Flux model: no oscillation for φ_h > 0.5 (the MD claim, on the model)",
@@ -734,6 +739,7 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
              "Dwell-time distributions. A deterministic cycle has one dwell time (a step at 1); random hopping "
              "between attractors gives a broad distribution.");
 
+  attractors_section(doc, dir, d.attractors, ms.reversals, ms.pairs);
   beyond_section(doc, dir, d);
 
   // ---- Files.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/Config.hpp"
+#include "report/AttractorsSection.hpp"
 #include "report/Claims.hpp"
 #include "report/Document.hpp"
 #include "report/FluxModelTest.hpp"
@@ -46,6 +47,7 @@ struct ReproduceData {  // NOLINT(bugprone-exception-escape): a plain aggregate
   std::string fig3_choice;  // how Fig. 3's v' was chosen
   RunResult flux_det, flux_reversed;
   std::vector<RunResult> flux_noisy;  // seed 1 first (Fig. 3b)
+  AttractorData attractors;           // the deterministic model's cycles at Fig. 3's point, hopping against K
   // MD.
   std::vector<RunResult> md_states;              // by point in the order of scale.md_states.v_prime, then replica
   std::vector<RunResult> md_grid;                // every run of the phase-diagram sweep, complete or not

@@ -75,6 +75,10 @@ ReproduceScale reproduce_scale(const std::string& name) {
     // gave 48 (4.8 per run, 2026-12-21), so 24 give about 115, above the 100 a reversal fraction
     // needs to be known to +-0.1.
     s.md_states.replicas = 24;
+    s.cycle_period_factor = 30;
+    s.hopping_K = {0, 0.25, 0.5, 1, 1.5, 2, 2.8, 4, 5};
+    s.hopping_seeds = 10;
+    s.hopping_t_end = 1e6;
   } else if (name == "test") {
     s.summary =
         "Test scale: a few seconds of everything (200 spheres, MD runs of 3000 time units, a coarse flux "
@@ -83,6 +87,11 @@ ReproduceScale reproduce_scale(const std::string& name) {
     s.flux_t_end = 3e4;
     s.flux_t_skip = 5e3;
     s.noisy_seeds = 2;
+    s.cycle_v_from = 0.84;  // a narrow range: the machinery, in seconds
+    s.cycle_v_to = 0.86;
+    s.hopping_K = {0, 2.8};
+    s.hopping_seeds = 1;
+    s.hopping_t_end = 1e5;
     for (auto* m : {&s.md_states, &s.md_grid}) {
       m->N0 = 200;
       m->t_end = 3000;

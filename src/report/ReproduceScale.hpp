@@ -28,6 +28,13 @@ struct ReproduceScale {
   int flux_v_per_unit = 20;                // flux scan: v' step 1 / flux_v_per_unit over 0.3 .. 1.5
   double flux_t_end = 0, flux_t_skip = 0;  // 0: the defaults (2e5, 2e4)
   int noisy_seeds = 5;
+  // The two attractors (flux model, at Fig. 3's point): the cycles continued in v' over
+  // [cycle_v_from, cycle_v_to] until their period exceeds cycle_period_factor times the start's,
+  // and the hopping map over hopping_K, hopping_seeds runs of hopping_t_end each.
+  double cycle_v_from = 0.6, cycle_v_to = 1.2, cycle_period_factor = 10;
+  std::vector<double> hopping_K{0, 0.5, 1, 2, 2.8, 4, 5};
+  int hopping_seeds = 3;
+  double hopping_t_end = 3e5;
   MdSweepSpec md_states;  // Fig. 1(a-c) and Fig. 2: ASY, OSC, HOM at phi_h = 0.2
   MdSweepSpec md_grid;    // Fig. 1(d)
   // How long the whole report took once, on 2 workers, on a host whose `granclock bench --case

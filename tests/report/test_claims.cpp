@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "report/Claims.hpp"
 
@@ -134,4 +135,27 @@ TEST(Claims, IntervalDecreasesIsAPooledTrendTestThatFlipsWithTheData) {
   EXPECT_EQ(interval_decreases(growing).verdict, Verdict::NotReproduced);
   EXPECT_EQ(interval_decreases({{3, 1, 2, 5, 4}}).verdict, Verdict::NotDetermined);  // no clear trend
   EXPECT_EQ(interval_decreases({{1, 2}}).verdict, Verdict::NotDetermined);
+}
+
+TEST(Claims, TwoStableCyclesAndNoChaosFlipsWithEachFact) {
+  const std::vector<CycleFacts> both{{"1-2-3", true, true, 1e-4}, {"3-2-1", true, true, 1e-4}};
+  EXPECT_EQ(two_stable_cycles_no_chaos(both, 7e-15, 6e-15).verdict, Verdict::Reproduced);
+  EXPECT_EQ(two_stable_cycles_no_chaos(both, -1e-6, 1e-7).verdict, Verdict::Reproduced);
+  EXPECT_EQ(two_stable_cycles_no_chaos(both, 0.05, 0.001).verdict, Verdict::NotReproduced);  // chaos
+  auto one_unstable = both;
+  one_unstable[1] = {"3-2-1", true, false, 1.3};
+  EXPECT_EQ(two_stable_cycles_no_chaos(one_unstable, 0, 1e-9).verdict, Verdict::NotReproduced);
+  EXPECT_EQ(two_stable_cycles_no_chaos({both[0]}, 0, 1e-9).verdict, Verdict::NotDetermined);
+  EXPECT_EQ(two_stable_cycles_no_chaos({both[0], both[0]}, 0, 1e-9).verdict, Verdict::NotDetermined);  // one direction
+  EXPECT_EQ(two_stable_cycles_no_chaos(both, std::nan(""), std::nan("")).verdict, Verdict::NotDetermined);
+  EXPECT_EQ(two_stable_cycles_no_chaos({}, 0, 1e-9).verdict, Verdict::NotDetermined);
+}
+
+TEST(Claims, NoiseInducesHoppingFlipsWithEachFact) {
+  EXPECT_EQ(noise_induces_hopping({{0, 100, 0}, {2.8, 200, 90}}).verdict, Verdict::Reproduced);
+  EXPECT_EQ(noise_induces_hopping({{0, 100, 3}, {2.8, 200, 90}}).verdict, Verdict::NotReproduced);
+  EXPECT_EQ(noise_induces_hopping({{0, 100, 0}, {2.8, 200, 0}}).verdict, Verdict::NotReproduced);
+  EXPECT_EQ(noise_induces_hopping({{0, 5, 0}, {2.8, 200, 90}}).verdict, Verdict::NotDetermined);  // too few
+  EXPECT_EQ(noise_induces_hopping({{2.8, 200, 90}}).verdict, Verdict::NotDetermined);
+  EXPECT_EQ(noise_induces_hopping({}).verdict, Verdict::NotDetermined);
 }

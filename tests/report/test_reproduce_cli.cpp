@@ -146,7 +146,7 @@ TEST(ReproduceCli, TestScaleReportIsCompleteAndItsClaimsFollowTheData) {
       EXPECT_TRUE(fs::exists(stem.string() + ".png") && fs::exists(stem.string() + ".svg")) << p;
     }
   }
-  EXPECT_GE(figures, 12);  // Fig. 1a-d, 2a-e, 3a-b, dwell times
+  EXPECT_GE(figures, 14);  // Fig. 1a-d, 2a-e, 3a-b, dwell times, the cycles, hopping against K
   const std::string html = read_file(dir / "index.html");
   EXPECT_EQ(html.find("://"), std::string::npos) << "the page must not load anything from the network";
   EXPECT_EQ(html.find("issue"), std::string::npos) << "no development notes in the report";
@@ -157,9 +157,9 @@ TEST(ReproduceCli, TestScaleReportIsCompleteAndItsClaimsFollowTheData) {
   EXPECT_EQ(read_file(dir / "sweeps" / "md_phase_diagram" / "refined_points.csv"),
             "drive.v_prime,gas.phi_h\n0.7,0.2\n0.7,0.6\n");
 
-  // The claims table: ten verdicts, read from the data.
+  // The claims table: twelve verdicts, read from the data.
   auto v = verdicts(dir);
-  ASSERT_EQ(v.size(), 10u) << read_file(dir / "report.md");
+  ASSERT_EQ(v.size(), 12u) << read_file(dir / "report.md");
 
   // Change the data, redraw without running the MD, and see the verdicts follow. Claim 1: the three
   // states at phi_h = 0.2; claim 4: light spheres first (a sign test over the dissolutions).
