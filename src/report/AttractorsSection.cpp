@@ -45,7 +45,7 @@ FigureFiles cycles_figure(const fs::path& dir, const AttractorData& a) {
                         gnuplot_quoted(c.direction));
     right += fmt::format("{}'{}.csv' skip 1 using {}:{} with lines lw 2 lc rgb '{}' title {}",
                          right.empty() ? "" : ", \\\n     ", stem, col(5), col(6), colours[k % 2],
-                         gnuplot_quoted(c.direction + " (compartments 1 → 2 → 3 or back)"));
+                         gnuplot_quoted(c.direction));
     ++k;
   }
   const std::string body = fmt::format(
@@ -174,11 +174,11 @@ void attractors_section(Document& doc, const fs::path& dir, const AttractorData&
   }
   if (!a.hopping.empty()) {
     doc.paragraph(fmt::format(
-        "With noise: the noisy model at each K, {} seeds of t = {:g} each. A hop is a step of the cluster against "
+        "With noise: the noisy model at each K, {} seed{} of t = {:g} each. A hop is a step of the cluster against "
         "the direction of the step before; the residence on a cycle is the time between hops (the first and last "
         "of a run censored), its mean the censored exponential MLE; \"exponential p\" tests whether residences "
         "are memoryless.",
-        a.hopping_seeds, a.hopping_t_end));
+        a.hopping_seeds, a.hopping_seeds == 1 ? "" : "s", a.hopping_t_end));
     std::vector<std::vector<std::string>> hr;
     for (const auto& p : a.hopping) {
       const auto& r = p.residence;

@@ -87,8 +87,8 @@ ReproduceScale reproduce_scale(const std::string& name) {
     s.flux_t_end = 3e4;
     s.flux_t_skip = 5e3;
     s.noisy_seeds = 2;
-    s.cycle_v_from = 0.84;  // a narrow range: the machinery, in seconds
-    s.cycle_v_to = 0.86;
+    s.cycle_v_from = 0.88;  // a narrow range around Fig. 3's v' = 0.9: the machinery, in seconds
+    s.cycle_v_to = 0.92;
     s.hopping_K = {0, 2.8};
     s.hopping_seeds = 1;
     s.hopping_t_end = 1e5;
