@@ -141,9 +141,7 @@ void attractors_section(Document& doc, const fs::path& dir, const AttractorData&
                     fmt::format("{:.3f}", c.amplitude), c.orbit.stable() ? "stable" : "unstable"});
   }
   doc.table({"cycle", "period", "Floquet multipliers |μ|", "|trivial multiplier − 1|",
-             "amplitude (share of "
-             "compartment 1)",
-             "stability"},
+             "amplitude (share of compartment 1)", "stability"},
             rows);
   if (!a.cycles.cycles.empty()) {
     doc.figure(cycles_figure(dir, a),
@@ -159,9 +157,10 @@ void attractors_section(Document& doc, const fs::path& dir, const AttractorData&
   }
   if (!a.branches.empty() || !a.homogeneous.empty()) {
     std::vector<std::vector<std::string>> ends;
-    for (const auto& e : a.homogeneous)
+    for (const auto& e : a.homogeneous) {
       ends.push_back({"homogeneous state", e.kind, fmt::format("{:.6g}", e.at.p),
                       fmt::format("{} unstable eigenvalues after", e.at.unstable)});
+    }
     for (const auto& b : a.branches) {
       ends.push_back({b.direction + ", lower end", b.lower.kind, fmt::format("{:.6g}", b.lower.p), b.lower.evidence});
       ends.push_back({b.direction + ", upper end", b.upper.kind, fmt::format("{:.6g}", b.upper.p), b.upper.evidence});
