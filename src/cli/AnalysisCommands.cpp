@@ -1,5 +1,5 @@
 // `granclock analyze DIR` (recompute summary.json), `granclock window-noise DIR` (the flux noise
-// amplitude K from the MD's crossings; registered with analyze) and `granclock plot DIR` (draw counts).
+// amplitude K from the MD's crossings) and `granclock plot DIR` (draw counts).
 #include <fmt/format.h>
 
 #include <algorithm>

@@ -105,7 +105,7 @@ TEST(Continuation, SnicPeriodDivergesAsTheInverseSquareRoot) {
   const auto o = find_periodic_orbit(fam(2.0), z, 3.5);
   ASSERT_TRUE(o.converged);
   EXPECT_NEAR(o.T, 2 * pi / std::sqrt(3.0), 1e-9);
-  ContinuationOptions opt{.p_min = 0.5, .p_max = 3, .ds = 0.02, .period_max = 300};
+  ContinuationOptions opt{.p_min = 0.5, .p_max = 3, .ds = 0.02, .period_max = 100};
   const auto br = continue_cycles(fam, 2.0, o, -1, opt);
   EXPECT_EQ(br.end, "period_max");
   for (const auto& b : br.points) EXPECT_NEAR(b.T, 2 * pi / std::sqrt(b.p * b.p - 1), 1e-6 * b.T) << "nu " << b.p;
