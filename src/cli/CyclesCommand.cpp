@@ -118,7 +118,7 @@ void register_cycles_command(CLI::App& app) {
     }
     if (*lyapunov) {
       const double T = att.cycles.empty() ? 1e4 : att.cycles.front().orbit.T;
-      const auto ly = flux::flux_lyapunov(cfg, 2e5, 40 * T, T / 20);
+      const auto ly = flux::flux_lyapunov_over_periods(cfg, T);
       fmt::print(
           "  largest Lyapunov exponent on the attractor: {:+.3e} +- {:.1e} (over t = {:.4g}; next {:+.3e} +- {:.1e})\n",
           ly.largest(), ly.error(), ly.spectrum.time, ly.spectrum.exponents[1], ly.spectrum.errors[1]);

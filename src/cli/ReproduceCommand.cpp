@@ -131,7 +131,7 @@ report::AttractorData gather_attractors(const Config& at, const report::Reproduc
   if (!a.cycles.cycles.empty()) {
     const auto& first = a.cycles.cycles.front();
     const double T = first.orbit.T;
-    const auto ly = flux::flux_lyapunov(c, 2e5, 40 * T, T / 20);
+    const auto ly = flux::flux_lyapunov_over_periods(c, T);
     a.lyapunov = ly.largest();
     a.lyapunov_error = ly.error();
     a.lyapunov_second = ly.spectrum.exponents.at(1);

@@ -283,12 +283,16 @@ std::vector<BifurcationEvent> homogeneous_bifurcations(const Config& cfg, const 
   opt.ds_max = (p_max - p_min) / 50;  // the state does not move with p: steps are steps in p
   const Config start = with_value(cfg, spec, p_min);
   const double n_heavy = start.gas.phi_h * start.gas.N0;
-  Vec z = homogeneous_reduced_state(start);
+  Vec z(2 * (start.cell.K - 1));  // N_h = phi_h N0 unrounded, as the family has it
   for (int k = 0; k < start.cell.K - 1; ++k) {
     z(k) = (start.gas.N0 - n_heavy) / start.cell.K;
     z(start.cell.K - 1 + k) = n_heavy / start.cell.K;
   }
   return continue_equilibria(flux_family(cfg, key), p_min, z, +1, opt).events;
+}
+
+AttractorLyapunov flux_lyapunov_over_periods(const Config& cfg, double period) {
+  return flux_lyapunov(cfg, 2e5, 40 * period, period / 20);
 }
 
 AttractorLyapunov flux_lyapunov(const Config& cfg, double t_transient, double t_total, double t_renorm) {

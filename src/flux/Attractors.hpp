@@ -78,5 +78,8 @@ struct AttractorLyapunov {
   [[nodiscard]] double error() const { return spectrum.errors.front(); }
 };
 [[nodiscard]] AttractorLyapunov flux_lyapunov(const Config& cfg, double t_transient, double t_total, double t_renorm);
+// The choice `cycles` and the report make: 2e5 of transient, then 40 periods, re-orthonormalised
+// every period / 20 (period: the cycle's, or a time scale of the dynamics where there is none).
+[[nodiscard]] AttractorLyapunov flux_lyapunov_over_periods(const Config& cfg, double period);
 
 }  // namespace granclock::flux

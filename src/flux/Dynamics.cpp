@@ -69,6 +69,17 @@ AutonomousSystem make_reduced(const Law& law, const CompartmentGraph& graph, dou
   return sys;
 }
 
+// The system's right-hand side as odeint calls it (on std::vector state), its Eigen buffers kept.
+struct PlainRhs {
+  const AutonomousSystem& sys;
+  Vec zv{sys.dim}, dv{sys.dim};
+  void operator()(const OdeState& s, OdeState& ds, double /*t*/) {
+    zv = Eigen::Map<const Vec>(s.data(), sys.dim);
+    sys.rhs(zv, dv);
+    ds.assign(dv.data(), dv.data() + sys.dim);
+  }
+};
+
 template <class Stepper, class System>
 void integrate_to(System&& system, OdeState& x, double T, const FlowTolerance& tol) {
   if (T <= 0) return;
@@ -142,12 +153,7 @@ Vec homogeneous_reduced_state(const Config& cfg) {
 
 Vec flow(const AutonomousSystem& sys, const Vec& z0, double T, const FlowTolerance& tol) {
   OdeState x(z0.data(), z0.data() + z0.size());
-  Vec zv(sys.dim), dv(sys.dim);
-  auto system = [&](const OdeState& s, OdeState& ds, double) {
-    zv = Eigen::Map<const Vec>(s.data(), sys.dim);
-    sys.rhs(zv, dv);
-    ds.assign(dv.data(), dv.data() + sys.dim);
-  };
+  PlainRhs system{sys};
   integrate_to<odeint::runge_kutta_fehlberg78<OdeState>>(system, x, T, tol);
   return Eigen::Map<const Vec>(x.data(), sys.dim);
 }
@@ -205,12 +211,7 @@ FlowWithSensitivity flow_with_sensitivity(const AutonomousSystem& sys, const Vec
 std::vector<Vec> sample_trajectory(const AutonomousSystem& sys, const Vec& z0, double T, double dt,
                                    const FlowTolerance& tol) {
   OdeState x(z0.data(), z0.data() + z0.size());
-  Vec zv(sys.dim), dv(sys.dim);
-  auto system = [&](const OdeState& s, OdeState& ds, double) {
-    zv = Eigen::Map<const Vec>(s.data(), sys.dim);
-    sys.rhs(zv, dv);
-    ds.assign(dv.data(), dv.data() + sys.dim);
-  };
+  PlainRhs system{sys};
   std::vector<Vec> out;
   auto stepper = odeint::make_dense_output(tol.atol, tol.rtol, odeint::runge_kutta_dopri5<OdeState>());
   odeint::integrate_const(stepper, system, x, 0.0, T, dt, [&](const OdeState& s, double) {
