@@ -11,6 +11,7 @@ add_library(granclock_app STATIC
   RunOptions.cpp
   ConfigCommand.cpp
   CyclesCommand.cpp
+  FluxSurfaceCommand.cpp
   FluxCommands.cpp
   AnalysisCommands.cpp
   ReproduceCommand.cpp

@@ -35,6 +35,7 @@ void register_cycles_command(CLI::App& app);   // cli/CyclesCommand.cpp
 void register_hopping_command(CLI::App& app);  // cli/CyclesCommand.cpp
 void register_analyze_command(CLI::App& app);
 void register_window_noise_command(CLI::App& app);  // cli/AnalysisCommands.cpp
+void register_flux_surface_command(CLI::App& app);  // cli/FluxSurfaceCommand.cpp
 void register_plot_command(CLI::App& app);
 void register_reproduce_command(CLI::App& app);
 void register_sweep_command(CLI::App& app);

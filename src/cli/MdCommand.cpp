@@ -4,7 +4,6 @@
 // (checkpoint.bin) every md.checkpoint_every re-basings from which --resume continues. Draws the
 // counts figure (counts.gp/.png/.svg) unless --no-plot is given (the sweep passes it).
 #include <fmt/format.h>
-#include <signal.h>  // NOLINT(modernize-deprecated-headers): POSIX sigaction, not <csignal>
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,6 +17,7 @@
 
 #include "cli/Commands.hpp"
 #include "cli/ProgressLine.hpp"
+#include "core/StopSignals.hpp"
 #include "io/ConfigFile.hpp"
 #include "io/MdCheckpoint.hpp"
 #include "io/MdOutputs.hpp"
@@ -31,35 +31,6 @@ namespace granclock::cli {
 
 namespace {
 
-// SIGINT / SIGTERM: the run stops at its next re-basing (the only moments where the engine's state
-// is complete), writes a checkpoint there and exits with 128 + signal; a second signal kills at once
-// (SA_RESETHAND), for a user who cannot wait.
-volatile std::sig_atomic_t g_md_signal = 0;
-extern "C" void on_md_signal(int sig) {
-  g_md_signal = sig;
-}
-class CheckpointOnSignal {
- public:
-  CheckpointOnSignal() {
-    g_md_signal = 0;
-    struct sigaction sa {};
-    sa.sa_handler = on_md_signal;
-    sa.sa_flags = SA_RESETHAND;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~CheckpointOnSignal() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  CheckpointOnSignal(const CheckpointOnSignal&) = delete;
-  CheckpointOnSignal& operator=(const CheckpointOnSignal&) = delete;
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
 
 // Crossings per wall and direction, and the light fraction (summary.json "crossings").
 nlohmann::json crossings_json(const md::CrossingTally& tally, const Config& cfg, const md::BoxShape& box) {
@@ -244,11 +215,14 @@ void register_md_command(CLI::App& app) {
     // resumed from one continues bit for bit. The samples taken so far travel with it.
     std::int64_t written = 0;
     const std::string config_text = resolved_toml(cfg);
-    const CheckpointOnSignal signals;
+    // SIGINT / SIGTERM: the run stops at its next re-basing (the only moments where the engine's
+    // state is complete), writes a checkpoint there and exits with 128 + signal; a second signal
+    // kills at once, for a user who cannot wait.
+    const StopSignals signals(StopSignals::SecondSignal::Kills);
     ProgressLine line;
     std::uint64_t rebases_seen = sim.stats().rebases;  // a sync (a re-basing at an event count) leaves it
     sim.set_rebase_hook([&](const md::Simulation& s) {
-      const int sig = g_md_signal;
+      const int sig = stop_signal();
       const bool origin = s.stats().rebases != rebases_seen;
       rebases_seen = s.stats().rebases;
       const bool due = origin && cfg.md.checkpoint_every > 0 &&
@@ -342,12 +316,12 @@ void register_md_command(CLI::App& app) {
               "checkpoint, if any, is in {}; please report this with the run directory",
               sim.time(), sim.stats().total() - events_watch, kWatchTime, checkpoint_file.string()));
         }
-        if (g_md_signal != 0 && !told_signal) {
+        if (stop_signal() != 0 && !told_signal) {
           told_signal = true;
           line.note(
               fmt::format("md: signal {}: stopping at the next re-basing (every md.rebase_events = {} events, or "
                           "md.rebase_interval = {:g})\n",
-                          static_cast<int>(g_md_signal), cfg.md.rebase_events, cfg.md.rebase_interval));
+                          static_cast<int>(stop_signal()), cfg.md.rebase_events, cfg.md.rebase_interval));
         }
         if (interval > 0 && std::chrono::duration<double>(now - last_print).count() >= interval) {
           last_print = now;

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   cli::register_hopping_command(app);
   cli::register_analyze_command(app);
   cli::register_window_noise_command(app);
+  cli::register_flux_surface_command(app);
   cli::register_plot_command(app);
   cli::register_reproduce_command(app);
   cli::register_sweep_command(app);

@@ -1,4 +1,4 @@
-add_library(granclock_core STATIC ConfigKeys.cpp MdConfigKeys.cpp)
+add_library(granclock_core STATIC ConfigKeys.cpp MdConfigKeys.cpp StopSignals.cpp)
 add_library(granclock::core ALIAS granclock_core)
 target_include_directories(granclock_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_features(granclock_core PUBLIC cxx_std_20)

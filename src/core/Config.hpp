@@ -48,13 +48,14 @@ struct RunConfig {
   double t_skip = 20000.0;  // transient excluded from the state analysis
 };
 
-enum class FluxLawKind { Paper, Eggers };
+enum class FluxLawKind { Paper, Eggers, Measured };
 enum class IntegratorKind { RK4, Adaptive };
 
 struct FluxConfig {
   FluxLawKind law = FluxLawKind::Paper;
   double A = 1.0;   // Eggers law amplitude (flux per unit time at n = 1)
   double B = 10.0;  // Eggers law exponent coefficient
+  std::string surface_file;  // flux.law = measured: the probe table; "" = the one granclock ships
   IntegratorKind integrator = IntegratorKind::RK4;
   double dt = 0.5;                 // RK4 / Euler-Maruyama step; initial step of the adaptive one
   double rtol = 1e-9;              // adaptive integrator: relative tolerance

@@ -15,7 +15,7 @@ int GasConfig::n_heavy() const {
 }
 
 std::string to_string(FluxLawKind k) {
-  return k == FluxLawKind::Paper ? "paper" : "eggers";
+  return k == FluxLawKind::Paper ? "paper" : k == FluxLawKind::Eggers ? "eggers" : "measured";
 }
 std::string to_string(IntegratorKind k) {
   return k == IntegratorKind::RK4 ? "rk4" : "adaptive";
@@ -29,7 +29,7 @@ std::vector<KeySpec> shared_keys() {
   using C = Config;
   std::vector<KeySpec> k;
   // [cell]
-  k.push_back(integer("cell.K", &C::cell, &CellConfig::K, "", "number of compartments", closed(2, 1000)));
+  k.push_back(integer("cell.K", &C::cell, &CellConfig::K, "", "number of compartments (1: one compartment; on a ring its window opens onto itself, how the flux out of a fixed content is measured)", closed(1, 1000)));
   k.push_back(boolean("cell.cyclic", &C::cell, &CellConfig::cyclic,
                       "compartments form a ring (x periodic) instead of a line with end walls"));
   k.push_back(real("cell.Lx", &C::cell, &CellConfig::Lx, "r", "compartment length along x", positive()));
@@ -59,8 +59,12 @@ std::vector<KeySpec> shared_keys() {
                    non_negative()));
   // [flux]
   k.push_back(choice("flux.law", &C::flux, &FluxConfig::law,
-                     "flux law: bidisperse energy-balance law of the paper, or Eggers' F(n) = A n^2 exp(-B n^2)",
-                     {"paper", "eggers"}, {FluxLawKind::Paper, FluxLawKind::Eggers}));
+                     "flux law: bidisperse energy-balance law of the paper, Eggers' F(n) = A n^2 exp(-B n^2), or "
+                     "the flux surfaces measured in the MD (MODEL.md 5.11)",
+                     {"paper", "eggers", "measured"}, {FluxLawKind::Paper, FluxLawKind::Eggers, FluxLawKind::Measured}));
+  k.push_back(path("flux.surface_file", &C::flux, &FluxConfig::surface_file,
+                   "flux.law = measured: the table of 'granclock flux-surface' to use; empty: the table granclock "
+                   "ships (data/flux_surface.csv)"));
   k.push_back(real("flux.A", &C::flux, &FluxConfig::A, "1/sqrt(r/g)", "Eggers law amplitude", positive()));
   k.push_back(real("flux.B", &C::flux, &FluxConfig::B, "", "Eggers law exponent coefficient", positive()));
   k.push_back(choice("flux.integrator", &C::flux, &FluxConfig::integrator,
@@ -119,6 +123,7 @@ std::string KeySpec::type_name() const {
 
 std::string KeySpec::range_text() const {
   if (type == ValueType::Bool) return "true or false";
+  if (type == ValueType::String && choices.empty()) return "any text";
   if (type == ValueType::String) {
     std::string s = "one of";
     for (std::size_t i = 0; i < choices.size(); ++i) s += (i ? ", \"" : " \"") + choices[i] + "\"";
@@ -175,7 +180,8 @@ void assign(Config& cfg, const KeySpec& spec, const ConfigValue& value) {
       break;
     case ValueType::String:
       if (!std::holds_alternative<std::string>(v)) fail("expected a string");
-      if (std::find(spec.choices.begin(), spec.choices.end(), std::get<std::string>(v)) == spec.choices.end())
+      if (!spec.choices.empty() &&
+          std::find(spec.choices.begin(), spec.choices.end(), std::get<std::string>(v)) == spec.choices.end())
         fail("value not allowed");
       break;
     case ValueType::Int: {

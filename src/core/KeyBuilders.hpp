@@ -84,4 +84,13 @@ KeySpec choice(std::string name, Section Config::*sec, Enum Section::*field, std
   return k;
 }
 
+// A free string key (a file path; "" for none).
+template <class Section>
+KeySpec path(std::string name, Section Config::*sec, std::string Section::*field, std::string doc) {
+  KeySpec k = base(std::move(name), ValueType::String, "", std::move(doc), {});
+  k.set = [sec, field](Config& c, const ConfigValue& v) { (c.*sec).*field = std::get<std::string>(v); };
+  k.get = [sec, field](const Config& c) { return ConfigValue{(c.*sec).*field}; };
+  return k;
+}
+
 }  // namespace granclock::keys

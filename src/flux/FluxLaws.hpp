@@ -6,12 +6,14 @@
 //   FluxJacobian jacobian(double Nl, double Nh) const;   // dF_i/dN_j, analytic
 //   double temperature(double Nl, double Nh) const;      // NaN where the law has none
 // To add a law: write such a type, add it to FluxLaw below and to the flux.law key.
+#include <array>
 #include <cmath>
 #include <limits>
 #include <variant>
 
 #include "core/Config.hpp"
 #include "flux/EnergyBalance.hpp"
+#include "flux/FluxSurface.hpp"
 
 namespace granclock::flux {
 
@@ -63,7 +65,29 @@ class EggersFluxLaw {
   double A_, B_, N0_;
 };
 
-using FluxLaw = std::variant<PaperFluxLaw, EggersFluxLaw>;
+// flux.law = "measured" (MODEL.md §5.11): F_s = N_s exp(P_s(N_l, N_h)), P_s the Poisson fit of the
+// MD's probe table (FluxSurface.hpp) at each measured v', linear in v' between two of them. Refuses
+// (ConfigError) a configuration the table does not cover: other cell keys, v' outside the measured
+// range, more spheres of a species than the probes held.
+class MeasuredFluxLaw {
+ public:
+  static constexpr int kDegree = 3;
+  explicit MeasuredFluxLaw(const Config& cfg);
+  [[nodiscard]] SpeciesPair flux(double Nl, double Nh) const;
+  [[nodiscard]] FluxJacobian jacobian(double Nl, double Nh) const;
+  [[nodiscard]] double temperature(double, double) const { return std::numeric_limits<double>::quiet_NaN(); }
+  // The fits of the measured v' at or below (0) and above (1) the run's, and the weight of the second.
+  [[nodiscard]] const LogRateFit& fit(int bracket, int species) const { return fit_[bracket][species]; }
+  [[nodiscard]] double upper_weight() const { return w_; }
+
+ private:
+  [[nodiscard]] double log_rate(int species, double Nl, double Nh) const;
+  [[nodiscard]] std::pair<double, double> gradient(int species, double Nl, double Nh) const;
+  std::array<std::array<LogRateFit, 2>, 2> fit_;  // [bracket][species]
+  double w_ = 0;
+};
+
+using FluxLaw = std::variant<PaperFluxLaw, EggersFluxLaw, MeasuredFluxLaw>;
 [[nodiscard]] FluxLaw make_flux_law(const Config& cfg);
 
 }  // namespace granclock::flux

@@ -111,6 +111,7 @@ void Simulation::allocate(const std::vector<SphereInit>& spheres) {
   grid_ = CellGrid(setup_.extent, setup_.periodic, std::max(sigma, setup_.min_cell), n, {}, setup_.compartments);
   compartment_.assign(n, 0);
   compartment_count_.assign(2 * static_cast<std::size_t>(setup_.compartments), 0);
+  self_window_ = setup_.compartments == 1 && setup_.periodic[0] && !setup_.container.partitions().empty();
   tabulate_compartments();
   kin_.resize(n);
   mass_.resize(n);
@@ -548,15 +549,18 @@ void Simulation::transit(std::uint32_t i, int axis, int dir) {
   const std::array<int, 3> from = grid_.coord(i);
   std::array<int, 3> c = from;
   c[axis] += dir;
+  bool wrapped = false;
   if (grid_.periodic(axis)) {
     const int n = axis == 2 ? grid_.cells(2) : grid_.cells_in(axis, c[2]);
     const double L = grid_.extent(axis);
     if (c[axis] >= n) {
       c[axis] = 0;
       coord_ref(kin_[i], axis) -= L;
+      wrapped = true;
     } else if (c[axis] < 0) {
       c[axis] = n - 1;
       coord_ref(kin_[i], axis) += L;
+      wrapped = true;
     }
   }
   // Into a layer of another plane (graded grid): x and y are cut differently there.
@@ -571,6 +575,8 @@ void Simulation::transit(std::uint32_t i, int axis, int dir) {
   if (setup_.compartments > 1 && (axis == 0 || new_plane)) {  // compartment boundaries are x faces of every plane
     const int comp = compartment_of_cell(c);
     if (comp != compartment_[i]) move_compartment(i, comp);
+  } else if (wrapped && self_window_) [[unlikely]] {
+    move_compartment(i, 0);  // a ring of one: the window opens onto the compartment itself
   }
   find_boundaries(i, axis);
   // The trajectory is unchanged: events of others that name i stay valid, and so do i's wall and

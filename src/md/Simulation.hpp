@@ -84,7 +84,8 @@ struct EngineState {
   std::vector<double> last_contact;  // relative to epoch (TC model)
 };
 
-// A sphere's centre crossing from one compartment into another (at a cell transit along x).
+// A sphere's centre crossing from one compartment into another (at a cell transit along x); on a
+// ring of one compartment, from the compartment into itself (from = to = 0, at the wrap of x).
 struct Crossing {
   double t = 0;                // absolute time
   std::uint32_t i = 0;         // engine index (see Simulation::original_index)
@@ -238,6 +239,9 @@ class Simulation {
   std::vector<std::uint16_t> compartment_of_x_;   // per plane, per x cell: its compartment
   std::vector<std::size_t> plane_offset_;         // where each plane's row starts
   bool at_rebase_ = false;                        // no event since the last re-basing: state() is available
+  // One compartment on a ring (cell.K = 1): its partition joins it to itself, so a wrap along x is
+  // a window crossing (from and to compartment 0): how the flux out of a fixed content is measured.
+  bool self_window_ = false;
   // Per sphere, since its last full prediction: the earliest pair contact found (any partner,
   // with the partner's event counter for validity), the earliest boundary contact, and per axis
   // the next crossing of a face of its cell (absolute local times). A cell transit keeps them and

@@ -3,7 +3,6 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <sched.h>
-#include <signal.h>  // NOLINT(modernize-deprecated-headers): POSIX sigaction, not <csignal>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,7 +11,6 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <deque>
@@ -21,6 +19,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core/StopSignals.hpp"
 #include "io/ConfigFile.hpp"
 
 namespace granclock::sweep {
@@ -29,35 +28,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-
-volatile std::sig_atomic_t g_stop_signal = 0;
-
-extern "C" void on_stop_signal(int sig) {
-  g_stop_signal = sig;
-}
-
-// Installs the SIGINT/SIGTERM handlers for the lifetime of a run_local call.
-class StopSignals {
- public:
-  StopSignals() {
-    g_stop_signal = 0;
-    struct sigaction sa {};
-    sa.sa_handler = on_stop_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~StopSignals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  StopSignals(const StopSignals&) = delete;
-  StopSignals& operator=(const StopSignals&) = delete;
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
 
 std::string replace_all(std::string s, const std::string& from, const std::string& to) {
   for (std::size_t pos = 0; (pos = s.find(from, pos)) != std::string::npos; pos += to.size())
@@ -201,7 +171,7 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
     }
   }
 
-  StopSignals signals;
+  const StopSignals signals;
   std::map<pid_t, Active> running;
   std::deque<Deferred> deferred;
   const auto t0 = Clock::now();
@@ -323,7 +293,7 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
       }
       return;
     }
-    if (g_stop_signal != 0 && !exited_ok) {
+    if (stop_signal() != 0 && !exited_ok) {
       append_history(dir, "interrupted", fmt::format("pid={} {}", pid, describe_wait_status(status)));
       ++res.interrupted;
       return;
@@ -352,14 +322,14 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
   std::set<pid_t> told_to_stop;
   try {
     while (true) {
-      if (g_stop_signal != 0) {
+      if (stop_signal() != 0) {
         // A terminal's Ctrl-C reaches the children itself; SIGTERM (kill, scancel) is passed on,
         // also to a child forked while the signal arrived.
         for (const auto& [pid, a] : running)
           if (told_to_stop.insert(pid).second) ::kill(pid, SIGTERM);
       }
       const auto now = Clock::now();
-      while (g_stop_signal == 0 && static_cast<int>(running.size()) < jobs) {
+      while (stop_signal() == 0 && static_cast<int>(running.size()) < jobs) {
         int i = -1;
         if (!queue.empty()) {
           i = queue.front();
@@ -385,7 +355,7 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
           }
         }
       }
-      if (running.empty() && (g_stop_signal != 0 || (queue.empty() && deferred.empty()))) break;
+      if (running.empty() && (stop_signal() != 0 || (queue.empty() && deferred.empty()))) break;
 
       bool reaped = false;
       for (auto it = running.begin(); it != running.end();) {
@@ -411,7 +381,7 @@ LocalResult run_local(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
     }
     throw;
   }
-  res.signal = g_stop_signal;
+  res.signal = stop_signal();
   if (opt.progress) {
     print(progress_line() + "\n");
   }

@@ -9,3 +9,4 @@ granclock_add_test(test_periodic_orbit SOURCES test_periodic_orbit.cpp LIBS ${li
 granclock_add_test(test_continuation SOURCES test_continuation.cpp LIBS ${libs} LABELS flux)
 granclock_add_test(test_attractors SOURCES test_attractors.cpp LIBS ${libs} LABELS flux physics)
 granclock_add_test(test_hopping SOURCES test_hopping.cpp LIBS ${libs} LABELS flux)
+granclock_add_test(test_flux_surface SOURCES test_flux_surface.cpp LIBS ${libs} LABELS flux)

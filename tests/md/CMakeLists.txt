@@ -15,6 +15,7 @@ add_dependencies(test_md_cli granclock)
 granclock_add_test(test_md_stop SOURCES test_md_stop.cpp LIBS nlohmann_json::nlohmann_json LABELS md e2e)
 add_dependencies(test_md_stop granclock)
 granclock_add_test(test_partition_wall SOURCES test_partition_wall.cpp LIBS granclock::md LABELS md)
+granclock_add_test(test_flux_probe SOURCES test_flux_probe.cpp LIBS granclock::md LABELS md physics)
 granclock_add_test(test_compartment_cell SOURCES test_compartment_cell.cpp LIBS granclock::md LABELS md physics)
 # The three states of the paper's MD, one short `granclock md` run each (about 1.5 min in all).
 granclock_add_test(test_md_states SOURCES test_md_states.cpp LIBS nlohmann_json::nlohmann_json LABELS md physics e2e)
