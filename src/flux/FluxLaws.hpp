@@ -65,13 +65,14 @@ class EggersFluxLaw {
   double A_, B_, N0_;
 };
 
-// flux.law = "measured" (MODEL.md §5.11): F_s = N_s exp(P_s(N_l, N_h)), P_s the Poisson fit of the
+// flux.law = "measured" (MODEL.md §5.11): F_s = N_s exp(P_s(N_l, N_h)), P_s the Poisson fit (LogRateFit) of the
 // MD's probe table (FluxSurface.hpp) at each measured v', linear in v' between two of them. Refuses
 // (ConfigError) a configuration the table does not cover: other cell keys, v' outside the measured
 // range, more spheres of a species than the probes held.
 class MeasuredFluxLaw {
  public:
-  static constexpr int kDegree = 3;
+  // Degree 5: the light fluxes' deviance/dof is 2.4-4 (4-6.5 at degree 4; the noise floor is 1-2).
+  static constexpr int kDegree = 5;
   explicit MeasuredFluxLaw(const Config& cfg);
   [[nodiscard]] SpeciesPair flux(double Nl, double Nh) const;
   [[nodiscard]] FluxJacobian jacobian(double Nl, double Nh) const;

@@ -176,8 +176,17 @@ const FluxSurfaceTable& flux_surface_for(const Config& cfg) {
   return cache.emplace(cfg.flux.surface_file, parse_flux_surface(text.str(), cfg.flux.surface_file)).first->second;
 }
 
+namespace {
+double coordinate(double N) {
+  return std::sqrt((std::max(N, 0.0) + LogRateFit::kOffset) / LogRateFit::kScale);
+}
+double coordinate_slope(double N) {  // d coordinate / dN
+  return 0.5 / (LogRateFit::kScale * coordinate(N));
+}
+}  // namespace
+
 double LogRateFit::log_rate(double Nl, double Nh) const {
-  const double x = Nl / kScale, y = Nh / kScale;
+  const double x = coordinate(Nl), y = coordinate(Nh);
   double s = 0;
   const auto m = monomials(degree);
   for (std::size_t k = 0; k < m.size(); ++k) s += coefficients[k] * std::pow(x, m[k].first) * std::pow(y, m[k].second);
@@ -185,7 +194,7 @@ double LogRateFit::log_rate(double Nl, double Nh) const {
 }
 
 std::pair<double, double> LogRateFit::gradient(double Nl, double Nh) const {
-  const double x = Nl / kScale, y = Nh / kScale;
+  const double x = coordinate(Nl), y = coordinate(Nh);
   double gx = 0, gy = 0;
   const auto m = monomials(degree);
   for (std::size_t k = 0; k < m.size(); ++k) {
@@ -193,7 +202,7 @@ std::pair<double, double> LogRateFit::gradient(double Nl, double Nh) const {
     if (a > 0) gx += coefficients[k] * a * std::pow(x, a - 1) * std::pow(y, b);
     if (b > 0) gy += coefficients[k] * b * std::pow(x, a) * std::pow(y, b - 1);
   }
-  return {gx / kScale, gy / kScale};
+  return {gx * coordinate_slope(Nl), gy * coordinate_slope(Nh)};
 }
 
 LogRateFit fit_log_rate(const std::vector<FluxSurfaceRow>& rows, int species, int degree) {
@@ -212,7 +221,7 @@ LogRateFit fit_log_rate(const std::vector<FluxSurfaceRow>& rows, int species, in
   Eigen::VectorXd counts(n), offset(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto& r = *use[static_cast<std::size_t>(i)];
-    const double x = r.n_light / LogRateFit::kScale, y = r.n_heavy / LogRateFit::kScale;
+    const double x = coordinate(r.n_light), y = coordinate(r.n_heavy);
     for (Eigen::Index k = 0; k < p; ++k)
       X(i, k) = std::pow(x, m[static_cast<std::size_t>(k)].first) * std::pow(y, m[static_cast<std::size_t>(k)].second);
     counts(i) = static_cast<double>(r.crossings[species]);

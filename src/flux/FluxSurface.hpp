@@ -52,13 +52,15 @@ struct FluxSurfaceTable {
 [[nodiscard]] const FluxSurfaceTable& flux_surface_for(const Config& cfg);
 
 // ln(rate per sphere) of one species at one v' as a polynomial of total degree `degree` in
-// (N_l, N_h) / kScale, fitted by Poisson maximum likelihood to the counts (each row's expected
-// count is 2 t N_s exp(P)). deviance/dof near 1 means the polynomial describes the counts within
-// their Poisson noise.
+// u = sqrt((N_l + kOffset) / kScale) and w = sqrt((N_h + kOffset) / kScale), fitted by Poisson
+// maximum likelihood to the counts (each row's expected count is 2 t N_s exp(P)). The square roots
+// spread the few-sphere contents, where the rate changes fastest; the offset keeps the slope finite
+// at an empty species. deviance/dof near 1 means the polynomial describes the counts within their
+// Poisson noise (crossings come in bursts, so 1-2 is the floor; docs/MODEL.md §5.11).
 struct LogRateFit {
-  static constexpr double kScale = 1000.0;
+  static constexpr double kScale = 1000.0, kOffset = 5.0;
   int degree = 0;
-  std::vector<double> coefficients;  // in the order of monomials(): x^a y^b, a + b <= degree
+  std::vector<double> coefficients;  // of u^a w^b, a + b <= degree, by total degree then falling a
   double deviance = 0;
   int points = 0, dof = 0;
   std::uint64_t crossings = 0;

@@ -9,6 +9,18 @@ namespace granclock::report {
 
 namespace {
 
+// A caption's first sentence (up to a ". " that ends no abbreviation, so that "Fig. 1(a)" and
+// decimals such as v' = 0.65 stay whole): the alt text.
+std::string first_sentence(const std::string& text) {
+  for (auto end = text.find(". "); end != std::string::npos; end = text.find(". ", end + 1)) {
+    const auto start = text.find_last_of(" (", end);
+    const std::string word = text.substr(start == std::string::npos ? 0 : start + 1, end - (start == std::string::npos ? 0 : start + 1));
+    if (word != "Fig" && word != "Eq" && word != "Eqs" && word != "e.g" && word != "i.e") return text.substr(0, end);
+  }
+  return text.substr(0, text.find_last_not_of('.') + 1);
+}
+
+
 std::string file_label(const std::string& path) {
   const auto dot = path.rfind('.');
   const std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
@@ -216,7 +228,7 @@ std::string Document::markdown() const {
         break;
       }
       case Block::Kind::Figure: {
-        md += fmt::format("![{}]({})\n\n{}", b.text.substr(0, b.text.find('.')), b.figure.png, b.text);
+        md += fmt::format("![{}]({})\n\n{}", first_sentence(b.text), b.figure.png, b.text);
         std::string files;
         for (const auto& f : b.figure.more)
           files += fmt::format("{}[{}]({})", files.empty() ? "" : " · ", file_label(f), f);
@@ -268,7 +280,7 @@ std::string Document::html() const {
           files += fmt::format("{}<a href=\"{}\">{}</a>", files.empty() ? "" : " · ", html_escape(f), file_label(f));
         h += fmt::format(
             "<figure>\n<a href=\"{0}\"><img src=\"{0}\" alt=\"{1}\"></a>\n<figcaption>{2}{3}</figcaption>\n</figure>\n",
-            html_escape(b.figure.png), html_escape(b.text.substr(0, b.text.find('.'))), inline_html(b.text),
+            html_escape(b.figure.png), html_escape(first_sentence(b.text)), inline_html(b.text),
             files.empty() ? "" : " <span class=\"files\">(" + files + ")</span>");
         break;
       }

@@ -741,6 +741,7 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
 
   attractors_section(doc, dir, d.attractors, ms.reversals, ms.pairs);
   beyond_section(doc, dir, d);
+  measured_flux_section(doc, dir, d.measured_flux);
 
   // ---- Files.
   doc.heading(2, "How this report was made", "files");

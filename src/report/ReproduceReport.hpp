@@ -10,6 +10,7 @@
 
 #include "core/Config.hpp"
 #include "report/AttractorsSection.hpp"
+#include "report/MeasuredFluxSection.hpp"
 #include "report/Claims.hpp"
 #include "report/Document.hpp"
 #include "report/FluxModelTest.hpp"
@@ -48,6 +49,7 @@ struct ReproduceData {  // NOLINT(bugprone-exception-escape): a plain aggregate
   RunResult flux_det, flux_reversed;
   std::vector<RunResult> flux_noisy;  // seed 1 first (Fig. 3b)
   AttractorData attractors;           // the deterministic model's cycles at Fig. 3's point, hopping against K
+  MeasuredFluxData measured_flux;     // the flux law measured in the MD, scored against the MD's points
   // MD.
   std::vector<RunResult> md_states;              // by point in the order of scale.md_states.v_prime, then replica
   std::vector<RunResult> md_grid;                // every run of the phase-diagram sweep, complete or not

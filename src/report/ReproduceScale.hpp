@@ -35,6 +35,8 @@ struct ReproduceScale {
   std::vector<double> hopping_K{0, 0.5, 1, 2, 2.8, 4, 5};
   int hopping_seeds = 3;
   double hopping_t_end = 3e5;
+  // The flux model with the MD's measured fluxes (MODEL.md 5.11): noisy seeds per MD point.
+  int measured_noisy_seeds = 5;
   MdSweepSpec md_states;  // Fig. 1(a-c) and Fig. 2: ASY, OSC, HOM at phi_h = 0.2
   MdSweepSpec md_grid;    // Fig. 1(d)
   // How long the whole report took once, on 2 workers, on a host whose `granclock bench --case

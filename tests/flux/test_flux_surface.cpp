@@ -18,9 +18,10 @@ namespace granclock::flux {
 namespace {
 
 // A known surface: ln(rate per sphere) of each species, smooth in the content, falling as the
-// compartment fills (a cooler gas), the heavy species much more steeply.
+// compartment fills (a cooler gas), the heavy species much more steeply; a polynomial in the fit's
+// coordinates sqrt((N + 5) / 1000).
 double known_log_rate(int species, double Nl, double Nh, double v) {
-  const double x = Nl / 1000.0, y = Nh / 1000.0;
+  const double x = std::sqrt((Nl + 5) / 1000.0), y = std::sqrt((Nh + 5) / 1000.0);
   return species == 0 ? -4.0 + 2.0 * (v - 0.8) - 2.5 * x - 3.0 * y + 0.6 * x * x + 0.4 * x * y
                       : -3.0 + 4.0 * (v - 0.8) - 4.0 * x - 6.0 * y + 1.0 * x * y + 1.5 * y * y - 0.3 * x * x * y;
 }
@@ -83,7 +84,7 @@ TEST(FluxSurface, FitRecoversAKnownSurface) {
   std::mt19937_64 rng(2);
   const auto rows = synthetic_rows(0.8, 1e6, true, rng);
   for (int s = 0; s < 2; ++s) {
-    const LogRateFit f = fit_log_rate(rows, s, 3);
+    const LogRateFit f = fit_log_rate(rows, s, 3);  // the known surface is of degree 3
     for (double l : {20.0, 300.0, 900.0})
       for (double h : {10.0, 200.0, 500.0}) EXPECT_NEAR(f.log_rate(l, h), known_log_rate(s, l, h, 0.8), 2e-3);
   }

@@ -21,11 +21,15 @@ TEST(Document, MarkdownAndHtmlCarryTheSameBlocks) {
       .table({"k", "v|w"}, {{"1", "a|b"}})
       .figure({"figures/f.png", {"figures/f.svg", "figures/f.csv", "figures/f.gp"}}, "Fig. 1. A caption.")
       .code("granclock md");
+  Document e("T");
+  e.figure({"figures/g.png", {}}, "Fluxes at v' = 0.65 (Eq. 2). More text.");
+  EXPECT_NE(e.markdown().find("![Fluxes at v' = 0.65 (Eq. 2)](figures/g.png)"), std::string::npos) << e.markdown();
   const auto md = d.markdown();
   EXPECT_NE(md.find("# Title\n"), std::string::npos);
   EXPECT_NE(md.find("## Section\n"), std::string::npos);
   EXPECT_NE(md.find("| 1 | a\\|b |"), std::string::npos);  // a bar in a cell is escaped
-  EXPECT_NE(md.find("![Fig](figures/f.png)"), std::string::npos);
+  // The alt text is the caption's first sentence: "Fig." and decimals do not end it.
+  EXPECT_NE(md.find("![Fig. 1](figures/f.png)"), std::string::npos);
   EXPECT_NE(md.find("[gnuplot script](figures/f.gp)"), std::string::npos);
   const auto html = d.html();
   EXPECT_NE(html.find("<h2 id=\"sec\">Section</h2>"), std::string::npos);

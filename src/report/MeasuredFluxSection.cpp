@@ -1,0 +1,293 @@
+#include "report/MeasuredFluxSection.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <map>
+#include <thread>
+
+#include "analysis/Clustering.hpp"
+#include "core/ConfigKeys.hpp"
+#include "flux/FluxLaws.hpp"
+#include "flux/FluxRun.hpp"
+#include "flux/Stability.hpp"
+#include "io/ConfigFile.hpp"
+#include "io/Summary.hpp"
+#include "report/Figures.hpp"
+
+namespace granclock::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool same_point(const StatePoint& a, const StatePoint& b) {
+  return std::abs(a.v_prime - b.v_prime) < 1e-9 && std::abs(a.phi_h - b.phi_h) < 1e-9;
+}
+
+bool decided(const std::string& s) {
+  return s != "undecided" && s != "pending" && !s.empty();
+}
+
+bool oscillating(const std::string& s) {
+  return s == "OSC" || s == "d-OSC";
+}
+
+std::string state_of_model(const Config& c) {
+  const auto run = flux::run_flux_model(c);
+  return analysis::to_string(analysis::analyse_clustering(run.counts, clustering_params(c)).state);
+}
+
+// The majority of the seeds' states (ties: the first state reached by the seeds in order).
+StatePoint noisy_majority(const Config& c, int seeds, double K) {
+  std::map<std::string, int> votes;
+  std::vector<std::string> order;
+  for (int s = 1; s <= seeds; ++s) {
+    Config n = c;
+    n.flux.noise_K = K;
+    n.run.seed = static_cast<std::uint64_t>(s);
+    const std::string st = state_of_model(n);
+    if (votes[st]++ == 0) order.push_back(st);
+  }
+  StatePoint p{c.drive.v_prime, c.gas.phi_h, order.front()};
+  for (const auto& s : order)
+    if (votes[s] > votes[p.state]) p.state = s;
+  p.replicas = seeds;
+  p.votes = votes[p.state];
+  for (const auto& s : order) p.shares.emplace_back(s, votes[s]);
+  return p;
+}
+
+// Runs job(i) for i in [0, n) on `workers` threads.
+template <class Job>
+void parallel_for(std::size_t n, unsigned workers, const Job& job) {
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i; (i = next++) < n;) job(i);
+  };
+  std::vector<std::thread> pool;
+  for (unsigned w = 0; w < std::max(1U, workers); ++w) pool.emplace_back(work);
+  for (auto& t : pool) t.join();
+}
+
+FigureFiles figure_files(const std::string& stem) {
+  const std::string d = std::string(kFigureDir) + "/";
+  return {d + stem + ".png", {d + stem + ".svg", d + stem + ".csv", d + stem + ".gp"}};
+}
+
+// The measured rate per sphere against the light count, at a few heavy counts, with the fit: the
+// surfaces the law is made of. Error bars: Poisson (68 %), points without a crossing at the bottom.
+FigureFiles surface_figure(const fs::path& dir, const MeasuredFluxData& m) {
+  const std::string stem = "measured_flux_surfaces";
+  const MeasuredFluxFit* fit = nullptr;
+  for (const auto& f : m.fits)
+    if (std::abs(f.v_prime - m.figure_v_prime) < 1e-9) fit = &f;
+  std::string csv = "kind,species,n_heavy,n_light,rate,lo,hi\n";
+  const std::vector<int> heavy{0, 40, 200, 640};
+  for (int s = 0; s < 2; ++s) {
+    for (const auto& r : m.figure_rows) {
+      if (r.count(s) == 0 || std::find(heavy.begin(), heavy.end(), r.n_heavy) == heavy.end()) continue;
+      const double exposure = 2.0 * r.t_measured * r.count(s), n = static_cast<double>(r.crossings[s]);
+      const double rate = n / exposure, lo = std::max(n - std::sqrt(n), 0.0) / exposure;
+      const double hi = (n + std::max(std::sqrt(n), 1.0)) / exposure;
+      csv += fmt::format("probe,{},{},{},{},{},{}\n", s, r.n_heavy, r.n_light, n > 0 ? rate : 1e-7, n > 0 ? lo : 1e-7, hi);
+    }
+    if (fit == nullptr) continue;
+    for (int h : heavy)
+      for (int k = 0; k <= 60; ++k) {
+        const double l = 1600.0 * k / 60.0;
+        if (l + h > 1600 || (s == 0 && l < 1)) continue;
+        csv += fmt::format("fit,{},{},{},{},,\n", s, h, l, std::exp(fit->fit[s].log_rate(l, h)));
+      }
+  }
+  fs::create_directories(dir / kFigureDir);
+  write_file_atomic(dir / kFigureDir / (stem + ".csv"), csv);
+  const char* colours[] = {"black", "red", "blue", "dark-green"};
+  auto panel = [&](int s) {
+    std::string p;
+    for (std::size_t k = 0; k < heavy.size(); ++k) {
+      const std::string sel = fmt::format("(strcol(1) eq '{{}}' && $2 == {} && $3 == {} ? ${{}} : NaN)", s, heavy[k]);
+      auto col = [&](const char* kind, int c) { return fmt::format(fmt::runtime(sel), kind, c); };
+      p += fmt::format("{}'{}.csv' skip 1 using {}:{}:{}:{} with yerrorbars pt 7 ps 0.7 lc rgb '{}' title 'N_h = {}', "
+                       "'' skip 1 using {}:{} with lines lw 2 lc rgb '{}' notitle",
+                       p.empty() ? "" : ", \\\n     ", stem, col("probe", 4), col("probe", 5), col("probe", 6),
+                       col("probe", 7), colours[k], heavy[k], col("fit", 4), col("fit", 5), colours[k]);
+    }
+    return p;
+  };
+  const std::string body = fmt::format(
+      "set datafile separator ','\nset multiplot layout 1,2\nset grid\nset logscale y\nset format y '10^{{%L}}'\n"
+      "set key bottom left\nset xlabel 'light spheres N_l in the compartment'\n"
+      "set ylabel 'crossings per sphere per unit time, one window'\nset yrange [1e-7:*]\n"
+      "set title \"light spheres, v' = {:g}\"\nplot {}\nset title \"heavy spheres, v' = {:g}\"\nplot {}\n"
+      "unset multiplot\n",
+      m.figure_v_prime, panel(0), m.figure_v_prime, panel(1));
+  draw_gnuplot(dir, stem, "# The MD's window fluxes per sphere at fixed content, and the fit. Data: " + stem + ".csv.\n",
+               body, 1100, 480);
+  return figure_files(stem);
+}
+
+}  // namespace
+
+ModelScore score_against_md(const std::string& model, const std::vector<StatePoint>& md,
+                            const std::vector<StatePoint>& model_points) {
+  ModelScore s;
+  s.model = model;
+  for (const auto& p : md) {
+    if (!decided(p.state)) continue;
+    ++s.decided;
+    const bool osc = oscillating(p.state);
+    s.osc_decided += osc ? 1 : 0;
+    const auto it = std::find_if(model_points.begin(), model_points.end(),
+                                 [&](const StatePoint& q) { return same_point(p, q); });
+    const std::string theirs = it == model_points.end() ? std::string("none") : it->state;
+    if (theirs == p.state) {
+      ++s.agree;
+      s.osc_agree += osc ? 1 : 0;
+    } else {
+      s.misses.push_back(fmt::format("v' = {:g}, φ_h = {:g}: MD {}, model {}", p.v_prime, p.phi_h, p.state, theirs));
+    }
+  }
+  return s;
+}
+
+MeasuredFluxData gather_measured_flux(const Config& base, const std::vector<StatePoint>& md_points, double t_end,
+                                      double t_skip, double dt_sample, int seeds, double v_step, unsigned workers) {
+  MeasuredFluxData m;
+  m.t_end = t_end;
+  m.t_skip = t_skip;
+  m.noisy_seeds = seeds;
+  Config c = base;
+  c.flux.law = FluxLawKind::Measured;
+  c.run.t_end = t_end;
+  c.run.t_skip = t_skip;
+  c.run.dt_sample = dt_sample;
+  const flux::FluxSurfaceTable* table = nullptr;
+  try {
+    table = &flux::flux_surface_for(c);
+    (void)flux::MeasuredFluxLaw(c);  // refuses a cell the table does not cover
+  } catch (const ConfigError& e) {
+    m.unavailable = e.what();
+    return m;
+  }
+  m.table_source = c.flux.surface_file.empty() ? "data/flux_surface.csv (built in)" : c.flux.surface_file;
+  m.probes = table->rows.size();
+  m.probe_t_measure = table->rows.empty() ? 0 : table->rows.front().t_measured;
+  const std::vector<double> vs = table->v_primes();
+  for (double v : vs) {
+    std::vector<flux::FluxSurfaceRow> rows;
+    for (const auto& r : table->rows)
+      if (std::abs(r.v_prime - v) < 1e-9) rows.push_back(r);
+    m.fits.push_back({v, {flux::fit_log_rate(rows, 0, flux::MeasuredFluxLaw::kDegree),
+                          flux::fit_log_rate(rows, 1, flux::MeasuredFluxLaw::kDegree)}});
+  }
+  // The surface figure at the measured v' nearest the paper's oscillating point, 0.65.
+  m.figure_v_prime = *std::min_element(vs.begin(), vs.end(), [](double a, double b) {
+    return std::abs(a - 0.65) < std::abs(b - 0.65);
+  });
+  for (const auto& r : table->rows)
+    if (std::abs(r.v_prime - m.figure_v_prime) < 1e-9) m.figure_rows.push_back(r);
+
+  // The MD points the table covers (v' within its range).
+  for (const auto& p : md_points)
+    if (p.v_prime >= vs.front() - 1e-9 && p.v_prime <= vs.back() + 1e-9) m.md.push_back(p);
+  m.measured.resize(m.md.size());
+  m.measured_noisy.resize(m.md.size());
+  m.paper.resize(m.md.size());
+  parallel_for(m.md.size(), workers, [&](std::size_t i) {
+    Config at = c;
+    at.drive.v_prime = m.md[i].v_prime;
+    at.gas.phi_h = m.md[i].phi_h;
+    m.measured[i] = {at.drive.v_prime, at.gas.phi_h, state_of_model(at)};
+    m.measured_noisy[i] = noisy_majority(at, seeds, m.noise_K);
+    Config paper = at;
+    paper.flux.law = FluxLawKind::Paper;
+    m.paper[i] = {at.drive.v_prime, at.gas.phi_h, state_of_model(paper)};
+  });
+
+  // The phase-diagram figure: v' over the table's range, the MD's phi_h.
+  std::vector<double> phis;
+  for (const auto& p : m.md)
+    if (std::find_if(phis.begin(), phis.end(), [&](double x) { return std::abs(x - p.phi_h) < 1e-9; }) == phis.end())
+      phis.push_back(p.phi_h);
+  std::sort(phis.begin(), phis.end());
+  m.scan_v_step = v_step;
+  for (double phi : phis)
+    for (double v = vs.front(); v <= vs.back() + 1e-9; v += v_step) m.scan.push_back({v, phi, ""});
+  m.scan_stability = m.scan;
+  parallel_for(m.scan.size(), workers, [&](std::size_t i) {
+    Config at = c;
+    at.drive.v_prime = m.scan[i].v_prime;
+    at.gas.phi_h = m.scan[i].phi_h;
+    m.scan[i].state = state_of_model(at);
+    m.scan_stability[i].state = flux::homogeneous_stability(at).prediction;
+  });
+  m.computed = true;
+  return m;
+}
+
+void measured_flux_section(Document& doc, const fs::path& dir, const MeasuredFluxData& m) {
+  doc.heading(2, "A flux model measured in the MD", "measured-flux");
+  if (!m.computed) {
+    doc.paragraph("Not computed: " + m.unavailable);
+    return;
+  }
+  doc.paragraph(fmt::format(
+      "The paper's flux law derives each species' window flux from one temperature (Eq. 2, 3). Here the fluxes "
+      "are the MD's own: F_l(N_l, N_h) and F_h(N_l, N_h) counted in a compartment of fixed content whose window "
+      "opens onto itself (a ring of one compartment: a sphere that leaves comes back in through the other side), "
+      "{} probes of t = {:g} each over {} values of v' ({}). At each v' and for each species, ln(crossings per "
+      "sphere) is a cubic polynomial in (N_l, N_h), fitted once by Poisson maximum likelihood to the counts, and "
+      "linear in v' between the measured values. Nothing is fitted to the phase diagram. The model is then "
+      "Eq. (1) with these fluxes, from the MD's start (all spheres in compartment 1).",
+      m.probes, m.probe_t_measure, m.fits.size(), m.table_source));
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& f : m.fits) {
+    rows.push_back({fmt::format("{:g}", f.v_prime), fmt::format("{}", f.fit[0].crossings),
+                    fmt::format("{:.2f}", f.fit[0].deviance / std::max(f.fit[0].dof, 1)),
+                    fmt::format("{}", f.fit[1].crossings),
+                    fmt::format("{:.2f}", f.fit[1].deviance / std::max(f.fit[1].dof, 1))});
+  }
+  doc.table({"v'", "light crossings", "light deviance / dof", "heavy crossings", "heavy deviance / dof"}, rows);
+  doc.paragraph("Deviance / dof near 1: the cubic describes the counts within their Poisson noise; above 1: the "
+                "counts scatter more (a sphere keeps its energy over several crossings, so crossings come in "
+                "bursts) or the surface has more structure than a cubic.");
+  doc.figure(surface_figure(dir, m),
+             fmt::format("The MD's window fluxes per sphere at fixed content, v' = {:g}: probes (points, Poisson "
+                         "68 % bars; a probe without a crossing at the bottom) and the fitted surface (lines).",
+                         m.figure_v_prime));
+
+  const ModelScore measured = score_against_md("measured fluxes, deterministic", m.md, m.measured);
+  const ModelScore noisy =
+      score_against_md(fmt::format("measured fluxes, noise K = {:g} ({} seeds, majority)", m.noise_K, m.noisy_seeds),
+                       m.md, m.measured_noisy);
+  const ModelScore paper = score_against_md("the paper's law (Eq. 2, 3), deterministic", m.md, m.paper);
+  doc.figure(phase_diagrams_figure(dir, "measured_flux_phase_diagram", m.md, m.scan, m.scan_stability,
+                                   "MD (majority of its replicas)",
+                                   fmt::format("flux model with the measured fluxes, v' step {:g}", m.scan_v_step)),
+             fmt::format("The MD (left) and the flux model with the MD's measured fluxes (right, deterministic, "
+                         "each point run to t = {:g} with the MD's t_skip = {:g}); pale squares: where its "
+                         "homogeneous state is linearly unstable.",
+                         m.t_end, m.t_skip));
+  std::vector<std::vector<std::string>> score_rows;
+  for (const auto* s : {&measured, &noisy, &paper}) {
+    score_rows.push_back(
+        {s->model, fmt::format("{} / {} ({:.0f} %)", s->agree, s->decided, 100.0 * s->agree / std::max(s->decided, 1)),
+         fmt::format("{} / {}", s->osc_agree, s->osc_decided)});
+  }
+  doc.paragraph(fmt::format(
+      "Point by point at the MD's {} decided points (its majority state; each model run as long as the MD, t = {:g}, "
+      "the same classifier): a model agrees where its state is the MD's.",
+      measured.decided, m.t_end));
+  doc.table({"model", "agrees with the MD", "at the MD's oscillating points"}, score_rows);
+  for (const auto* s : {&measured, &noisy, &paper}) {
+    if (s->misses.empty()) continue;
+    std::string list;
+    for (const auto& x : s->misses) list += (list.empty() ? "" : "; ") + x;
+    doc.paragraph(fmt::format("Where {} fails: {}.", s->model, list));
+  }
+}
+
+}  // namespace granclock::report
