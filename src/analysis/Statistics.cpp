@@ -336,4 +336,35 @@ TrendTest mann_kendall(const std::vector<double>& x) {
   return r;
 }
 
+double kolmogorov_tail(double lambda) {
+  if (lambda <= 0) return 1.0;
+  if (lambda < 0.2) return 1.0;  // the series converges slowly here; Q is 1 to 1e-20
+  double q = 0;
+  for (int k = 1; k <= 100; ++k) {
+    const double term = std::exp(-2.0 * k * k * lambda * lambda);
+    q += (k % 2 == 1 ? 2.0 : -2.0) * term;
+    if (term < 1e-17) break;
+  }
+  return std::clamp(q, 0.0, 1.0);
+}
+
+KsResult ks_two_sample(std::vector<double> a, std::vector<double> b) {
+  KsResult r;
+  r.n = static_cast<int>(a.size());
+  r.m = static_cast<int>(b.size());
+  if (a.empty() || b.empty()) return r;
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  std::size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    const double x = std::min(a[i], b[j]);
+    while (i < a.size() && a[i] == x) ++i;
+    while (j < b.size() && b[j] == x) ++j;
+    r.D = std::max(r.D, std::abs(static_cast<double>(i) / r.n - static_cast<double>(j) / r.m));
+  }
+  const double ne = static_cast<double>(r.n) * r.m / (r.n + r.m);
+  r.p_value = kolmogorov_tail((std::sqrt(ne) + 0.12 + 0.11 / std::sqrt(ne)) * r.D);
+  return r;
+}
+
 }  // namespace granclock::analysis

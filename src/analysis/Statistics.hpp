@@ -84,6 +84,20 @@ struct LogRankResult {
 // non-finite time: std::invalid_argument.
 [[nodiscard]] LogRankResult log_rank_test(const SurvivalSample& a, const SurvivalSample& b);
 
+// ---- Distributions ------------------------------------------------------------------------
+
+struct KsResult {
+  double D = 0;        // the largest distance between the two empirical distribution functions
+  double p_value = 1;  // two-sided, from Kolmogorov's limit law with Stephens' finite-size correction
+  int n = 0, m = 0;
+};
+// Two-sample Kolmogorov-Smirnov test (e.g. the MD's dwell times against a model's). Ties within and
+// across the samples are handled (the distance is taken after every distinct value). p = 1 when a
+// sample is empty.
+[[nodiscard]] KsResult ks_two_sample(std::vector<double> a, std::vector<double> b);
+// Q(lambda) = 2 sum_k (-1)^(k-1) exp(-2 k^2 lambda^2), the Kolmogorov distribution's upper tail.
+[[nodiscard]] double kolmogorov_tail(double lambda);
+
 // ---- Trend -----------------------------------------------------------------------------------
 
 struct TrendTest {

@@ -168,6 +168,41 @@ void register_cycles_command(CLI::App& app) {
   });
 }
 
+namespace {
+
+// The dwell times of MD runs (summary.json of each run directory), pooled.
+std::vector<double> md_dwell_times(const std::vector<std::string>& dirs) {
+  std::vector<double> all;
+  for (const auto& d : dirs) {
+    const auto file = std::filesystem::path(d) / "summary.json";
+    std::ifstream in(file);
+    nlohmann::json j;
+    try {
+      in >> j;
+    } catch (const std::exception& e) {
+      throw ConfigError(fmt::format("--md-runs: cannot read {} ({})", file.string(), e.what()));
+    }
+    if (!j.contains("dwell_times") || !j["dwell_times"].is_array())
+      throw ConfigError(fmt::format("--md-runs: {} has no dwell_times (not a run's summary)", file.string()));
+    for (const auto& x : j["dwell_times"]) all.push_back(x.get<double>());
+  }
+  if (!dirs.empty() && all.empty()) throw ConfigError("--md-runs: the runs have no dwell times (no two switches)");
+  return all;
+}
+
+// Mean with its 95 % normal interval, or "-".
+std::string mean_text(const std::vector<double>& x) {
+  if (x.size() < 2) return "-";
+  double m = 0, ss = 0;
+  for (double v : x) m += v;
+  m /= static_cast<double>(x.size());
+  for (double v : x) ss += (v - m) * (v - m);
+  const double half = 1.96 * std::sqrt(ss / static_cast<double>(x.size() - 1) / static_cast<double>(x.size()));
+  return fmt::format("{:.4g} +- {:.2g} ({})", m, half, x.size());
+}
+
+}  // namespace
+
 void register_hopping_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("hopping",
                                  "the noisy flux model against K: reversal fraction and residence on one cycle "
@@ -183,7 +218,13 @@ void register_hopping_command(CLI::App& app) {
   cmd->add_option("--seeds", *seeds, "runs per K (seeds run.seed, run.seed + 1, ...)")->check(CLI::Range(1, 1000));
   cmd->add_option("--md-reversals", *md,
                   "R/N: the MD's reversals among its step pairs; prints the K whose reversal fraction agrees");
-  cmd->callback([opt, Ks, seeds, md] {
+  auto md_runs = std::make_shared<std::vector<std::string>>();
+  cmd->add_option("--md-runs", *md_runs,
+                  "MD run directories (comma-separated): their dwell times (summary.json) against each K's, by a "
+                  "two-sample Kolmogorov-Smirnov test; prints the K whose dwell distribution agrees")
+      ->delimiter(',')
+      ->check(CLI::ExistingDirectory);
+  cmd->callback([opt, Ks, seeds, md, md_runs] {
     const Config cfg = load_config(opt->source());
     int md_r = -1, md_n = 0;
     if (!md->empty()) {
@@ -198,23 +239,32 @@ void register_hopping_command(CLI::App& app) {
       if (md_n <= 0 || md_r < 0 || md_r > md_n)
         throw ConfigError(fmt::format("--md-reversals {}: expected R/N with 0 <= R <= N, N > 0 (e.g. 24/48)", *md));
     }
+    const std::vector<double> md_dwells = md_dwell_times(*md_runs);
     const auto map = flux::hopping_map(cfg, *Ks, *seeds, clustering_params(cfg), sweep::available_cpus());
     fmt::print("noisy flux model, v' = {}, phi_h = {}, t = {:g} (skip {:g}), {} seeds per K\n", cfg.drive.v_prime,
                cfg.gas.phi_h, cfg.run.t_end, cfg.run.t_skip, *seeds);
-    fmt::print("{:>5} {:>8} {:>11} {:>22} {:>28} {:>14}\n", "K", "switches", "step pairs", "reversal fraction",
-               "mean residence on a cycle", "exponential p");
+    fmt::print("{:>5} {:>8} {:>11} {:>22} {:>28} {:>14} {:>22}\n", "K", "switches", "step pairs", "reversal fraction",
+               "mean residence on a cycle", "exponential p", "mean dwell");
     const double md_f = md_n > 0 ? double(md_r) / md_n : 0;
-    std::vector<double> agree;
+    std::vector<double> agree, dwell_agree;
+    std::string ks_lines;
     for (const auto& p : map) {
       const auto& r = p.residence;
-      fmt::print("{:>5g} {:>8} {:>11} {:>22} {:>28} {:>14}\n", p.K, p.pooled.switches, p.pooled.step_pairs,
+      fmt::print("{:>5g} {:>8} {:>11} {:>22} {:>28} {:>14} {:>22}\n", p.K, p.pooled.switches, p.pooled.step_pairs,
                  p.pooled.step_pairs
                      ? fmt::format("{:.3f} [{:.3f}, {:.3f}]", p.reversal_fraction, p.reversal_ci.lo, p.reversal_ci.hi)
                      : std::string("-"),
                  r.completed
                      ? fmt::format("{:.4g} [{:.4g}, {:.4g}] ({}+{})", r.mean, r.ci.lo, r.ci.hi, r.completed, r.censored)
                      : fmt::format("> {:.4g} (0+{})", r.ci.lo, r.censored),
-                 std::isnan(p.exponential.p_value) ? std::string("-") : fmt::format("{:.3f}", p.exponential.p_value));
+                 std::isnan(p.exponential.p_value) ? std::string("-") : fmt::format("{:.3f}", p.exponential.p_value),
+                 mean_text(p.pooled.dwells));
+      if (!md_dwells.empty() && !p.pooled.dwells.empty()) {
+        const auto ks = analysis::ks_two_sample(md_dwells, p.pooled.dwells);
+        ks_lines += fmt::format("  K = {:g}: D = {:.3f}, p = {:.3f} ({} against {} dwells)\n", p.K, ks.D, ks.p_value,
+                                ks.n, ks.m);
+        if (ks.p_value > 0.05) dwell_agree.push_back(p.K);
+      }
       if (md_n > 0 && p.pooled.step_pairs > 0) {
         // Two-proportion z test, pooled variance: |z| < 2 agrees.
         const double n1 = md_n, n2 = p.pooled.step_pairs, pool = (md_r + p.pooled.reversals) / (n1 + n2);
@@ -227,6 +277,13 @@ void register_hopping_command(CLI::App& app) {
       for (double k : agree) ks += fmt::format("{}{:g}", ks.empty() ? "" : ", ", k);
       fmt::print("MD reversal fraction {}/{} = {:.3f}: agrees (two-proportion |z| < 2) at K = {}\n", md_r, md_n, md_f,
                  ks.empty() ? "none of these" : ks);
+    }
+    if (!md_runs->empty()) {
+      std::string ks;
+      for (double k : dwell_agree) ks += fmt::format("{}{:g}", ks.empty() ? "" : ", ", k);
+      fmt::print("MD dwell times ({} from {} runs, mean {}) against each K (two-sample Kolmogorov-Smirnov):\n{}"
+                 "agrees (p > 0.05) at K = {}\n",
+                 md_dwells.size(), md_runs->size(), mean_text(md_dwells), ks_lines, ks.empty() ? "none of these" : ks);
     }
   });
 }

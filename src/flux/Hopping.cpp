@@ -12,6 +12,7 @@ namespace granclock::flux {
 CycleResidences cycle_residences(const analysis::SeriesClustering& s, double t_first, double t_last) {
   CycleResidences r;
   r.switches = s.switches;
+  r.dwells = s.dwell_times;
   std::vector<double> hops;
   for (std::size_t i = 1; i < s.steps.size(); ++i) {
     ++r.step_pairs;
@@ -77,6 +78,7 @@ std::vector<HoppingPoint> hopping_map(const Config& cfg, const std::vector<doubl
       p.pooled.reversals += r.reversals;
       p.pooled.complete.insert(p.pooled.complete.end(), r.complete.begin(), r.complete.end());
       p.pooled.censored.insert(p.pooled.censored.end(), r.censored.begin(), r.censored.end());
+      p.pooled.dwells.insert(p.pooled.dwells.end(), r.dwells.begin(), r.dwells.end());
     }
     if (p.pooled.step_pairs > 0) {
       p.reversal_fraction = static_cast<double>(p.pooled.reversals) / p.pooled.step_pairs;

@@ -18,6 +18,7 @@ namespace granclock::flux {
 
 struct CycleResidences {
   std::vector<double> complete, censored;
+  std::vector<double> dwells;  // times between successive switches (the gas' series), as the MD's
   int switches = 0, step_pairs = 0, reversals = 0;
 };
 

@@ -85,8 +85,10 @@ FigureFiles surface_figure(const fs::path& dir, const MeasuredFluxData& m) {
   for (const auto& f : m.fits)
     if (std::abs(f.v_prime - m.figure_v_prime) < 1e-9) fit = &f;
   std::string csv = "kind,species,n_heavy,n_light,rate,lo,hi\n";
-  const std::vector<int> heavy{0, 40, 200, 640};
+  // Heavy counts of the curves: the heavy panel's smallest is 5 (a rate per heavy sphere needs one).
+  const std::array<std::vector<int>, 2> heavy_of{std::vector<int>{0, 40, 200, 640}, std::vector<int>{5, 40, 200, 640}};
   for (int s = 0; s < 2; ++s) {
+    const auto& heavy = heavy_of[static_cast<std::size_t>(s)];
     for (const auto& r : m.figure_rows) {
       if (r.count(s) == 0 || std::find(heavy.begin(), heavy.end(), r.n_heavy) == heavy.end()) continue;
       const double exposure = 2.0 * r.t_measured * r.count(s), n = static_cast<double>(r.crossings[s]);
@@ -106,6 +108,7 @@ FigureFiles surface_figure(const fs::path& dir, const MeasuredFluxData& m) {
   write_file_atomic(dir / kFigureDir / (stem + ".csv"), csv);
   const char* colours[] = {"black", "red", "blue", "dark-green"};
   auto panel = [&](int s) {
+    const auto& heavy = heavy_of[static_cast<std::size_t>(s)];
     std::string p;
     for (std::size_t k = 0; k < heavy.size(); ++k) {
       const std::string sel = fmt::format("(strcol(1) eq '{{}}' && $2 == {} && $3 == {} ? ${{}} : NaN)", s, heavy[k]);
@@ -172,7 +175,7 @@ MeasuredFluxData gather_measured_flux(const Config& base, const std::vector<Stat
     m.unavailable = e.what();
     return m;
   }
-  m.table_source = c.flux.surface_file.empty() ? "data/flux_surface.csv (built in)" : c.flux.surface_file;
+  m.table_source = c.flux.surface_file.empty() ? "the built-in table, data/flux_surface.csv" : c.flux.surface_file;
   m.probes = table->rows.size();
   m.probe_t_measure = table->rows.empty() ? 0 : table->rows.front().t_measured;
   const std::vector<double> vs = table->v_primes();
@@ -239,10 +242,10 @@ void measured_flux_section(Document& doc, const fs::path& dir, const MeasuredFlu
       "are the MD's own: F_l(N_l, N_h) and F_h(N_l, N_h) counted in a compartment of fixed content whose window "
       "opens onto itself (a ring of one compartment: a sphere that leaves comes back in through the other side), "
       "{} probes of t = {:g} each over {} values of v' ({}). At each v' and for each species, ln(crossings per "
-      "sphere) is a cubic polynomial in (N_l, N_h), fitted once by Poisson maximum likelihood to the counts, and "
-      "linear in v' between the measured values. Nothing is fitted to the phase diagram. The model is then "
+      "sphere) is a polynomial of degree {} in sqrt((N_l + 5)/1000) and sqrt((N_h + 5)/1000), fitted once by "
+      "Poisson maximum likelihood to the counts, and linear in v' between the measured values. Nothing is fitted to the phase diagram. The model is then "
       "Eq. (1) with these fluxes, from the MD's start (all spheres in compartment 1).",
-      m.probes, m.probe_t_measure, m.fits.size(), m.table_source));
+      m.probes, m.probe_t_measure, m.fits.size(), m.table_source, flux::MeasuredFluxLaw::kDegree));
   std::vector<std::vector<std::string>> rows;
   for (const auto& f : m.fits) {
     rows.push_back({fmt::format("{:g}", f.v_prime), fmt::format("{}", f.fit[0].crossings),
@@ -251,9 +254,9 @@ void measured_flux_section(Document& doc, const fs::path& dir, const MeasuredFlu
                     fmt::format("{:.2f}", f.fit[1].deviance / std::max(f.fit[1].dof, 1))});
   }
   doc.table({"v'", "light crossings", "light deviance / dof", "heavy crossings", "heavy deviance / dof"}, rows);
-  doc.paragraph("Deviance / dof near 1: the cubic describes the counts within their Poisson noise; above 1: the "
-                "counts scatter more (a sphere keeps its energy over several crossings, so crossings come in "
-                "bursts) or the surface has more structure than a cubic.");
+  doc.paragraph("Deviance / dof near 1: the polynomial describes the counts within their Poisson noise; above 1: "
+                "the counts scatter more (a sphere keeps its energy over several crossings, so crossings come in "
+                "bursts, 1-2 times Poisson's variance) or the surface has more structure than the polynomial.");
   doc.figure(surface_figure(dir, m),
              fmt::format("The MD's window fluxes per sphere at fixed content, v' = {:g}: probes (points, Poisson "
                          "68 % bars; a probe without a crossing at the bottom) and the fitted surface (lines).",

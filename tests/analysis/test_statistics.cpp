@@ -486,3 +486,43 @@ TEST(Statistics, MannKendallNullRejectionRateAndPower) {
   EXPECT_LE(std::fabs(rate - 0.05), 3 * binomial_sigma(0.05, kReps)) << rate;
   EXPECT_GT(static_cast<double>(detected) / kReps, 0.9);
 }
+
+// Kolmogorov's distribution at its classic critical values: Q = 0.10, 0.05, 0.01.
+TEST(Statistics, KolmogorovTailAtItsCriticalValues) {
+  EXPECT_NEAR(kolmogorov_tail(1.2238), 0.10, 2e-4);
+  EXPECT_NEAR(kolmogorov_tail(1.3581), 0.05, 2e-4);
+  EXPECT_NEAR(kolmogorov_tail(1.6276), 0.01, 2e-4);
+  EXPECT_DOUBLE_EQ(kolmogorov_tail(0.0), 1.0);
+}
+
+TEST(Statistics, KsTwoSampleDistanceWithTies) {
+  EXPECT_DOUBLE_EQ(ks_two_sample({1, 1, 2}, {1, 2, 2}).D, 1.0 / 3.0);  // after 1: 2/3 against 1/3
+  const auto same = ks_two_sample({3, 1, 2}, {2, 3, 1});
+  EXPECT_DOUBLE_EQ(same.D, 0.0);
+  EXPECT_DOUBLE_EQ(same.p_value, 1.0);
+  EXPECT_DOUBLE_EQ(ks_two_sample({1, 2, 3, 4, 5}, {6, 7, 8, 9, 10}).D, 1.0);
+  EXPECT_DOUBLE_EQ(ks_two_sample({}, {1.0}).p_value, 1.0);
+}
+
+// Two samples of one distribution: the 5 % test rejects within 3 sigma of 5 % over 2000 pairs
+// (the asymptotic law with Stephens' correction is slightly conservative at n = 40, m = 60);
+// exponentials of means 1 and 2 are told apart most of the time (a test that never rejects: 5 %).
+TEST(Statistics, KsTwoSampleNullRejectionRateAndPower) {
+  constexpr int kReps = 2000;
+  std::mt19937_64 rng(17);
+  std::exponential_distribution<double> e1(1.0), e2(1.0 / 2.0);
+  int rejected = 0, detected = 0;
+  for (int r = 0; r < kReps; ++r) {
+    std::vector<double> a(40), b(60), c(60);
+    for (auto& x : a) x = e1(rng);
+    for (auto& x : b) x = e1(rng);
+    for (auto& x : c) x = e2(rng);
+    rejected += ks_two_sample(a, b).p_value < 0.05;
+    detected += ks_two_sample(a, c).p_value < 0.05;
+  }
+  const double rate = static_cast<double>(rejected) / kReps;
+  EXPECT_LE(rate, 0.05 + 3 * binomial_sigma(0.05, kReps)) << rate;
+  EXPECT_GE(rate, 0.02) << rate;
+  const double power = static_cast<double>(detected) / kReps;
+  EXPECT_GT(power, 0.7) << power;
+}

@@ -151,6 +151,25 @@ TEST(CliHopping, PrintsTheMapAndTheKThatAgreeWithTheMd) {
   }
 }
 
+// --md-runs: dwell times from run directories (here a noisy flux model's, as an MD run would give
+// them) against each K's by a two-sample Kolmogorov-Smirnov test.
+TEST(CliHopping, ComparesDwellTimesWithRunDirectories) {
+  const auto dir = fresh_dir("hopping_dwells");
+  ASSERT_EQ(run("flux --set flux.noise_K=2.8 --set run.seed=99 --set run.t_end=400000 --set run.t_skip=10000 --no-plot "
+                "--out " + dir.string())
+                .status,
+            0);
+  const auto r = run("hopping --K 2.8,12 --seeds 2 --set run.t_end=400000 --set run.t_skip=10000 --md-runs " +
+                     dir.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("two-sample Kolmogorov-Smirnov"), std::string::npos) << r.output;
+  // The same model agrees; twelve times the noise hops far more often (shorter dwells) and does not.
+  EXPECT_NE(r.output.find("agrees (p > 0.05) at K = 2.8\n"), std::string::npos) << r.output;
+  const auto none = run("hopping --K 1 --seeds 1 --md-runs " + fresh_dir("hopping_no_run").string());
+  EXPECT_EQ(none.status, 2) << none.output;
+  fs::remove_all(dir);
+}
+
 // A new run never overwrites another's outputs silently: --out DIR holding a run is refused (exit 2,
 // naming --force), whether its configuration is the same or not; --force overwrites.
 TEST(CliFlux, RefusesAnOutDirHoldingARunUnlessForced) {
