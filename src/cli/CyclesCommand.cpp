@@ -281,9 +281,10 @@ void register_hopping_command(CLI::App& app) {
     if (!md_runs->empty()) {
       std::string ks;
       for (double k : dwell_agree) ks += fmt::format("{}{:g}", ks.empty() ? "" : ", ", k);
-      fmt::print("MD dwell times ({} from {} runs, mean {}) against each K (two-sample Kolmogorov-Smirnov):\n{}"
-                 "agrees (p > 0.05) at K = {}\n",
-                 md_dwells.size(), md_runs->size(), mean_text(md_dwells), ks_lines, ks.empty() ? "none of these" : ks);
+      fmt::print(
+          "MD dwell times ({} from {} runs, mean {}) against each K (two-sample Kolmogorov-Smirnov):\n{}"
+          "agrees (p > 0.05) at K = {}\n",
+          md_dwells.size(), md_runs->size(), mean_text(md_dwells), ks_lines, ks.empty() ? "none of these" : ks);
     }
   });
 }

@@ -64,9 +64,10 @@ std::set<Content> probes_done(const std::filesystem::path& file, const Config& c
   text << in.rdbuf();
   const flux::FluxSurfaceTable t = flux::parse_flux_surface(text.str(), file.string());
   if (t.cell != flux::flux_surface_cell(cfg))
-    throw ConfigError(fmt::format("--out {}: holds a table of another cell (its '# key = value' lines differ from "
-                                  "this configuration's); choose another --out",
-                                  file.string()));
+    throw ConfigError(
+        fmt::format("--out {}: holds a table of another cell (its '# key = value' lines differ from "
+                    "this configuration's); choose another --out",
+                    file.string()));
   for (const auto& r : t.rows) done.insert({r.v_prime, r.n_light, r.n_heavy});
   return done;
 }
@@ -80,8 +81,9 @@ void run_flux_surface(const SurfaceOptions& o) {
   for (const auto& c : contents(o, max_total))
     if (!done.contains(c)) todo.push_back(c);
   // Largest contents first: they take longest, and the workers finish together.
-  std::stable_sort(todo.begin(), todo.end(),
-                   [](const Content& a, const Content& b) { return std::get<1>(a) + std::get<2>(a) > std::get<1>(b) + std::get<2>(b); });
+  std::stable_sort(todo.begin(), todo.end(), [](const Content& a, const Content& b) {
+    return std::get<1>(a) + std::get<2>(a) > std::get<1>(b) + std::get<2>(b);
+  });
   if (!std::filesystem::exists(file)) {
     if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
     std::ofstream(file) << flux::format_flux_surface_header(base);
@@ -106,14 +108,19 @@ void run_flux_surface(const SurfaceOptions& o) {
         const md::FluxProbeResult r =
             md::probe_window_flux(cfg, {l, h, o.t_warm, o.t_measure}, [] { return stop_signal() != 0; });
         if (!r.complete) return;
-        flux::FluxSurfaceRow row{v, l, h, r.t_measured, r.crossings, r.temperature, r.events,
-                                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
+        flux::FluxSurfaceRow row{
+            v,           l,
+            h,           r.t_measured,
+            r.crossings, r.temperature,
+            r.events,    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
         const std::lock_guard lock(mutex);
         std::ofstream(file, std::ios::app) << flux::format_flux_surface_row(row);
         ++finished;
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        fmt::print(stderr, "flux-surface: {}/{} v' = {} N_l = {} N_h = {}: F_l = {:.4g}, F_h = {:.4g} ({:.1f} s) | {:.0f} s elapsed\n",
-                   finished, todo.size(), v, l, h, r.flux(0), r.flux(1), row.wall_seconds, el);
+        fmt::print(
+            stderr,
+            "flux-surface: {}/{} v' = {} N_l = {} N_h = {}: F_l = {:.4g}, F_h = {:.4g} ({:.1f} s) | {:.0f} s elapsed\n",
+            finished, todo.size(), v, l, h, r.flux(0), r.flux(1), row.wall_seconds, el);
       }
     } catch (...) {
       const std::lock_guard lock(mutex);
@@ -126,7 +133,8 @@ void run_flux_surface(const SurfaceOptions& o) {
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
   if (stop_signal() != 0) {
-    fmt::print(stderr, "flux-surface: stopped by signal {}; {} probes kept in {}; run the same command again to resume\n",
+    fmt::print(stderr,
+               "flux-surface: stopped by signal {}; {} probes kept in {}; run the same command again to resume\n",
                stop_signal(), finished, file.string());
     std::exit(128 + stop_signal());
   }
@@ -149,10 +157,16 @@ void register_flux_surface_command(CLI::App& app) {
   cmd->add_option("--v-prime", o->v_primes, "v' values, comma-separated (default: the MD phase diagram's)")
       ->delimiter(',')
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--light", o->light, "light counts N_l of the grid, comma-separated")->delimiter(',')->check(CLI::NonNegativeNumber);
-  cmd->add_option("--heavy", o->heavy, "heavy counts N_h of the grid, comma-separated")->delimiter(',')->check(CLI::NonNegativeNumber);
-  cmd->add_option("--max-total", o->max_total, "largest content N_l + N_h (default: gas.N0)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--t-warm", o->t_warm, "simulated time before counting (default 1000)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--light", o->light, "light counts N_l of the grid, comma-separated")
+      ->delimiter(',')
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--heavy", o->heavy, "heavy counts N_h of the grid, comma-separated")
+      ->delimiter(',')
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-total", o->max_total, "largest content N_l + N_h (default: gas.N0)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--t-warm", o->t_warm, "simulated time before counting (default 1000)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--t-measure", o->t_measure, "simulated time of counting (default 4000)")->check(CLI::PositiveNumber);
   cmd->add_option("--jobs,-j", o->jobs, "worker threads (default: the cores)")->check(CLI::NonNegativeNumber);
   cmd->callback([o] { run_flux_surface(*o); });

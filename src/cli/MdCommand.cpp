@@ -31,7 +31,6 @@ namespace granclock::cli {
 
 namespace {
 
-
 // Crossings per wall and direction, and the light fraction (summary.json "crossings").
 nlohmann::json crossings_json(const md::CrossingTally& tally, const Config& cfg, const md::BoxShape& box) {
   const int K = cfg.cell.K;

@@ -364,9 +364,9 @@ void reproduce(const ReproduceOptions& o) {
 
   // The flux law measured in the MD (data/flux_surface.csv), at the MD's points with the MD's run length.
   fmt::print(stderr, "reproduce: the flux model with the MD's measured fluxes at the MD's points\n");
-  d.measured_flux = report::gather_measured_flux(base, report::md_phase_points(d), scale.md_grid.t_end,
-                                                 scale.md_grid.t_skip, scale.md_grid.dt_sample, scale.measured_noisy_seeds,
-                                                 d.flux_v_step / 2, static_cast<unsigned>(jobs));
+  d.measured_flux = report::gather_measured_flux(
+      base, report::md_phase_points(d), scale.md_grid.t_end, scale.md_grid.t_skip, scale.md_grid.dt_sample,
+      scale.measured_noisy_seeds, d.flux_v_step / 2, static_cast<unsigned>(jobs));
 
   stage(5, "figures, snapshots and the report");
   d.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();

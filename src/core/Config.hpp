@@ -53,8 +53,8 @@ enum class IntegratorKind { RK4, Adaptive };
 
 struct FluxConfig {
   FluxLawKind law = FluxLawKind::Paper;
-  double A = 1.0;   // Eggers law amplitude (flux per unit time at n = 1)
-  double B = 10.0;  // Eggers law exponent coefficient
+  double A = 1.0;            // Eggers law amplitude (flux per unit time at n = 1)
+  double B = 10.0;           // Eggers law exponent coefficient
   std::string surface_file;  // flux.law = measured: the probe table; "" = the one granclock ships
   IntegratorKind integrator = IntegratorKind::RK4;
   double dt = 0.5;                 // RK4 / Euler-Maruyama step; initial step of the adaptive one

@@ -29,7 +29,10 @@ std::vector<KeySpec> shared_keys() {
   using C = Config;
   std::vector<KeySpec> k;
   // [cell]
-  k.push_back(integer("cell.K", &C::cell, &CellConfig::K, "", "number of compartments (1: one compartment; on a ring its window opens onto itself, how the flux out of a fixed content is measured)", closed(1, 1000)));
+  k.push_back(integer("cell.K", &C::cell, &CellConfig::K, "",
+                      "number of compartments (1: one compartment; on a ring its window opens onto itself, how the "
+                      "flux out of a fixed content is measured)",
+                      closed(1, 1000)));
   k.push_back(boolean("cell.cyclic", &C::cell, &CellConfig::cyclic,
                       "compartments form a ring (x periodic) instead of a line with end walls"));
   k.push_back(real("cell.Lx", &C::cell, &CellConfig::Lx, "r", "compartment length along x", positive()));
@@ -61,7 +64,8 @@ std::vector<KeySpec> shared_keys() {
   k.push_back(choice("flux.law", &C::flux, &FluxConfig::law,
                      "flux law: bidisperse energy-balance law of the paper, Eggers' F(n) = A n^2 exp(-B n^2), or "
                      "the flux surfaces measured in the MD (MODEL.md 5.11)",
-                     {"paper", "eggers", "measured"}, {FluxLawKind::Paper, FluxLawKind::Eggers, FluxLawKind::Measured}));
+                     {"paper", "eggers", "measured"},
+                     {FluxLawKind::Paper, FluxLawKind::Eggers, FluxLawKind::Measured}));
   k.push_back(path("flux.surface_file", &C::flux, &FluxConfig::surface_file,
                    "flux.law = measured: the table of 'granclock flux-surface' to use; empty: the table granclock "
                    "ships (data/flux_surface.csv)"));

@@ -82,10 +82,11 @@ void check_same_cell(const FluxSurfaceTable& table, const Config& cfg) {
   for (const auto& [key, value] : table.cell) {
     const std::string mine = format_value(find_key(key)->get(cfg));
     if (mine != value)
-      throw ConfigError(fmt::format("config key '{}': flux.law = \"measured\" uses flux surfaces measured with {} = {} "
-                                    "(got {}; allowed: {}, or measure a table with 'granclock flux-surface' and "
-                                    "name it in flux.surface_file)",
-                                    key, key, value, mine, value));
+      throw ConfigError(
+          fmt::format("config key '{}': flux.law = \"measured\" uses flux surfaces measured with {} = {} "
+                      "(got {}; allowed: {}, or measure a table with 'granclock flux-surface' and "
+                      "name it in flux.surface_file)",
+                      key, key, value, mine, value));
   }
 }
 
@@ -98,13 +99,15 @@ MeasuredFluxLaw::MeasuredFluxLaw(const Config& cfg) {
   const double vp = cfg.drive.v_prime;
   constexpr double kSame = 1e-9;
   if (v.empty())
-    throw ConfigError(fmt::format("config key 'flux.surface_file': flux.law = \"measured\" needs a table of probes, and "
-                                  "'{}' holds none (measure one with 'granclock flux-surface')",
-                                  cfg.flux.surface_file.empty() ? "the built-in table" : cfg.flux.surface_file));
+    throw ConfigError(
+        fmt::format("config key 'flux.surface_file': flux.law = \"measured\" needs a table of probes, and "
+                    "'{}' holds none (measure one with 'granclock flux-surface')",
+                    cfg.flux.surface_file.empty() ? "the built-in table" : cfg.flux.surface_file));
   if (vp < v.front() - kSame || vp > v.back() + kSame)
-    throw ConfigError(fmt::format("config key 'drive.v_prime': flux.law = \"measured\" has flux surfaces for v' in "
-                                  "[{}, {}] (got {}; allowed: [{}, {}])",
-                                  v.front(), v.back(), vp, v.front(), v.back()));
+    throw ConfigError(
+        fmt::format("config key 'drive.v_prime': flux.law = \"measured\" has flux surfaces for v' in "
+                    "[{}, {}] (got {}; allowed: [{}, {}])",
+                    v.front(), v.back(), vp, v.front(), v.back()));
   std::size_t hi = 0;
   while (hi + 1 < v.size() && v[hi] < vp - kSame) ++hi;
   const std::size_t lo = (std::abs(v[hi] - vp) <= kSame || hi == 0) ? hi : hi - 1;

@@ -22,13 +22,13 @@ struct FluxProbeSpec {
 };
 
 struct FluxProbeResult {
-  bool complete = false;          // false: stopped early (nothing measured)
-  double t_measured = 0;          // simulated time the crossings were counted over
+  bool complete = false;                     // false: stopped early (nothing measured)
+  double t_measured = 0;                     // simulated time the crossings were counted over
   std::array<std::uint64_t, 2> crossings{};  // per species (light, heavy), both directions
   // The same per block of t_measure / blocks: a sphere keeps its energy for many crossings, so
   // the counts are over-dispersed and their spread over blocks, not sqrt(count), is their error.
   std::vector<std::array<std::uint64_t, 2>> block_crossings;
-  std::array<double, 2> temperature{};       // per species, m <v^2> / 3 averaged over the measurement (NaN: none)
+  std::array<double, 2> temperature{};  // per species, m <v^2> / 3 averaged over the measurement (NaN: none)
   std::uint64_t events = 0;
   // The flux through ONE window out of the compartment, per species: a ring compartment has two
   // windows and every crossing here leaves through one of them.

@@ -14,12 +14,12 @@ namespace {
 std::string first_sentence(const std::string& text) {
   for (auto end = text.find(". "); end != std::string::npos; end = text.find(". ", end + 1)) {
     const auto start = text.find_last_of(" (", end);
-    const std::string word = text.substr(start == std::string::npos ? 0 : start + 1, end - (start == std::string::npos ? 0 : start + 1));
+    const std::string word =
+        text.substr(start == std::string::npos ? 0 : start + 1, end - (start == std::string::npos ? 0 : start + 1));
     if (word != "Fig" && word != "Eq" && word != "Eqs" && word != "e.g" && word != "i.e") return text.substr(0, end);
   }
   return text.substr(0, text.find_last_not_of('.') + 1);
 }
-
 
 std::string file_label(const std::string& path) {
   const auto dot = path.rfind('.');

@@ -94,14 +94,15 @@ FigureFiles surface_figure(const fs::path& dir, const MeasuredFluxData& m) {
       const double exposure = 2.0 * r.t_measured * r.count(s), n = static_cast<double>(r.crossings[s]);
       const double rate = n / exposure, lo = std::max(n - std::sqrt(n), 0.0) / exposure;
       const double hi = (n + std::max(std::sqrt(n), 1.0)) / exposure;
-      csv += fmt::format("probe,{},{},{},{},{},{}\n", s, r.n_heavy, r.n_light, n > 0 ? rate : 1e-7, n > 0 ? lo : 1e-7, hi);
+      csv +=
+          fmt::format("probe,{},{},{},{},{},{}\n", s, r.n_heavy, r.n_light, n > 0 ? rate : 1e-7, n > 0 ? lo : 1e-7, hi);
     }
     if (fit == nullptr) continue;
     for (int h : heavy)
       for (int k = 0; k <= 60; ++k) {
         const double l = 1600.0 * k / 60.0;
         if (l + h > 1600 || (s == 0 && l < 1)) continue;
-        csv += fmt::format("fit,{},{},{},{},,\n", s, h, l, std::exp(fit->fit[s].log_rate(l, h)));
+        csv += fmt::format("fit,{},{},{},{},NaN,NaN\n", s, h, l, std::exp(fit->fit[s].log_rate(l, h)));
       }
   }
   fs::create_directories(dir / kFigureDir);
@@ -113,10 +114,11 @@ FigureFiles surface_figure(const fs::path& dir, const MeasuredFluxData& m) {
     for (std::size_t k = 0; k < heavy.size(); ++k) {
       const std::string sel = fmt::format("(strcol(1) eq '{{}}' && $2 == {} && $3 == {} ? ${{}} : NaN)", s, heavy[k]);
       auto col = [&](const char* kind, int c) { return fmt::format(fmt::runtime(sel), kind, c); };
-      p += fmt::format("{}'{}.csv' skip 1 using {}:{}:{}:{} with yerrorbars pt 7 ps 0.7 lc rgb '{}' title 'N_h = {}', "
-                       "'' skip 1 using {}:{} with lines lw 2 lc rgb '{}' notitle",
-                       p.empty() ? "" : ", \\\n     ", stem, col("probe", 4), col("probe", 5), col("probe", 6),
-                       col("probe", 7), colours[k], heavy[k], col("fit", 4), col("fit", 5), colours[k]);
+      p += fmt::format(
+          "{}'{}.csv' skip 1 using {}:{}:{}:{} with yerrorbars pt 7 ps 0.7 lc rgb '{}' title 'N_h = {}', "
+          "'' skip 1 using {}:{} with lines lw 2 lc rgb '{}' notitle",
+          p.empty() ? "" : ", \\\n     ", stem, col("probe", 4), col("probe", 5), col("probe", 6), col("probe", 7),
+          colours[k], heavy[k], col("fit", 4), col("fit", 5), colours[k]);
     }
     return p;
   };
@@ -127,8 +129,9 @@ FigureFiles surface_figure(const fs::path& dir, const MeasuredFluxData& m) {
       "set title \"light spheres, v' = {:g}\"\nplot {}\nset title \"heavy spheres, v' = {:g}\"\nplot {}\n"
       "unset multiplot\n",
       m.figure_v_prime, panel(0), m.figure_v_prime, panel(1));
-  draw_gnuplot(dir, stem, "# The MD's window fluxes per sphere at fixed content, and the fit. Data: " + stem + ".csv.\n",
-               body, 1100, 480);
+  draw_gnuplot(dir, stem,
+               "# The MD's window fluxes per sphere at fixed content, and the fit. Data: " + stem + ".csv.\n", body,
+               1100, 480);
   return figure_files(stem);
 }
 
@@ -143,8 +146,8 @@ ModelScore score_against_md(const std::string& model, const std::vector<StatePoi
     ++s.decided;
     const bool osc = oscillating(p.state);
     s.osc_decided += osc ? 1 : 0;
-    const auto it = std::find_if(model_points.begin(), model_points.end(),
-                                 [&](const StatePoint& q) { return same_point(p, q); });
+    const auto it =
+        std::find_if(model_points.begin(), model_points.end(), [&](const StatePoint& q) { return same_point(p, q); });
     const std::string theirs = it == model_points.end() ? std::string("none") : it->state;
     if (theirs == p.state) {
       ++s.agree;
@@ -183,13 +186,13 @@ MeasuredFluxData gather_measured_flux(const Config& base, const std::vector<Stat
     std::vector<flux::FluxSurfaceRow> rows;
     for (const auto& r : table->rows)
       if (std::abs(r.v_prime - v) < 1e-9) rows.push_back(r);
-    m.fits.push_back({v, {flux::fit_log_rate(rows, 0, flux::MeasuredFluxLaw::kDegree),
-                          flux::fit_log_rate(rows, 1, flux::MeasuredFluxLaw::kDegree)}});
+    m.fits.push_back({v,
+                      {flux::fit_log_rate(rows, 0, flux::MeasuredFluxLaw::kDegree),
+                       flux::fit_log_rate(rows, 1, flux::MeasuredFluxLaw::kDegree)}});
   }
   // The surface figure at the measured v' nearest the paper's oscillating point, 0.65.
-  m.figure_v_prime = *std::min_element(vs.begin(), vs.end(), [](double a, double b) {
-    return std::abs(a - 0.65) < std::abs(b - 0.65);
-  });
+  m.figure_v_prime = *std::min_element(vs.begin(), vs.end(),
+                                       [](double a, double b) { return std::abs(a - 0.65) < std::abs(b - 0.65); });
   for (const auto& r : table->rows)
     if (std::abs(r.v_prime - m.figure_v_prime) < 1e-9) m.figure_rows.push_back(r);
 
@@ -243,7 +246,8 @@ void measured_flux_section(Document& doc, const fs::path& dir, const MeasuredFlu
       "opens onto itself (a ring of one compartment: a sphere that leaves comes back in through the other side), "
       "{} probes of t = {:g} each over {} values of v' ({}). At each v' and for each species, ln(crossings per "
       "sphere) is a polynomial of degree {} in sqrt((N_l + 5)/1000) and sqrt((N_h + 5)/1000), fitted once by "
-      "Poisson maximum likelihood to the counts, and linear in v' between the measured values. Nothing is fitted to the phase diagram. The model is then "
+      "Poisson maximum likelihood to the counts, and linear in v' between the measured values. Nothing is fitted to "
+      "the phase diagram. The model is then "
       "Eq. (1) with these fluxes, from the MD's start (all spheres in compartment 1).",
       m.probes, m.probe_t_measure, m.fits.size(), m.table_source, flux::MeasuredFluxLaw::kDegree));
   std::vector<std::vector<std::string>> rows;
@@ -254,9 +258,10 @@ void measured_flux_section(Document& doc, const fs::path& dir, const MeasuredFlu
                     fmt::format("{:.2f}", f.fit[1].deviance / std::max(f.fit[1].dof, 1))});
   }
   doc.table({"v'", "light crossings", "light deviance / dof", "heavy crossings", "heavy deviance / dof"}, rows);
-  doc.paragraph("Deviance / dof near 1: the polynomial describes the counts within their Poisson noise; above 1: "
-                "the counts scatter more (a sphere keeps its energy over several crossings, so crossings come in "
-                "bursts, 1-2 times Poisson's variance) or the surface has more structure than the polynomial.");
+  doc.paragraph(
+      "Deviance / dof near 1: the polynomial describes the counts within their Poisson noise; above 1: "
+      "the counts scatter more (a sphere keeps its energy over several crossings, so crossings come in "
+      "bursts, 1-2 times Poisson's variance) or the surface has more structure than the polynomial.");
   doc.figure(surface_figure(dir, m),
              fmt::format("The MD's window fluxes per sphere at fixed content, v' = {:g}: probes (points, Poisson "
                          "68 % bars; a probe without a crossing at the bottom) and the fitted surface (lines).",

@@ -43,7 +43,7 @@ struct MeasuredFluxData {  // NOLINT(bugprone-exception-escape): a plain aggrega
   // At the MD's points, each run as long as the MD's: t_end, t_skip, dt_sample of the MD grid.
   double t_end = 0, t_skip = 0;
   int noisy_seeds = 0;
-  double noise_K = 1.0;  // the MD's measured K (docs/MODEL.md §5.8)
+  double noise_K = 1.0;        // the MD's measured K (docs/MODEL.md §5.8)
   std::vector<StatePoint> md;  // the MD's points compared
   std::vector<StatePoint> measured, measured_noisy, paper;
   // A finer grid for the phase-diagram figure, with the homogeneous state's stability.

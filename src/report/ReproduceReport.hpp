@@ -10,10 +10,10 @@
 
 #include "core/Config.hpp"
 #include "report/AttractorsSection.hpp"
-#include "report/MeasuredFluxSection.hpp"
 #include "report/Claims.hpp"
 #include "report/Document.hpp"
 #include "report/FluxModelTest.hpp"
+#include "report/MeasuredFluxSection.hpp"
 #include "report/ReproduceScale.hpp"
 
 namespace granclock::report {

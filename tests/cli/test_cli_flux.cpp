@@ -156,11 +156,12 @@ TEST(CliHopping, PrintsTheMapAndTheKThatAgreeWithTheMd) {
 TEST(CliHopping, ComparesDwellTimesWithRunDirectories) {
   const auto dir = fresh_dir("hopping_dwells");
   ASSERT_EQ(run("flux --set flux.noise_K=2.8 --set run.seed=99 --set run.t_end=400000 --set run.t_skip=10000 --no-plot "
-                "--out " + dir.string())
+                "--out " +
+                dir.string())
                 .status,
             0);
-  const auto r = run("hopping --K 2.8,12 --seeds 2 --set run.t_end=400000 --set run.t_skip=10000 --md-runs " +
-                     dir.string());
+  const auto r =
+      run("hopping --K 2.8,12 --seeds 2 --set run.t_end=400000 --set run.t_skip=10000 --md-runs " + dir.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("two-sample Kolmogorov-Smirnov"), std::string::npos) << r.output;
   // The same model agrees; twelve times the noise hops far more often (shorter dwells) and does not.

@@ -67,7 +67,8 @@ TEST(CliFluxSurface, MeasuresTheLibrarysProbesAndResumes) {
 
   // The flux model takes the table, and says plainly what seven probes cannot give.
   const auto model = test::run_granclock("flux --set flux.law=measured --set flux.surface_file=" + table.string() +
-                                         " --set drive.v_prime=0.8 --set gas.N0=100 --set gas.phi_h=0.1 --out " + (dir / "m").string());
+                                         " --set drive.v_prime=0.8 --set gas.N0=100 --set gas.phi_h=0.1 --out " +
+                                         (dir / "m").string());
   EXPECT_EQ(model.status, 2) << model.output;
   EXPECT_NE(model.output.find("coefficients"), std::string::npos) << model.output;
   fs::remove_all(dir);

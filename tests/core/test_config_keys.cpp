@@ -55,7 +55,7 @@ TEST(ConfigKeys, RejectionsNameTheKeyValueAndRange) {
     const char* must_contain;
   } cases[] = {
       {"gas.e=1.5", "'gas.e'"},
-      {"cell.K=1", "'cell.K'"},
+      {"cell.K=0", "'cell.K'"},
       {"gas.phi_h=1.2", "'gas.phi_h'"},
       {"gas.phi_h=-0.1", "'gas.phi_h'"},
       {"run.t_end=-5", "'run.t_end'"},

@@ -38,7 +38,7 @@ TEST(ConfigFile, RejectsUnknownKeysWrongTypesAndRanges) {
   EXPECT_NE(load_error("[gass]\nphi_h = 0.3\n").find("'gass.phi_h'"), std::string::npos);
   EXPECT_NE(load_error("[gas]\nphi_h = \"0.3\"\n").find("'gas.phi_h'"), std::string::npos);
   EXPECT_NE(load_error("[gas]\ne = 1.01\n").find("'gas.e'"), std::string::npos);
-  EXPECT_NE(load_error("[cell]\nK = 1\n").find("'cell.K'"), std::string::npos);
+  EXPECT_NE(load_error("[cell]\nK = 0\n").find("'cell.K'"), std::string::npos);
   EXPECT_NE(load_error("[run]\nt_end = -1.0\n").find("'run.t_end'"), std::string::npos);
   EXPECT_NE(load_error("[gas]\nN0 = [1, 2]\n").find("'gas.N0'"), std::string::npos);
   EXPECT_NE(load_error("phi_h = 0.2\n").find("'phi_h' must be a [section]"), std::string::npos);

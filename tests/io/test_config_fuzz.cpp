@@ -674,7 +674,8 @@ std::string value_problem(const Config& cfg) {
         if (!std::holds_alternative<bool>(v)) return bad;
         break;
       case ValueType::String:
-        if (!std::holds_alternative<std::string>(v) ||
+        if (!std::holds_alternative<std::string>(v)) return bad;
+        if (!spec.choices.empty() &&  // a key without choices (a file path) takes any text
             std::find(spec.choices.begin(), spec.choices.end(), std::get<std::string>(v)) == spec.choices.end())
           return bad;
         break;
@@ -777,7 +778,7 @@ TEST(ConfigFuzz, FoundCases) {
   // what() early, a newline split the message.
   EXPECT_EQ(error_of("[flux]\nlaw = \"pa\\u0000per\"\n"),
             "config key 'flux.law': a string with a control character (got \"pa\\u0000per\"; allowed: string one of "
-            "\"paper\", \"eggers\")");
+            "\"paper\", \"eggers\", \"measured\")");
   EXPECT_NE(error_of("[drive]\nv_prime = \"0.5\\n\"\n").find("(got \"0.5\\n\"; allowed: real (0, inf))"),
             std::string::npos);
   EXPECT_EQ(error_of("[gas]\n\"a\\u0000b\" = 1\n"),

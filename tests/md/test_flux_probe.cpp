@@ -85,7 +85,8 @@ TEST(FluxProbe, EquilibriumCrossingRateIsTheEffusionRate) {
     expected += F * 2.0 * r.t_measured;  // two directions
     const double mean = static_cast<double>(r.crossings[0]) / 16.0;
     double ss = 0;
-    for (const auto& b : r.block_crossings) ss += (static_cast<double>(b[0]) - mean) * (static_cast<double>(b[0]) - mean);
+    for (const auto& b : r.block_crossings)
+      ss += (static_cast<double>(b[0]) - mean) * (static_cast<double>(b[0]) - mean);
     variance += 16.0 * ss / 15.0;
   }
   EXPECT_GT(expected, 5000.0) << "too few crossings for the test to mean anything";
