@@ -32,22 +32,6 @@ Config checked_run_config(const std::filesystem::path& dir) {
 
 // ---- window-noise ------------------------------------------------------------------------------
 
-// An MD run directory's crossings, 0-based; a damaged crossings.csv is a bad input (exit 2).
-std::vector<analysis::WindowCrossing> run_crossings(const std::filesystem::path& dir) {
-  std::vector<CrossingRecord> rows;
-  try {
-    rows = read_crossings_csv(dir / layout::kCrossings.name);
-  } catch (const ConfigError&) {
-    throw;
-  } catch (const std::runtime_error& e) {
-    throw ConfigError(e.what());
-  }
-  std::vector<analysis::WindowCrossing> crossings;
-  crossings.reserve(rows.size());
-  for (const CrossingRecord& r : rows) crossings.push_back({r.t, r.species, r.from - 1, r.to - 1});
-  return crossings;
-}
-
 constexpr double kNaN = analysis::NoiseEstimate::kNaN;
 
 // "1.234 +- 0.012", or "1.234" where no error could be given, "-" where there is no estimate.
@@ -91,34 +75,12 @@ std::string noise_csv(const std::vector<analysis::WindowNoiseRow>& rows) {
   return text;
 }
 
-// The estimator's parameters for a run: its cell, its analysed time, its cluster threshold.
-analysis::WindowNoiseParams noise_params(const Config& cfg, const CountSeries& counts, const std::vector<double>& dts) {
-  analysis::WindowNoiseParams p;
-  p.K = cfg.cell.K;
-  p.cyclic = cfg.cell.cyclic;
-  p.t_skip = cfg.run.t_skip;
-  // A run stopped early has crossings only up to its last sample.
-  p.t_end = counts.t.empty() ? cfg.run.t_end : std::min(cfg.run.t_end, counts.t.back());
-  p.dts = dts;
-  p.f_c = cfg.analysis.f_c;
-  return p;
-}
-
-void run_window_noise(const std::filesystem::path& dir, const std::vector<double>& dts, const std::string& out) {
+void window_noise_command(const std::filesystem::path& dir, const std::vector<double>& dts, const std::string& out) {
   for (const double dt : dts) {
     if (!(dt > 0) || !std::isfinite(dt)) throw ConfigError(fmt::format("--dt: interval length {} (must be > 0)", dt));
   }
-  ConfigSource src;
-  src.file = dir / layout::kConfig.name;
-  const Config cfg = load_config(src);
-  const CountSeries counts = read_counts_csv(dir / layout::kCounts.name, cfg.cell.K);
-  const analysis::WindowNoiseParams p = noise_params(cfg, counts, dts);
-  std::vector<analysis::WindowNoiseRow> rows;
-  try {
-    rows = analysis::measure_window_noise(run_crossings(dir), counts, p);
-  } catch (const std::invalid_argument& e) {
-    throw ConfigError(fmt::format("{}: {}", dir.string(), e.what()));
-  }
+  analysis::WindowNoiseParams p;
+  const std::vector<analysis::WindowNoiseRow> rows = run_window_noise(dir, dts, &p);
   print_noise_table(rows, p);
   if (!out.empty()) {
     write_file_atomic(out, noise_csv(rows));
@@ -139,7 +101,7 @@ void register_window_noise_command(CLI::App& app) {
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--dt", *dts, "interval lengths, comma-separated (default 10,30,100,300,1000)")->delimiter(',');
   cmd->add_option("--out", *out, "also write the table as CSV to FILE");
-  cmd->callback([dir, dts, out] { run_window_noise(*dir, *dts, *out); });
+  cmd->callback([dir, dts, out] { window_noise_command(*dir, *dts, *out); });
 }
 
 void register_analyze_command(CLI::App& app) {

@@ -5,6 +5,7 @@
 #include <fmt/ranges.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <charconv>
@@ -15,6 +16,7 @@
 #include <type_traits>
 
 #include "io/ConfigFile.hpp"
+#include "io/CountsCsv.hpp"
 #include "io/OutputLayout.hpp"
 
 namespace granclock {
@@ -157,6 +159,39 @@ void write_profiles_csv(const std::filesystem::path& file, const md::ProfileAccu
     }
   }
   write_file_atomic(file, text);
+}
+
+std::vector<analysis::WindowNoiseRow> run_window_noise(const std::filesystem::path& dir, const std::vector<double>& dts,
+                                                       analysis::WindowNoiseParams* params) {
+  ConfigSource src;
+  src.file = dir / layout::kConfig.name;
+  const Config cfg = load_config(src);
+  const CountSeries counts = read_counts_csv(dir / layout::kCounts.name, cfg.cell.K);
+  analysis::WindowNoiseParams p;
+  p.K = cfg.cell.K;
+  p.cyclic = cfg.cell.cyclic;
+  p.t_skip = cfg.run.t_skip;
+  // A run stopped early has crossings only up to its last sample.
+  p.t_end = counts.t.empty() ? cfg.run.t_end : std::min(cfg.run.t_end, counts.t.back());
+  p.dts = dts;
+  p.f_c = cfg.analysis.f_c;
+  if (params != nullptr) *params = p;
+  std::vector<CrossingRecord> rows;
+  try {
+    rows = read_crossings_csv(dir / layout::kCrossings.name);
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(e.what());
+  }
+  std::vector<analysis::WindowCrossing> crossings;
+  crossings.reserve(rows.size());
+  for (const CrossingRecord& r : rows) crossings.push_back({r.t, r.species, r.from - 1, r.to - 1});
+  try {
+    return analysis::measure_window_noise(crossings, counts, p);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(fmt::format("{}: {}", dir.string(), e.what()));
+  }
 }
 
 }  // namespace granclock

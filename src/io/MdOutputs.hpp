@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "analysis/WindowNoise.hpp"
 #include "md/observables/Observables.hpp"
 
 namespace granclock {
@@ -44,6 +45,13 @@ struct CrossingRecord {
 // does not parse as a whole, an unknown species, a compartment below 1 or from == to, or a last row
 // without its newline (CrossingLog ends every row with one: a row without it was cut while written).
 [[nodiscard]] std::vector<CrossingRecord> read_crossings_csv(const std::filesystem::path& file);
+
+// An MD run directory's window noise K (MODEL.md §5.8) over intervals `dts`: its crossings.csv and
+// counts.csv with its own cell, analysed time [run.t_skip, last sample] and cluster threshold, which
+// `params` receives when given. A damaged file, or a dt the estimator refuses: ConfigError.
+[[nodiscard]] std::vector<analysis::WindowNoiseRow> run_window_noise(const std::filesystem::path& dir,
+                                                                     const std::vector<double>& dts,
+                                                                     analysis::WindowNoiseParams* params = nullptr);
 
 // profiles.csv: one row per compartment, species and z bin (layout::profile_columns()).
 void write_profiles_csv(const std::filesystem::path& file, const md::ProfileAccumulator& p, double area);

@@ -575,7 +575,7 @@ void Simulation::transit(std::uint32_t i, int axis, int dir) {
   if (setup_.compartments > 1 && (axis == 0 || new_plane)) {  // compartment boundaries are x faces of every plane
     const int comp = compartment_of_cell(c);
     if (comp != compartment_[i]) move_compartment(i, comp);
-  } else if (wrapped && self_window_) [[unlikely]] {
+  } else if (wrapped && axis == 0 && self_window_) [[unlikely]] {
     move_compartment(i, 0);  // a ring of one: the window opens onto the compartment itself
   }
   find_boundaries(i, axis);

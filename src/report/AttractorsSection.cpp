@@ -99,6 +99,45 @@ FigureFiles hopping_figure(const fs::path& dir, const AttractorData& a, int md_r
   return figure_files(stem);
 }
 
+// The cycles continued in v': period (log scale) and amplitude (the largest peak-to-peak count of one
+// species in one compartment, over N0), stable and unstable parts, the homogeneous state's changes
+// as vertical lines.
+FigureFiles branch_figure(const fs::path& dir, const AttractorData& a) {
+  const std::string stem = "attractors_branch";
+  std::string csv = "direction,v_prime,period,amplitude,stable\n";
+  for (const auto& b : a.branches)
+    for (const auto& p : b.points)
+      csv += fmt::format("{},{:.9g},{:.9g},{:.6g},{}\n", b.direction, p.p, p.T, p.size, p.unstable == 0 ? 1 : 0);
+  fs::create_directories(dir / kFigureDir);
+  write_file_atomic(dir / kFigureDir / (stem + ".csv"), csv);
+  std::string marks;
+  int k = 1;
+  for (const auto& e : a.homogeneous) {
+    marks +=
+        fmt::format("set arrow {} from first {:.9g}, graph 0 to first {:.9g}, graph 1 nohead lc rgb 'gray50' dt 2\n", k,
+                    e.at.p, e.at.p);
+    marks +=
+        fmt::format("set label {} '{}' at first {:.9g}, graph 0.95 rotate by 90 right offset -0.6,0 tc rgb 'gray40'\n",
+                    k, e.kind, e.at.p);
+    ++k;
+  }
+  // One direction suffices: the two cycles are mirror images, with the same period and amplitude.
+  const std::string dir0 = a.branches.empty() ? std::string() : a.branches.front().direction;
+  const std::string sel = fmt::format("(strcol(1) eq {} && $5 == {{}} ? ${{}} : NaN)", gnuplot_quoted(dir0));
+  auto col = [&](int stable, int c) { return fmt::format(fmt::runtime(sel), stable, c); };
+  const std::string body = fmt::format(
+      "set datafile separator ','\nset multiplot layout 1,2\nset grid\nset key top left\n{}"
+      "set xlabel \"driving velocity v'\"\nset ylabel 'period'\nset logscale y\n"
+      "plot '{}.csv' skip 1 using {}:{} with points pt 7 ps 0.5 lc rgb 'blue' title 'stable cycle', \\\n"
+      "     '' skip 1 using {}:{} with points pt 6 ps 0.5 lc rgb 'red' title 'unstable cycle'\n"
+      "unset logscale y\nset ylabel 'amplitude: largest peak-to-peak count / N0'\n"
+      "plot '{}.csv' skip 1 using {}:{} with points pt 7 ps 0.5 lc rgb 'blue' title 'stable cycle', \\\n"
+      "     '' skip 1 using {}:{} with points pt 6 ps 0.5 lc rgb 'red' title 'unstable cycle'\nunset multiplot\n",
+      marks, stem, col(1, 2), col(1, 3), col(0, 2), col(0, 3), stem, col(1, 2), col(1, 4), col(0, 2), col(0, 4));
+  draw_gnuplot(dir, stem, "# The flux model's cycle continued in v'. Data: " + stem + ".csv.\n", body, 1100, 460);
+  return figure_files(stem);
+}
+
 std::string multipliers_text(const flux::PeriodicOrbit& o) {
   std::string s;
   for (const auto& m : o.multipliers) s += fmt::format("{}{:.3g}", s.empty() ? "" : ", ", std::abs(m));
@@ -170,6 +209,13 @@ void attractors_section(Document& doc, const fs::path& dir, const AttractorData&
                     "grows past a limit): where the stable cycle and the homogeneous state change.",
                     a.continue_from, a.continue_to));
     doc.table({"what", "bifurcation", "v'", "evidence"}, ends);
+    if (!a.branches.empty()) {
+      doc.figure(branch_figure(dir, a),
+                 "The cycle continued in v' (the 1-2-3 and 3-2-1 cycles are mirror images: same period and "
+                 "amplitude). Left: the period, on a log scale. Right: the amplitude, the largest peak-to-peak count "
+                 "of one species in one compartment over N0. Filled: stable; open: "
+                 "unstable. Dashed lines: where the homogeneous state changes stability.");
+    }
   }
   if (!a.hopping.empty()) {
     doc.paragraph(fmt::format(

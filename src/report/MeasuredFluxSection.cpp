@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <thread>
+#include <utility>
 
 #include "analysis/Clustering.hpp"
 #include "core/ConfigKeys.hpp"
@@ -22,6 +23,14 @@ namespace granclock::report {
 namespace fs = std::filesystem;
 
 namespace {
+
+StatePoint point(double v_prime, double phi_h, std::string state) {
+  StatePoint p;
+  p.v_prime = v_prime;
+  p.phi_h = phi_h;
+  p.state = std::move(state);
+  return p;
+}
 
 bool same_point(const StatePoint& a, const StatePoint& b) {
   return std::abs(a.v_prime - b.v_prime) < 1e-9 && std::abs(a.phi_h - b.phi_h) < 1e-9;
@@ -51,7 +60,7 @@ StatePoint noisy_majority(const Config& c, int seeds, double K) {
     const std::string st = state_of_model(n);
     if (votes[st]++ == 0) order.push_back(st);
   }
-  StatePoint p{c.drive.v_prime, c.gas.phi_h, order.front()};
+  StatePoint p = point(c.drive.v_prime, c.gas.phi_h, order.front());
   for (const auto& s : order)
     if (votes[s] > votes[p.state]) p.state = s;
   p.replicas = seeds;
@@ -206,11 +215,11 @@ MeasuredFluxData gather_measured_flux(const Config& base, const std::vector<Stat
     Config at = c;
     at.drive.v_prime = m.md[i].v_prime;
     at.gas.phi_h = m.md[i].phi_h;
-    m.measured[i] = {at.drive.v_prime, at.gas.phi_h, state_of_model(at)};
+    m.measured[i] = point(at.drive.v_prime, at.gas.phi_h, state_of_model(at));
     m.measured_noisy[i] = noisy_majority(at, seeds, m.noise_K);
     Config paper = at;
     paper.flux.law = FluxLawKind::Paper;
-    m.paper[i] = {at.drive.v_prime, at.gas.phi_h, state_of_model(paper)};
+    m.paper[i] = point(at.drive.v_prime, at.gas.phi_h, state_of_model(paper));
   });
 
   // The phase-diagram figure: v' over the table's range, the MD's phi_h.
@@ -221,7 +230,8 @@ MeasuredFluxData gather_measured_flux(const Config& base, const std::vector<Stat
   std::sort(phis.begin(), phis.end());
   m.scan_v_step = v_step;
   for (double phi : phis)
-    for (double v = vs.front(); v <= vs.back() + 1e-9; v += v_step) m.scan.push_back({v, phi, ""});
+    for (int k = 0; vs.front() + k * v_step <= vs.back() + 1e-9; ++k)
+      m.scan.push_back(point(vs.front() + k * v_step, phi, ""));
   m.scan_stability = m.scan;
   parallel_for(m.scan.size(), workers, [&](std::size_t i) {
     Config at = c;

@@ -15,6 +15,8 @@
 #include "analysis/Ensemble.hpp"
 #include "analysis/Statistics.hpp"
 #include "io/ConfigFile.hpp"
+#include "io/MdOutputs.hpp"
+#include "io/OutputLayout.hpp"
 #include "io/Summary.hpp"
 #include "render/CellRender.hpp"
 #include "render/XyzSnapshot.hpp"
@@ -214,6 +216,60 @@ std::string range_text(std::vector<double> v, const char* f = "{:.2g}") {
   if (v.empty()) return "–";
   const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
   return fmt::format(fmt::runtime(std::string(f) + " – " + f), *lo, *hi);
+}
+
+// "K in the MD" (MODEL.md §5.8): the noise amplitude of the window crossings of the first complete
+// run of each state at phi_h = 0.2, at three interval lengths.
+void window_noise_section(Document& doc, const ReproduceData& d) {
+  doc.heading(2, "K in the MD: the noise of the window flux", "noise");
+  doc.paragraph(
+      "The noise of the flux model (Eq. 4) gives the net number of spheres of a species through a window in a time "
+      "Δt the variance K² times the mean number of crossings. For independent (Poisson) crossings K = 1; bursts "
+      "give more. Measured from each run's crossings.csv (`granclock window-noise DIR`): K² = Σ (net_j − net_j+1)² "
+      "/ Σ (total_j + total_j+1) over consecutive intervals, pooled over the windows, its error from 20 blocks; "
+      "\"in a cluster\": intervals whose largest compartment holds more than f_c of the gas.");
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> seen;
+  const std::vector<double> dts{10, 100, 1000};
+  auto text = [](const analysis::NoiseEstimate& e) {
+    if (std::isnan(e.K)) return std::string("–");
+    if (std::isnan(e.K_ci.lo)) return fmt::format("{:.3f}", e.K);
+    return fmt::format("{:.3f} [{:.3f}, {:.3f}]", e.K, e.K_ci.lo, e.K_ci.hi);
+  };
+  int short_dt = 0, near_one = 0;  // estimates at dt <= 100, and those within 5 % of 1
+  for (const auto& r : d.md_states) {
+    const std::string state = r.complete ? r.summary.value("state", std::string("undecided")) : std::string();
+    if (!r.complete || std::find(seen.begin(), seen.end(), state) != seen.end()) continue;
+    std::vector<analysis::WindowNoiseRow> noise;
+    try {
+      noise = run_window_noise(r.out, dts);
+    } catch (const ConfigError&) {
+      continue;  // a run too short for these intervals
+    }
+    seen.push_back(state);
+    for (const auto& n : noise) {
+      if (n.dt <= 100 && std::isfinite(n.all.K)) {
+        ++short_dt;
+        near_one += std::abs(n.all.K - 1) <= 0.05 ? 1 : 0;
+      }
+      rows.push_back({fmt::format("v' = {:g} ({})", r.config.drive.v_prime, state), layout::species_name(n.species),
+                      fmt::format("{:g}", n.dt), fmt::format("{:.3g}", n.all.mean_total), text(n.all), text(n.cluster),
+                      text(n.spread)});
+    }
+  }
+  if (rows.empty()) {
+    doc.paragraph("No complete MD state run to measure it in.");
+    return;
+  }
+  doc.table({"run (first replica)", "species", "Δt", "crossings per window and interval", "K (95 %)", "in a cluster",
+             "spread"},
+            rows);
+  doc.paragraph(fmt::format(
+      "At Δt = 10 and 100, {} of the {} estimates lie within 5 % of K = 1 (Poisson crossings). At Δt comparable "
+      "with the time a cluster takes to empty, neighbouring intervals differ by the cluster's moving mean flux, "
+      "which K² then counts, and the model's own dynamics provides. The paper's K = 2.8 (K² = 7.8) is compared "
+      "with the MD's dwell times in docs/MODEL.md §5.10.",
+      near_one, short_dt));
 }
 
 void beyond_section(Document& doc, const fs::path& dir, const ReproduceData& d) {
@@ -741,6 +797,7 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
 
   attractors_section(doc, dir, d.attractors, ms.reversals, ms.pairs);
   beyond_section(doc, dir, d);
+  window_noise_section(doc, d);
   measured_flux_section(doc, dir, d.measured_flux);
 
   // ---- Files.

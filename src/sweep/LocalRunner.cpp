@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <sched.h>
+#include <signal.h>  // NOLINT(modernize-deprecated-headers): POSIX kill, signal
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
