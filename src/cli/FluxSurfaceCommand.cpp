@@ -42,9 +42,10 @@ using Content = std::tuple<double, int, int>;  // v', N_l, N_h
 // the region a cell of max_total spheres reaches (N_l + N_h = max_total at the largest heavy count).
 std::vector<Content> contents(const SurfaceOptions& o, int max_total) {
   std::set<std::pair<int, int>> nn;
-  for (int h : o.heavy)
+  for (int h : o.heavy) {
     for (int l : o.light)
       if (l + h >= 1 && l + h <= max_total) nn.insert({l, h});
+  }
   const int h_max = *std::max_element(o.heavy.begin(), o.heavy.end());
   const int l_max = *std::max_element(o.light.begin(), o.light.end());
   if (max_total - h_max >= 0 && max_total - h_max <= l_max) nn.insert({max_total - h_max, h_max});
@@ -63,11 +64,12 @@ std::set<Content> probes_done(const std::filesystem::path& file, const Config& c
   std::ostringstream text;
   text << in.rdbuf();
   const flux::FluxSurfaceTable t = flux::parse_flux_surface(text.str(), file.string());
-  if (t.cell != flux::flux_surface_cell(cfg))
+  if (t.cell != flux::flux_surface_cell(cfg)) {
     throw ConfigError(
         fmt::format("--out {}: holds a table of another cell (its '# key = value' lines differ from "
                     "this configuration's); choose another --out",
                     file.string()));
+  }
   for (const auto& r : t.rows) done.insert({r.v_prime, r.n_light, r.n_heavy});
   return done;
 }
@@ -129,6 +131,7 @@ void run_flux_surface(const SurfaceOptions& o) {
     }
   };
   std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(jobs));
   for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);

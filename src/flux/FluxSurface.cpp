@@ -142,15 +142,17 @@ FluxSurfaceTable parse_flux_surface(std::string_view text, const std::string& so
     r.temperature = {to_double(f[6], where), to_double(f[7], where)};
     r.events = to_count(f[8], where);
     r.wall_seconds = to_double(f[9], where);
-    if (!(r.v_prime > 0) || !(r.t_measured > 0) || r.n_light + r.n_heavy < 1)
+    if (!(r.v_prime > 0) || !(r.t_measured > 0) || r.n_light + r.n_heavy < 1) {
       throw ConfigError(
           fmt::format("{}: v_prime and t_measured must be > 0 and the content at least one sphere", where));
+    }
     t.rows.push_back(r);
   }
   if (!header) throw ConfigError(fmt::format("{}: no column line '{}'", source, kColumns));
-  if (t.cell.size() != flux_surface_keys().size())
+  if (t.cell.size() != flux_surface_keys().size()) {
     throw ConfigError(fmt::format("{}: the '# key = value' lines must name each of the {} cell keys", source,
                                   flux_surface_keys().size()));
+  }
   return t;
 }
 
@@ -168,11 +170,12 @@ const FluxSurfaceTable& flux_surface_for(const Config& cfg) {
   auto it = cache.find(cfg.flux.surface_file);
   if (it != cache.end()) return it->second;
   std::ifstream in(cfg.flux.surface_file);
-  if (!in)
+  if (!in) {
     throw ConfigError(
         fmt::format("config key 'flux.surface_file': cannot read '{}' (a table of 'granclock "
                     "flux-surface'; empty: the built-in table)",
                     cfg.flux.surface_file));
+  }
   std::ostringstream text;
   text << in.rdbuf();
   return cache.emplace(cfg.flux.surface_file, parse_flux_surface(text.str(), cfg.flux.surface_file)).first->second;
@@ -216,10 +219,11 @@ LogRateFit fit_log_rate(const std::vector<FluxSurfaceRow>& rows, int species, in
   for (const auto& r : rows)
     if (r.count(species) > 0) use.push_back(&r);
   const auto n = static_cast<Eigen::Index>(use.size());
-  if (n < p)
+  if (n < p) {
     throw ConfigError(
         fmt::format("flux surface: {} contents with {} spheres, fewer than the {} coefficients of the fit", n,
                     species == 0 ? "light" : "heavy", p));
+  }
   Eigen::MatrixXd X(n, p);
   Eigen::VectorXd counts(n), offset(n);
   for (Eigen::Index i = 0; i < n; ++i) {

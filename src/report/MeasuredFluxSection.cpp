@@ -107,12 +107,13 @@ FigureFiles surface_figure(const fs::path& dir, const MeasuredFluxData& m) {
           fmt::format("probe,{},{},{},{},{},{}\n", s, r.n_heavy, r.n_light, n > 0 ? rate : 1e-7, n > 0 ? lo : 1e-7, hi);
     }
     if (fit == nullptr) continue;
-    for (int h : heavy)
+    for (int h : heavy) {
       for (int k = 0; k <= 60; ++k) {
         const double l = 1600.0 * k / 60.0;
         if (l + h > 1600 || (s == 0 && l < 1)) continue;
         csv += fmt::format("fit,{},{},{},{},NaN,NaN\n", s, h, l, std::exp(fit->fit[s].log_rate(l, h)));
       }
+    }
   }
   fs::create_directories(dir / kFigureDir);
   write_file_atomic(dir / kFigureDir / (stem + ".csv"), csv);
@@ -224,14 +225,16 @@ MeasuredFluxData gather_measured_flux(const Config& base, const std::vector<Stat
 
   // The phase-diagram figure: v' over the table's range, the MD's phi_h.
   std::vector<double> phis;
-  for (const auto& p : m.md)
+  for (const auto& p : m.md) {
     if (std::find_if(phis.begin(), phis.end(), [&](double x) { return std::abs(x - p.phi_h) < 1e-9; }) == phis.end())
       phis.push_back(p.phi_h);
+  }
   std::sort(phis.begin(), phis.end());
   m.scan_v_step = v_step;
-  for (double phi : phis)
+  for (double phi : phis) {
     for (int k = 0; vs.front() + k * v_step <= vs.back() + 1e-9; ++k)
       m.scan.push_back(point(vs.front() + k * v_step, phi, ""));
+  }
   m.scan_stability = m.scan;
   parallel_for(m.scan.size(), workers, [&](std::size_t i) {
     Config at = c;
