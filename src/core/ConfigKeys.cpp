@@ -160,7 +160,13 @@ std::string format_value(const ConfigValue& v) {
         if constexpr (std::is_same_v<T, bool>) {
           return x ? "true" : "false";
         } else if constexpr (std::is_same_v<T, std::string>) {
-          return "\"" + x + "\"";
+          // A TOML basic string: a backslash or a quote (a file path may hold one) is escaped.
+          std::string s = "\"";
+          for (const char c : x) {
+            if (c == '\\' || c == '"') s += '\\';
+            s += c;
+          }
+          return s + "\"";
         } else if constexpr (std::is_same_v<T, double>) {
           // Shortest text that round-trips, always with a '.' or exponent so TOML reads a float.
           std::string s = fmt::format("{}", x);
