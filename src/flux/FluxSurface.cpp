@@ -190,22 +190,28 @@ double coordinate_slope(double N) {  // d coordinate / dN
 }
 }  // namespace
 
+// Both walk the monomials in monomials()' order without building the list: the law evaluates them
+// at every integration step.
 double LogRateFit::log_rate(double Nl, double Nh) const {
   const double x = coordinate(Nl), y = coordinate(Nh);
   double s = 0;
-  const auto m = monomials(degree);
-  for (std::size_t k = 0; k < m.size(); ++k) s += coefficients[k] * std::pow(x, m[k].first) * std::pow(y, m[k].second);
+  std::size_t k = 0;
+  for (int total = 0; total <= degree; ++total) {
+    for (int a = total; a >= 0; --a) s += coefficients[k++] * std::pow(x, a) * std::pow(y, total - a);
+  }
   return s;
 }
 
 std::pair<double, double> LogRateFit::gradient(double Nl, double Nh) const {
   const double x = coordinate(Nl), y = coordinate(Nh);
   double gx = 0, gy = 0;
-  const auto m = monomials(degree);
-  for (std::size_t k = 0; k < m.size(); ++k) {
-    const auto [a, b] = m[k];
-    if (a > 0) gx += coefficients[k] * a * std::pow(x, a - 1) * std::pow(y, b);
-    if (b > 0) gy += coefficients[k] * b * std::pow(x, a) * std::pow(y, b - 1);
+  std::size_t k = 0;
+  for (int total = 0; total <= degree; ++total) {
+    for (int a = total; a >= 0; --a, ++k) {
+      const int b = total - a;
+      if (a > 0) gx += coefficients[k] * a * std::pow(x, a - 1) * std::pow(y, b);
+      if (b > 0) gy += coefficients[k] * b * std::pow(x, a) * std::pow(y, b - 1);
+    }
   }
   return {gx * coordinate_slope(Nl), gy * coordinate_slope(Nh)};
 }
