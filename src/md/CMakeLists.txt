@@ -4,6 +4,7 @@ add_library(granclock_md STATIC
   Simulation.cpp
   PairScan.cpp
   MdSystem.cpp
+  Run.cpp
   FluxProbe.cpp
   events/EventTree.cpp
   events/EventCalendar.cpp

@@ -746,6 +746,7 @@ bool Simulation::run_until(double t_abs, std::uint64_t max_events) {
       }
       ++stats_.events[static_cast<int>(EventKind::System)];
       rebase();
+      if (pause_requested_) return pause();
       continue;
     }
     process(leaf);
@@ -757,8 +758,17 @@ bool Simulation::run_until(double t_abs, std::uint64_t max_events) {
       if (!err.empty())
         throw std::logic_error(fmt::format("MD invariant violated after {} events: {}", processed_, err));
     }
-    if (setup_.sync_events != 0 && processed_ - processed_at_sync_ >= setup_.sync_events) sync();
+    if (setup_.sync_events != 0 && processed_ - processed_at_sync_ >= setup_.sync_events) {
+      sync();
+      if (pause_requested_) return pause();
+    }
   }
+}
+
+bool Simulation::pause() {
+  pause_requested_ = false;
+  drop_stop_events();
+  return false;
 }
 
 void Simulation::drop_stop_events() {

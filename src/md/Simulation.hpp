@@ -120,6 +120,9 @@ class Simulation {
   // setup.sync_events events), when state() is available: checkpoints and stops hook in here. The
   // engine does no I/O itself.
   void set_rebase_hook(std::function<void(const Simulation&)> f) { rebase_hook_ = std::move(f); }
+  // Called from the re-basing hook: the run_until in progress returns false right after the hook,
+  // at the re-basing (state() available), so that a caller can stop there without an exit.
+  void pause_after_rebase() { pause_requested_ = true; }
 
   // Processes every event up to absolute time t, then stops the clock at t (spheres stay lazy).
   // With an event budget, returns false (clock at the last event) when it runs out first.
@@ -186,6 +189,7 @@ class Simulation {
   void sync();   // a re-basing at an event count: every sphere synchronised, every event predicted afresh
   void start();  // from the spheres' state at now_: grid, renumbering, every prediction
   void drop_stop_events();
+  bool pause();  // the end of a run_until after a re-basing whose hook called pause_after_rebase()
   void reorder_by_cell();
   void predict_boundaries_and_faces(std::uint32_t i);
   void predict_pair(std::uint32_t i, std::uint32_t j);
@@ -238,6 +242,7 @@ class Simulation {
   std::vector<std::uint32_t> compartment_count_;  // [2 compartment + species]
   std::vector<std::uint16_t> compartment_of_x_;   // per plane, per x cell: its compartment
   std::vector<std::size_t> plane_offset_;         // where each plane's row starts
+  bool pause_requested_ = false;                  // pause_after_rebase() was called in the hook
   bool at_rebase_ = false;                        // no event since the last re-basing: state() is available
   // One compartment on a ring (cell.K = 1): its partition joins it to itself, so a wrap along x is
   // a window crossing (from and to compartment 0): how the flux out of a fixed content is measured.

@@ -9,6 +9,7 @@ granclock_add_test(test_pair_scan SOURCES test_pair_scan.cpp LIBS granclock::md 
 granclock_add_test(test_engine SOURCES test_engine.cpp LIBS granclock::md LABELS md)
 granclock_add_test(test_invariant_checker SOURCES test_invariant_checker.cpp LIBS granclock::md LABELS md)
 granclock_add_test(test_physics SOURCES test_physics.cpp LIBS granclock::md LABELS md)
+granclock_add_test(test_run SOURCES test_run.cpp LIBS granclock::md LABELS md)
 granclock_add_test(test_md_cli SOURCES test_md_cli.cpp LIBS nlohmann_json::nlohmann_json LABELS md)
 add_dependencies(test_md_cli granclock)
 # A stop within 2 s of a dense run, then its resume (label e2e: it times a release build).
