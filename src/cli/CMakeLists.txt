@@ -17,7 +17,8 @@ add_library(granclock_app STATIC
   ReproduceCommand.cpp
   MdCommand.cpp
   BenchCommand.cpp
-  SweepCommand.cpp)
+  SweepCommand.cpp
+  ViewCommand.cpp)
 add_library(granclock::app ALIAS granclock_app)
 add_dependencies(granclock_app granclock_version_text)
 target_link_libraries(granclock_app PUBLIC granclock::io granclock::sweep granclock::report CLI11::CLI11

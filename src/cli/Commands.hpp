@@ -45,5 +45,6 @@ void register_bench_command(CLI::App& app);  // cli/BenchCommand.cpp
 // about `seconds` of wall time (after its warm-up): the calibration behind reproduce's estimate.
 double calibrate_hs_periodic_rate(double seconds);
 void register_config_command(CLI::App& app);
+void register_view_command(CLI::App& app);  // cli/ViewCommand.cpp
 
 }  // namespace granclock::cli

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   cli::register_md_command(app);
   cli::register_bench_command(app);
   cli::register_config_command(app);
+  cli::register_view_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
