@@ -13,6 +13,13 @@ option(GRANCLOCK_BUILD_TESTS "Build the test suite" ON)
 option(GRANCLOCK_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
 option(GRANCLOCK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GRANCLOCK_NATIVE "Tune for the build machine (-march=native)" OFF)
+option(GRANCLOCK_PYTHON "Build the Python module (import granclock; docs/PYTHON.md)" ON)
+
+# The libraries link into the Python module as well as into the program, so they are
+# position-independent; without semantic interposition, -fPIC inlines and calls as the default
+# -fPIE does (the engine's speed is unchanged: docs/PERFORMANCE.md).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
 
 include(cmake/Warnings.cmake)
 
@@ -24,6 +31,16 @@ find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Odeint
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # header-only: eigenvalues, QR (flux/Dynamics)
 
 find_package(PkgConfig REQUIRED)
+if(GRANCLOCK_PYTHON)
+  # Debian's interpreter, whose packages (python3-numpy, python3-pytest) scripts/install-deps
+  # installs, before any other python3 on the PATH.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)  # python3-dev
+  find_package(pybind11 CONFIG REQUIRED)                                    # pybind11-dev
+endif()
+
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)  # checkpoint checksums (libxxhash-dev)
 
 # Random123 is header-only and ships no CMake package.

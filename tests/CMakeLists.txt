@@ -20,3 +20,6 @@ set(GRANCLOCK_TEST_DIRS core flux analysis io cli md sweep render report CACHE S
 foreach(dir IN LISTS GRANCLOCK_TEST_DIRS)
   add_subdirectory(${dir})
 endforeach()
+if(GRANCLOCK_PYTHON)
+  add_subdirectory(python)
+endif()

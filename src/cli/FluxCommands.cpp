@@ -14,16 +14,6 @@
 
 namespace granclock::cli {
 
-namespace {
-
-nlohmann::json flux_stats_json(const flux::FluxRunStats& s) {
-  return {{"integrator", s.integrator}, {"dt_effective", s.dt_effective},   {"steps", s.steps},
-          {"rhs_calls", s.rhs_calls},   {"clipped_steps", s.clipped_steps}, {"max_total_drift", s.max_total_drift},
-          {"min_count", s.min_count},   {"wall_seconds", s.wall_seconds}};
-}
-
-}  // namespace
-
 nlohmann::json run_flux_to_dir(const Config& cfg, const std::filesystem::path& dir, bool plot, bool progress) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
@@ -54,7 +44,7 @@ nlohmann::json run_flux_to_dir(const Config& cfg, const std::filesystem::path& d
   }
   const auto res = flux::run_flux_model(cfg, flux::make_flux_law(cfg), tell);
   line.close();
-  auto summary = write_run_outputs(dir, cfg, res.counts, "flux:" + to_string(cfg.flux.law), flux_stats_json(res.stats));
+  auto summary = write_run_outputs(dir, cfg, res.counts, "flux:" + to_string(cfg.flux.law), flux_run_stats(res.stats));
   if (plot) {
     plot_counts(dir,
                 fmt::format("flux model ({}), v'={}, phi_h={}, noise K={}", to_string(cfg.flux.law), cfg.drive.v_prime,

@@ -111,6 +111,7 @@ std::string read_file(const std::filesystem::path& file) {
 Config load_config(const ConfigSource& src) {
   Config cfg;
   if (src.file) apply_toml_text(cfg, read_file(*src.file), src.file->string(), src.ignored_sections);
+  if (src.text) apply_toml_text(cfg, *src.text, "the configuration text", src.ignored_sections);
   for (const auto& o : src.overrides) apply_override(cfg, o);
   validate(cfg);
   return cfg;

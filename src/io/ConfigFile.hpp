@@ -12,6 +12,7 @@ namespace granclock {
 
 struct ConfigSource {
   std::optional<std::filesystem::path> file;  // TOML file; none = MODEL.md defaults
+  std::optional<std::string> text;            // or a TOML document itself (e.g. a resolved config.toml)
   std::vector<std::string> overrides;         // "section.key=value", applied after the file
   std::vector<std::string> ignored_sections;  // sections read by someone else (e.g. "sweep")
 };

@@ -7,16 +7,28 @@
 
 namespace granclock {
 
-nlohmann::json write_run_outputs(const std::filesystem::path& dir, const Config& cfg, const CountSeries& counts,
-                                 const std::string& model, const nlohmann::json& run_stats) {
-  std::filesystem::create_directories(dir);
-  write_resolved_config(cfg, dir / layout::kConfig.name);
-  write_counts_csv(counts, dir / layout::kCounts.name);
+nlohmann::json run_summary(const Config& cfg, const CountSeries& counts, const std::string& model,
+                           const nlohmann::json& run_stats) {
   const auto clustering = analysis::analyse_clustering(counts, clustering_params(cfg));
   auto j = clustering_json(clustering);
   j["dissolutions"] = dissolutions_json(analysis::cluster_dissolutions(counts, clustering));
   j["model"] = model;
   j["run"] = run_stats;
+  return j;
+}
+
+nlohmann::json flux_run_stats(const flux::FluxRunStats& s) {
+  return {{"integrator", s.integrator}, {"dt_effective", s.dt_effective},   {"steps", s.steps},
+          {"rhs_calls", s.rhs_calls},   {"clipped_steps", s.clipped_steps}, {"max_total_drift", s.max_total_drift},
+          {"min_count", s.min_count},   {"wall_seconds", s.wall_seconds}};
+}
+
+nlohmann::json write_run_outputs(const std::filesystem::path& dir, const Config& cfg, const CountSeries& counts,
+                                 const std::string& model, const nlohmann::json& run_stats) {
+  std::filesystem::create_directories(dir);
+  write_resolved_config(cfg, dir / layout::kConfig.name);
+  write_counts_csv(counts, dir / layout::kCounts.name);
+  auto j = run_summary(cfg, counts, model, run_stats);
   write_json(j, dir / layout::kSummary.name);
   return j;
 }

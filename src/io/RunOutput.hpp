@@ -8,8 +8,17 @@
 
 #include "analysis/Counts.hpp"
 #include "core/Config.hpp"
+#include "flux/FluxRun.hpp"
 
 namespace granclock {
+
+// summary.json of a run without writing it: the clustering analysis of `counts` under cfg's rules,
+// the dissolutions, "model" and "run".
+[[nodiscard]] nlohmann::json run_summary(const Config& cfg, const CountSeries& counts, const std::string& model,
+                                         const nlohmann::json& run_stats);
+
+// summary.json "run" of a flux-model run: its integrator's statistics.
+[[nodiscard]] nlohmann::json flux_run_stats(const flux::FluxRunStats& s);
 
 nlohmann::json write_run_outputs(const std::filesystem::path& dir, const Config& cfg, const CountSeries& counts,
                                  const std::string& model, const nlohmann::json& run_stats);

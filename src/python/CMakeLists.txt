@@ -1,0 +1,12 @@
+# The Python module `granclock` (docs/PYTHON.md): the package granclock/ (pure Python) around the
+# extension granclock._core (pybind11), both placed in ${CMAKE_BINARY_DIR}/python, so that
+# PYTHONPATH=build/release/python python3 -c "import granclock" works from the build tree.
+pybind11_add_module(granclock_python MODULE Module.cpp)
+target_link_libraries(granclock_python PRIVATE granclock::io granclock::warnings)
+set_target_properties(granclock_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY
+                                                  ${CMAKE_BINARY_DIR}/python/granclock)
+# The package's Python file, copied next to the extension at build time.
+add_custom_command(
+  TARGET granclock_python POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/granclock/__init__.py
+          ${CMAKE_BINARY_DIR}/python/granclock/__init__.py)
