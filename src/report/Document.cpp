@@ -61,6 +61,7 @@ th { background: #eee; }
 tr:nth-child(even) td { background: #fafafa; }
 figure { margin: 1.2em 0; }
 figure img { max-width: 100%; border: 1px solid #ddd; }
+figure iframe.embed { width: 100%; height: 920px; border: 1px solid #ddd; }
 figcaption { font-size: .92em; color: #333; margin-top: .3em; }
 figcaption .files { color: #666; }
 code { background: #f2f2f2; padding: 0 .25em; border-radius: 3px; font-size: .92em; }
@@ -174,6 +175,15 @@ Document& Document::figure(FigureFiles files, std::string caption) {
   return *this;
 }
 
+Document& Document::embed(std::string page, std::string caption) {
+  Block b;
+  b.kind = Block::Kind::Embed;
+  b.figure.png = std::move(page);
+  b.text = std::move(caption);
+  blocks_.push_back(std::move(b));
+  return *this;
+}
+
 Document& Document::code(std::string text) {
   Block b;
   b.kind = Block::Kind::Code;
@@ -185,7 +195,7 @@ Document& Document::code(std::string text) {
 std::vector<std::string> Document::referenced_files() const {
   std::vector<std::string> out;
   for (const auto& b : blocks_) {
-    if (b.kind == Block::Kind::Figure) {
+    if (b.kind == Block::Kind::Figure || b.kind == Block::Kind::Embed) {
       out.push_back(b.figure.png);
       out.insert(out.end(), b.figure.more.begin(), b.figure.more.end());
     }
@@ -239,6 +249,9 @@ std::string Document::markdown() const {
       case Block::Kind::Code:
         md += "```\n" + b.text + "\n```\n\n";
         break;
+      case Block::Kind::Embed:
+        md += fmt::format("{} ([open the page]({}))\n\n", b.text, b.figure.png);
+        break;
     }
   }
   return md;
@@ -286,6 +299,13 @@ std::string Document::html() const {
       }
       case Block::Kind::Code:
         h += "<pre><code>" + html_escape(b.text) + "</code></pre>\n";
+        break;
+      case Block::Kind::Embed:
+        h += fmt::format(
+            "<figure>\n<iframe src=\"{0}\" title=\"{1}\" class=\"embed\" loading=\"lazy\"></iframe>\n"
+            "<figcaption>{2} <span class=\"files\">(<a href=\"{0}\">open the page</a>)</span></figcaption>\n"
+            "</figure>\n",
+            html_escape(b.figure.png), html_escape(first_sentence(b.text)), inline_html(b.text));
         break;
     }
   }

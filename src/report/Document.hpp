@@ -13,14 +13,14 @@ struct FigureFiles {
 };
 
 struct Block {
-  enum class Kind { Heading, Paragraph, List, Table, Figure, Code };
+  enum class Kind { Heading, Paragraph, List, Table, Figure, Code, Embed };
   Kind kind = Kind::Paragraph;
   int level = 2;                               // Heading: 1 .. 3
   std::string text;                            // Heading, Paragraph, Code; Figure: the caption
   std::string anchor;                          // Heading: id for links (optional)
   std::vector<std::string> items;              // List items; Table header
   std::vector<std::vector<std::string>> rows;  // Table rows
-  FigureFiles figure;
+  FigureFiles figure;                          // Embed: figure.png is the page shown
 };
 
 class Document {
@@ -32,6 +32,8 @@ class Document {
   Document& table(std::vector<std::string> header, std::vector<std::vector<std::string>> rows);
   Document& figure(FigureFiles files, std::string caption);
   Document& code(std::string text);
+  // A page beside the report (e.g. the 3-D viewer) shown in a frame of the HTML, linked in Markdown.
+  Document& embed(std::string page, std::string caption);
 
   [[nodiscard]] const std::string& title() const { return title_; }
   [[nodiscard]] const std::vector<Block>& blocks() const { return blocks_; }

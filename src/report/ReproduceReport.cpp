@@ -19,6 +19,7 @@
 #include "io/OutputLayout.hpp"
 #include "io/Summary.hpp"
 #include "render/CellRender.hpp"
+#include "render/ViewerPage.hpp"
 #include "render/XyzSnapshot.hpp"
 #include "report/Figures.hpp"
 #include "report/FluxModelTest.hpp"
@@ -149,6 +150,22 @@ fs::path nearest_snapshot(const RunResult& r, double t) {
   return r.out / "snapshots" / fmt::format("snapshot_{}.xyz", n * every);
 }
 
+// The whole oscillating run in the 3-D viewer (granclock view): every snapshot up to 400 frames,
+// so that each dissolution and re-formation of the run can be watched.
+void viewer_of_run(Document& doc, const fs::path& dir, const RunResult& r) {
+  const std::string page = std::string(kFigureDir) + "/viewer_osc.html";
+  render::ViewerOptions opt;
+  opt.max_frames = 400;
+  const auto info = render::write_viewer_page(r.out, dir / page, opt);
+  const double frame_dt = info.frames > 1 ? r.config.run.t_end / static_cast<double>(info.frames - 1) : 0.0;
+  doc.embed(page, fmt::format("The same run in 3-D, from t = 0 to {:.0f} ({} switches): {} frames of its {} snapshots "
+                              "(about one every {:.0f} time units), {} spheres; drag to orbit, scroll to zoom, play or "
+                              "move the slider; the counts plot under it follows the frame. The page is {:.1f} MB, "
+                              "three.js inlined (how the positions are packed: the page's footer).",
+                              r.config.run.t_end, r.summary.value("switches", 0), info.frames, info.snapshots, frame_dt,
+                              info.spheres, static_cast<double>(info.page_bytes) / 1e6));
+}
+
 void fig2_section(Document& doc, const fs::path& dir, const ReproduceData& d) {
   doc.heading(2, "Fig. 2: snapshots of the oscillating state", "fig2");
   const RunResult* r = oscillating_state_run(d);
@@ -199,6 +216,7 @@ void fig2_section(Document& doc, const fs::path& dir, const ReproduceData& d) {
     ++letter;
   }
   write_file_atomic(dir / kFigureDir / "fig2_spheres.csv", csv);
+  viewer_of_run(doc, dir, *r);
 }
 
 // The oscillating v' of a set of points at phi_h ("none" when none oscillates).

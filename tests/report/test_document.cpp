@@ -44,3 +44,14 @@ TEST(Document, MarkdownAndHtmlCarryTheSameBlocks) {
   std::sort(want.begin(), want.end());
   EXPECT_EQ(refs, want);
 }
+
+// A page beside the report (the 3-D viewer) is framed in the HTML, linked in the Markdown, and
+// counted among the files the report refers to.
+TEST(Document, EmbedsAPageBesideTheReport) {
+  Document d("T");
+  d.embed("figures/viewer.html", "The run in 3-D. More.");
+  EXPECT_NE(d.html().find("<iframe src=\"figures/viewer.html\" title=\"The run in 3-D\""), std::string::npos)
+      << d.html();
+  EXPECT_NE(d.markdown().find("[open the page](figures/viewer.html)"), std::string::npos) << d.markdown();
+  EXPECT_EQ(d.referenced_files(), std::vector<std::string>{"figures/viewer.html"});
+}

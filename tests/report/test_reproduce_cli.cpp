@@ -7,6 +7,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -133,6 +134,9 @@ TEST(ReproduceCli, TestScaleReportIsCompleteAndItsClaimsFollowTheData) {
   const auto refs = references(dir);
   EXPECT_GT(refs.size(), 30u);
   for (const auto& f : refs) EXPECT_TRUE(fs::exists(dir / f)) << f;
+  // The oscillating run in the 3-D viewer, beside Fig. 2, with three.js inlined.
+  EXPECT_NE(std::find(refs.begin(), refs.end(), "figures/viewer_osc.html"), refs.end());
+  EXPECT_NE(read_file(dir / "figures" / "viewer_osc.html").find("REVISION"), std::string::npos);
   int figures = 0;
   for (const auto& e : fs::directory_iterator(dir / "figures")) {
     const auto& p = e.path();
