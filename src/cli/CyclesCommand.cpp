@@ -11,6 +11,7 @@
 #include "cli/Commands.hpp"
 #include "flux/Attractors.hpp"
 #include "flux/Hopping.hpp"
+#include "io/OutputLayout.hpp"
 #include "io/Summary.hpp"
 #include "sweep/LocalRunner.hpp"
 
@@ -174,7 +175,7 @@ namespace {
 std::vector<double> md_dwell_times(const std::vector<std::string>& dirs) {
   std::vector<double> all;
   for (const auto& d : dirs) {
-    const auto file = std::filesystem::path(d) / "summary.json";
+    const auto file = std::filesystem::path(d) / layout::kSummary.name;
     std::ifstream in(file);
     nlohmann::json j;
     try {

@@ -170,27 +170,6 @@ std::string checkpoint_bytes(const MdCheckpoint& ck) {
 }
 }  // namespace
 
-void write_md_snapshot(const std::filesystem::path& file, const md::Simulation& sim) {
-  std::vector<std::uint32_t> by_id(sim.size());
-  for (std::uint32_t i = 0; i < sim.size(); ++i) by_id[sim.original_index(i)] = i;
-  const auto& grid = sim.grid();
-  const auto pbc = [&](int a) { return grid.periodic(a) ? 'T' : 'F'; };
-  // Extended XYZ (layout::kSnapshotColumns): the count, the frame line, one line per sphere.
-  std::string text =
-      fmt::format("{}\nLattice=\"{:.17g} 0 0 0 {:.17g} 0 0 0 {:.17g}\" Properties={} Time={:.17g} pbc=\"{} {} {}\"\n",
-                  sim.size(), grid.extent(0), grid.extent(1), grid.extent(2), layout::snapshot_properties(), sim.time(),
-                  pbc(0), pbc(1), pbc(2));
-  const double radius = sim.setup().radius;
-  for (std::uint32_t id = 0; id < by_id.size(); ++id) {
-    const std::uint32_t i = by_id[id];
-    const md::Kinematics k = sim.state(i);
-    text += fmt::format("{} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {}\n",
-                        layout::kSpeciesLabels.at(static_cast<std::size_t>(sim.species(i))), k.x, k.y, k.z, k.vx, k.vy,
-                        k.vz, radius, sim.mass(i), id);
-  }
-  write_file_atomic(file, text);
-}
-
 MdCheckpoint read_md_checkpoint(const std::filesystem::path& file) {
   if (!std::filesystem::exists(file))
     throw std::runtime_error(fmt::format("checkpoint {}: no such file", file.string()));

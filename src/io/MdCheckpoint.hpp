@@ -26,8 +26,6 @@ void write_md_checkpoint(const std::filesystem::path& file, const MdCheckpoint& 
 // Fault injection for the tests: writes the first half of the temporary file a checkpoint goes
 // through, then ends the process (status 4) before the rename, as a kill at that moment would.
 [[noreturn]] void write_md_checkpoint_and_die_half_way(const std::filesystem::path& file, const MdCheckpoint& ck);
-// A snapshot of every sphere: extended XYZ (layout::kSnapshotColumns), written atomically, exact (%.17g).
-void write_md_snapshot(const std::filesystem::path& file, const md::Simulation& sim);
 // Throws std::runtime_error naming the file and what is wrong (missing, truncated, other layout).
 [[nodiscard]] MdCheckpoint read_md_checkpoint(const std::filesystem::path& file);
 

@@ -53,6 +53,9 @@ struct CrossingRecord {
                                                                      const std::vector<double>& dts,
                                                                      analysis::WindowNoiseParams* params = nullptr);
 
+// A snapshot of every sphere: extended XYZ (layout::kSnapshotColumns), written atomically, exact (%.17g).
+void write_md_snapshot(const std::filesystem::path& file, const md::Simulation& sim);
+
 // profiles.csv: one row per compartment, species and z bin (layout::profile_columns()).
 void write_profiles_csv(const std::filesystem::path& file, const md::ProfileAccumulator& p, double area);
 

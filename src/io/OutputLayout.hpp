@@ -1,6 +1,6 @@
 #pragma once
-// The output layout of a run directory, declared as data in one place. Writers and readers
-// (and the README's table) take file names and column names from here.
+// The output layout of a run directory, declared as data in one place. Writers and readers take
+// file names and column names from here; the README's table of them is checked against it.
 #include <array>
 #include <string>
 #include <vector>
@@ -23,11 +23,6 @@ inline constexpr OutputFile kCheckpoint{"checkpoint.bin",
                                         "MD state at the last checkpoint, while the run goes (granclock md --resume)"};
 inline constexpr OutputFile kSnapshots{"snapshots",
                                        "MD: snapshot_<k>.xyz (extended XYZ) every md.snapshot_every samples"};
-
-inline const std::vector<OutputFile>& run_files() {
-  static const std::vector<OutputFile> files{kConfig, kCounts, kSummary, kPlotScript, kPlotPng, kPlotSvg};
-  return files;
-}
 
 // An MD snapshot (snapshots/snapshot_<k>.xyz): extended XYZ, one frame per file, read by ASE
 // (ase.io.read(f, format="extxyz")) and OVITO. Line 1: the number of spheres. Line 2:
@@ -91,6 +86,14 @@ inline const std::vector<std::string>& profile_columns() {
   static const std::vector<std::string> c{"compartment", "species", "z_lo", "z_hi", "n", "T", "count"};
   return c;
 }
+// Every file a run directory may hold, in the order of the README's table (test_output_layout
+// checks that table against this list).
+inline const std::vector<OutputFile>& run_files() {
+  static const std::vector<OutputFile> files{kConfig,  kCounts,     kSummary,   kPlotScript, kPlotPng,
+                                             kPlotSvg, kCheckpoint, kCrossings, kProfiles,   kSnapshots};
+  return files;
+}
+
 // Species as named in crossings.csv and profiles.csv.
 inline const char* species_name(int species) {
   return species == 0 ? "light" : "heavy";

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -210,77 +211,91 @@ std::invalid_argument placement_failure(const Config& cfg, int placed) {
 
 }  // namespace
 
-std::vector<SphereInit> initial_state(const Config& cfg) {
-  const BoxShape b = box_shape(cfg);
-  const int n = cfg.gas.N0;
-  const bool periodic = cfg.md.geometry == MdGeometry::Periodic;
-  const double r = kRadius, sigma = 2.0 * r;
-  // Region of the centres.
+namespace {
+
+// Where the centres of the initial state go: the whole periodic box, or a slab of packing fraction
+// md.init_phi on the floor of compartment 1.
+struct PlacementRegion {
   double lo[3], hi[3];
-  if (periodic) {
-    lo[0] = lo[1] = lo[2] = 0.0;
-    hi[0] = b.X, hi[1] = b.Y, hi[2] = b.Z;
-  } else {
-    lo[0] = r, hi[0] = b.compartment_length - r;
-    lo[1] = r, hi[1] = b.Y - r;
-    const double area = (hi[0] - lo[0] + sigma) * (hi[1] - lo[1] + sigma);
-    const double height = n * (4.0 / 3.0) * std::numbers::pi * r * r * r / (cfg.md.init_phi * area);
-    lo[2] = r, hi[2] = r + std::max(height, sigma);
+};
+
+PlacementRegion placement_region(const Config& cfg, const BoxShape& b) {
+  const double r = kRadius, sigma = 2.0 * r;
+  PlacementRegion g{};
+  if (cfg.md.geometry == MdGeometry::Periodic) {
+    g.hi[0] = b.X, g.hi[1] = b.Y, g.hi[2] = b.Z;
+    return g;
   }
-  // Random sequential addition with a hash grid of cell size sigma.
-  int nc[3];
-  double cs[3];
-  for (int d = 0; d < 3; ++d) {
-    nc[d] = std::max(1, static_cast<int>((hi[d] - lo[d]) / sigma));
-    cs[d] = (hi[d] - lo[d]) / nc[d];
-  }
-  std::vector<std::vector<int>> cells(static_cast<std::size_t>(nc[0]) * nc[1] * nc[2]);
-  auto cell_coord = [&](int d, double q) { return std::clamp(static_cast<int>((q - lo[d]) / cs[d]), 0, nc[d] - 1); };
-  const double L[3] = {b.X, b.Y, b.Z};
-  std::vector<SphereInit> out(static_cast<std::size_t>(n));
-  PhiloxStream pos(cfg.run.seed, kStreamPositions);
-  const std::uint64_t max_tries = 2000ULL * static_cast<std::uint64_t>(n) + 100000ULL;
-  std::uint64_t tries = 0;
-  for (int i = 0; i < n; ++i) {
-    for (;;) {
-      if (++tries > max_tries) throw placement_failure(cfg, i);
-      double p[3];
-      for (int d = 0; d < 3; ++d) p[d] = lo[d] + (hi[d] - lo[d]) * pos.uniform();
-      int c[3];
-      for (int d = 0; d < 3; ++d) c[d] = cell_coord(d, p[d]);
-      bool ok = true;
-      for (int dx = -1; dx <= 1 && ok; ++dx) {
-        for (int dy = -1; dy <= 1 && ok; ++dy) {
-          for (int dz = -1; dz <= 1 && ok; ++dz) {
-            int q[3] = {c[0] + dx, c[1] + dy, c[2] + dz};
-            bool skip = false;
-            for (int d = 0; d < 3; ++d) {
-              if (periodic) {
-                q[d] = (q[d] + nc[d]) % nc[d];
-              } else if (q[d] < 0 || q[d] >= nc[d]) {
-                skip = true;
-              }
-            }
-            if (skip) continue;
-            for (int j : cells[(static_cast<std::size_t>(q[2]) * nc[1] + q[1]) * nc[0] + q[0]]) {
-              double dr[3] = {out[j].x - p[0], out[j].y - p[1], out[j].z - p[2]};
-              if (periodic)
-                for (int d = 0; d < 3; ++d) dr[d] -= L[d] * std::round(dr[d] / L[d]);
-              if (dr[0] * dr[0] + dr[1] * dr[1] + dr[2] * dr[2] < sigma * sigma) {
-                ok = false;
-                break;
-              }
-            }
-          }
-        }
-      }
-      if (!ok) continue;
-      out[i].x = p[0], out[i].y = p[1], out[i].z = p[2];
-      cells[(static_cast<std::size_t>(c[2]) * nc[1] + c[1]) * nc[0] + c[0]].push_back(i);
-      break;
+  g.lo[0] = r, g.hi[0] = b.compartment_length - r;
+  g.lo[1] = r, g.hi[1] = b.Y - r;
+  const double area = (g.hi[0] - g.lo[0] + sigma) * (g.hi[1] - g.lo[1] + sigma);
+  const double height = cfg.gas.N0 * (4.0 / 3.0) * std::numbers::pi * r * r * r / (cfg.md.init_phi * area);
+  g.lo[2] = r, g.hi[2] = r + std::max(height, sigma);
+  return g;
+}
+
+// Random sequential addition: a hash grid of cells of one diameter over the region, so that a
+// trial centre is compared with the spheres of its 27 cells only (minimum images when periodic).
+class SequentialAddition {
+ public:
+  SequentialAddition(const PlacementRegion& g, const BoxShape& b, bool periodic) : g_(g), periodic_(periodic) {
+    for (int d = 0; d < 3; ++d) {
+      nc_[d] = std::max(1, static_cast<int>((g.hi[d] - g.lo[d]) / kSigma));
+      cs_[d] = (g.hi[d] - g.lo[d]) / nc_[d];
     }
+    L_[0] = b.X, L_[1] = b.Y, L_[2] = b.Z;
+    cells_.resize(static_cast<std::size_t>(nc_[0]) * nc_[1] * nc_[2]);
   }
-  // Exactly round(phi_h N0) heavy spheres, chosen by a Fisher-Yates shuffle.
+
+  [[nodiscard]] bool fits(const double p[3], const std::vector<SphereInit>& placed) const {
+    int c[3];
+    for (int d = 0; d < 3; ++d) c[d] = coord(d, p[d]);
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz)
+          if (!fits_in_cell({c[0] + dx, c[1] + dy, c[2] + dz}, p, placed)) return false;
+    return true;
+  }
+
+  void add(int i, const double p[3]) { cells_[index({coord(0, p[0]), coord(1, p[1]), coord(2, p[2])})].push_back(i); }
+
+ private:
+  static constexpr double kSigma = 2.0 * kRadius;
+  [[nodiscard]] int coord(int d, double q) const {
+    return std::clamp(static_cast<int>((q - g_.lo[d]) / cs_[d]), 0, nc_[d] - 1);
+  }
+  [[nodiscard]] std::size_t index(const std::array<int, 3>& q) const {
+    return (static_cast<std::size_t>(q[2]) * nc_[1] + q[1]) * nc_[0] + q[0];
+  }
+  // No sphere of cell q (wrapped when periodic; outside a bounded region: none) overlaps p.
+  [[nodiscard]] bool fits_in_cell(std::array<int, 3> q, const double p[3],
+                                  const std::vector<SphereInit>& placed) const {
+    for (int d = 0; d < 3; ++d) {
+      if (periodic_) {
+        q[d] = (q[d] + nc_[d]) % nc_[d];
+      } else if (q[d] < 0 || q[d] >= nc_[d]) {
+        return true;
+      }
+    }
+    for (int j : cells_[index(q)]) {
+      double dr[3] = {placed[j].x - p[0], placed[j].y - p[1], placed[j].z - p[2]};
+      if (periodic_)
+        for (int d = 0; d < 3; ++d) dr[d] -= L_[d] * std::round(dr[d] / L_[d]);
+      if (dr[0] * dr[0] + dr[1] * dr[1] + dr[2] * dr[2] < kSigma * kSigma) return false;
+    }
+    return true;
+  }
+
+  PlacementRegion g_;
+  bool periodic_;
+  int nc_[3];
+  double cs_[3], L_[3];
+  std::vector<std::vector<int>> cells_;
+};
+
+// Exactly round(phi_h N0) heavy spheres, chosen by a Fisher-Yates shuffle.
+void assign_species(const Config& cfg, std::vector<SphereInit>& out) {
+  const int n = static_cast<int>(out.size());
   std::vector<int> order(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) order[i] = i;
   PhiloxStream pick(cfg.run.seed, kStreamSpecies);
@@ -294,7 +309,11 @@ std::vector<SphereInit> initial_state(const Config& cfg) {
     s.species = k < nh ? 1 : 0;
     s.mass = k < nh ? cfg.gas.m_heavy() : cfg.gas.m_light();
   }
-  // Maxwellian velocities at T0.
+}
+
+// Maxwellian velocities at T0; in a periodic box with zero total momentum and exactly
+// T0 = sum m v^2 / (3 N).
+void maxwellian_velocities(const Config& cfg, std::vector<SphereInit>& out) {
   PhiloxStream vel(cfg.run.seed, kStreamVelocities);
   for (auto& s : out) {
     const double w = std::sqrt(cfg.md.T0 / s.mass);
@@ -302,20 +321,44 @@ std::vector<SphereInit> initial_state(const Config& cfg) {
     s.vy = w * vel.normal();
     s.vz = w * vel.normal();
   }
-  if (periodic) {  // zero total momentum, then exactly T0 = sum m v^2 / (3 N)
-    double P[3] = {0, 0, 0}, M = 0;
-    for (const auto& s : out) {
-      P[0] += s.mass * s.vx, P[1] += s.mass * s.vy, P[2] += s.mass * s.vz;
-      M += s.mass;
-    }
-    double twoE = 0;
-    for (auto& s : out) {
-      s.vx -= P[0] / M, s.vy -= P[1] / M, s.vz -= P[2] / M;
-      twoE += s.mass * (s.vx * s.vx + s.vy * s.vy + s.vz * s.vz);
-    }
-    const double f = n > 1 ? std::sqrt(3.0 * n * cfg.md.T0 / twoE) : 1.0;
-    for (auto& s : out) s.vx *= f, s.vy *= f, s.vz *= f;
+  if (cfg.md.geometry != MdGeometry::Periodic) return;
+  const auto n = static_cast<double>(out.size());
+  double P[3] = {0, 0, 0}, M = 0;
+  for (const auto& s : out) {
+    P[0] += s.mass * s.vx, P[1] += s.mass * s.vy, P[2] += s.mass * s.vz;
+    M += s.mass;
   }
+  double twoE = 0;
+  for (auto& s : out) {
+    s.vx -= P[0] / M, s.vy -= P[1] / M, s.vz -= P[2] / M;
+    twoE += s.mass * (s.vx * s.vx + s.vy * s.vy + s.vz * s.vz);
+  }
+  const double f = out.size() > 1 ? std::sqrt(3.0 * n * cfg.md.T0 / twoE) : 1.0;
+  for (auto& s : out) s.vx *= f, s.vy *= f, s.vz *= f;
+}
+
+}  // namespace
+
+std::vector<SphereInit> initial_state(const Config& cfg) {
+  const BoxShape b = box_shape(cfg);
+  const int n = cfg.gas.N0;
+  const PlacementRegion g = placement_region(cfg, b);
+  SequentialAddition grid(g, b, cfg.md.geometry == MdGeometry::Periodic);
+  std::vector<SphereInit> out(static_cast<std::size_t>(n));
+  PhiloxStream pos(cfg.run.seed, kStreamPositions);
+  const std::uint64_t max_tries = 2000ULL * static_cast<std::uint64_t>(n) + 100000ULL;
+  std::uint64_t tries = 0;
+  for (int i = 0; i < n; ++i) {
+    double p[3];
+    do {
+      if (++tries > max_tries) throw placement_failure(cfg, i);
+      for (int d = 0; d < 3; ++d) p[d] = g.lo[d] + (g.hi[d] - g.lo[d]) * pos.uniform();
+    } while (!grid.fits(p, out));
+    out[i].x = p[0], out[i].y = p[1], out[i].z = p[2];
+    grid.add(i, p);
+  }
+  assign_species(cfg, out);
+  maxwellian_velocities(cfg, out);
   return out;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // From a Config to an engine: the box (compartment cell or periodic validation box), its walls,
 // the initial state (MODEL.md §3: all spheres in compartment 1, exact heavy count, Maxwellian), and
-// the compartment observables of MODEL.md §4 that part 1 provides.
+// the compartment counts and temperatures of MODEL.md §4.
 #include <cstdint>
 #include <vector>
 

@@ -147,7 +147,7 @@ fs::path nearest_snapshot(const RunResult& r, double t) {
   const double dt = r.config.run.dt_sample * static_cast<double>(every);
   const auto n_last = static_cast<long long>(std::floor(r.config.run.t_end / dt + 1e-9));
   const long long n = std::clamp<long long>(std::llround(t / dt), 0, n_last);
-  return r.out / "snapshots" / fmt::format("snapshot_{}.xyz", n * every);
+  return r.out / layout::kSnapshots.name / layout::snapshot_name(n * every);
 }
 
 // The whole oscillating run in the 3-D viewer (granclock view): every snapshot up to 400 frames,
@@ -633,14 +633,20 @@ std::vector<ClaimRow> evaluate_claims(const ReproduceData& d) {
   return rows;
 }
 
-Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
-  fs::create_directories(dir / kFigureDir);
-  Document doc("Irregular oscillation of a bidisperse granular gas in three cyclic compartments: a reproduction");
-  const auto& base = d.md_states.empty() ? d.flux_det.config : d.md_states.front().config;
-  int md_done = 0;
-  for (const auto& r : d.md_grid) md_done += r.complete ? 1 : 0;
-  int states_done = 0;
-  for (const auto& r : d.md_states) states_done += r.complete ? 1 : 0;
+namespace {
+
+int complete_runs(const std::vector<RunResult>& runs) {
+  return static_cast<int>(std::count_if(runs.begin(), runs.end(), [](const RunResult& r) { return r.complete; }));
+}
+
+const Config& base_config(const ReproduceData& d) {
+  return d.md_states.empty() ? d.flux_det.config : d.md_states.front().config;
+}
+
+// What was re-run, at which scale, on which cell, and how to re-run it.
+void introduction(Document& doc, const ReproduceData& d) {
+  const auto& base = base_config(d);
+  const int md_done = complete_runs(d.md_grid), states_done = complete_runs(d.md_states);
 
   doc.paragraph(
       "This report re-runs the study *Irregular oscillation of bi-disperse granular gas in cyclic three "
@@ -661,8 +667,10 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
        fmt::format("**Re-run**: `{}` (the MD runs are sweeps under `sweeps/`: an interrupted report resumes "
                    "where it stopped).",
                    d.command)});
+}
 
-  // ---- Claims.
+// The paper's claims, each with its verdict and the rule it follows.
+void claims_section(Document& doc, const ReproduceData& d) {
   doc.heading(2, "The paper's claims", "claims");
   doc.paragraph(
       "Each verdict follows from the data by a stated rule: **reproduced** when the data show it, **not "
@@ -681,8 +689,10 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
       "oscillating MD runs and of all noisy flux-model seeds (two-proportion z test: |z| < 2 agree, |z| > 3 "
       "disagree). The shortening interval pools the Mann–Kendall statistics of the dwell times of every "
       "oscillating MD run (p < 0.05).");
+}
 
-  // ---- Fig. 1(a-c).
+// Fig. 1(a-c): the counts of the three state runs (the first replica of each) and their table.
+void fig1_states_section(Document& doc, const fs::path& dir, const ReproduceData& d) {
   doc.heading(2, "Fig. 1(a–c): the three states of the MD", "fig1");
   doc.paragraph(fmt::format(
       "Number of light (top) and heavy (bottom) spheres per compartment (1 black, 2 red, 3 blue) at φ_h = 0.2, "
@@ -696,15 +706,19 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
     if (!r.complete || r.replica != 0) continue;  // one figure per state: the first replica
     const char letter = letters[r.point % 3];
     const std::string stem = fmt::format("fig1{}_md_v{:g}", letter, r.config.drive.v_prime);
-    doc.figure(counts_figure(dir, r.out / "counts.csv", stem,
+    doc.figure(counts_figure(dir, r.out / layout::kCounts.name, stem,
                              fmt::format("MD, phi_h = {:g}, v' = {:g}: {}", r.config.gas.phi_h, r.config.drive.v_prime,
                                          state_of(r)),
                              r.config.cell.K),
                fmt::format("Fig. 1({}). MD at v' = {:g}: {}.", letter, r.config.drive.v_prime, run_row_state(r)));
   }
   doc.table({"run", "state", "clustered fraction", "mean largest share", "cluster sequence"}, state_rows);
+}
 
-  // ---- Fig. 1(d).
+// Fig. 1(d): the phase diagrams of the MD and of the flux model, the cluster lifetimes, the
+// ensembles and the undecided points.
+void fig1d_section(Document& doc, const fs::path& dir, const ReproduceData& d) {
+  const int md_done = complete_runs(d.md_grid);
   doc.heading(2, "Fig. 1(d): phase diagram", "fig1d");
   const auto md_pts = md_phase_points(d);
   std::vector<StatePoint> md_done_pts;
@@ -742,15 +756,14 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
              "change was seen.");
   ensemble_table(doc, ensembles);
   undecided_section(doc, d);
+}
 
-  // ---- Fig. 2.
-  fig2_section(doc, dir, d);
-
-  // ---- Fig. 3.
+// Fig. 3: the flux model's counts, deterministic and with noise.
+void fig3_section(Document& doc, const fs::path& dir, const ReproduceData& d) {
   doc.heading(2, "Fig. 3: the flux model, deterministic and with noise", "fig3");
   doc.paragraph(d.fig3_choice);
   if (d.flux_det.complete) {
-    doc.figure(counts_figure(dir, d.flux_det.out / "counts.csv", "fig3a_flux_deterministic",
+    doc.figure(counts_figure(dir, d.flux_det.out / layout::kCounts.name, "fig3a_flux_deterministic",
                              fmt::format("flux model, deterministic, v' = {:g}", d.flux_det.config.drive.v_prime),
                              d.flux_det.config.cell.K),
                fmt::format("Fig. 3(a). Deterministic flux model (RK4): {}; cluster sequence {}.",
@@ -759,14 +772,17 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
   if (!d.flux_noisy.empty() && d.flux_noisy.front().complete) {
     const auto& n = d.flux_noisy.front();
     doc.figure(
-        counts_figure(dir, n.out / "counts.csv", "fig3b_flux_noisy",
+        counts_figure(dir, n.out / layout::kCounts.name, "fig3b_flux_noisy",
                       fmt::format("flux model with noise K = {:g}, seed {}", n.config.flux.noise_K, n.config.run.seed),
                       n.config.cell.K),
         fmt::format("Fig. 3(b). Flux model with white noise, K_i = {:g} (seed {}): {}; cluster sequence {}.",
                     n.config.flux.noise_K, n.config.run.seed, run_row_state(n), sequence_text(n)));
   }
+}
 
-  // ---- Clustering order.
+// The clustering order of every oscillating run, MD and flux model, and the dwell times; returns
+// the MD's pooled step statistics.
+StepStats order_section(Document& doc, const fs::path& dir, const ReproduceData& d) {
   doc.heading(2, "Clustering order: MD, noisy and deterministic flux model", "order");
   doc.paragraph(
       "On a ring of three compartments each switch of the cluster is a step +1 or −1; a fixed cyclic order never "
@@ -812,13 +828,12 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
   doc.figure(dwell_figure(dir, "order_dwell_times", {md_dw, noisy_dw, det_dw}),
              "Dwell-time distributions. A deterministic cycle has one dwell time (a step at 1); random hopping "
              "between attractors gives a broad distribution.");
+  return ms;
+}
 
-  attractors_section(doc, dir, d.attractors, ms.reversals, ms.pairs);
-  beyond_section(doc, dir, d);
-  window_noise_section(doc, d);
-  measured_flux_section(doc, dir, d.measured_flux);
-
-  // ---- Files.
+// Where the files are and how to redraw or re-run them.
+void files_section(Document& doc, const ReproduceData& d) {
+  const auto& base = base_config(d);
   doc.heading(2, "How this report was made", "files");
   doc.list(
       {"Every figure is a PNG with its SVG, its data (CSV) and the gnuplot script (or POV-Ray scene) that "
@@ -829,7 +844,25 @@ Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
        "flux/NAME/config.toml --out NEW`).",
        "Definitions (states, switches, dwell times, the cluster threshold f_c = " +
            fmt::format("{:g}", base.analysis.f_c) + "): the project's docs/MODEL.md and docs/RESULTS.md."});
+}
 
+}  // namespace
+
+Document write_reproduce_report(const fs::path& dir, const ReproduceData& d) {
+  fs::create_directories(dir / kFigureDir);
+  Document doc("Irregular oscillation of a bidisperse granular gas in three cyclic compartments: a reproduction");
+  introduction(doc, d);
+  claims_section(doc, d);
+  fig1_states_section(doc, dir, d);
+  fig1d_section(doc, dir, d);
+  fig2_section(doc, dir, d);
+  fig3_section(doc, dir, d);
+  const StepStats ms = order_section(doc, dir, d);
+  attractors_section(doc, dir, d.attractors, ms.reversals, ms.pairs);
+  beyond_section(doc, dir, d);
+  window_noise_section(doc, d);
+  measured_flux_section(doc, dir, d.measured_flux);
+  files_section(doc, d);
   write_file_atomic(dir / "report.md", doc.markdown());
   write_file_atomic(dir / "index.html", doc.html());
   return doc;

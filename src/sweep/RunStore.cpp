@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "io/ConfigFile.hpp"
+#include "io/OutputLayout.hpp"
 
 namespace granclock::sweep {
 
@@ -37,7 +38,7 @@ fs::path RunStore::run_dir(const SweepRun& run) const {
 }
 
 fs::path RunStore::summary_file(const SweepRun& run) const {
-  return run_dir(run) / files::kOut / files::kSummary;
+  return run_dir(run) / files::kOut / layout::kSummary.name;
 }
 
 namespace {
@@ -176,7 +177,7 @@ std::string last_history_line(const fs::path& run_dir) {
 
 void prepare_attempt(const fs::path& run_dir, const SweepRun& run, bool keep_outputs) {
   fs::create_directories(run_dir);
-  const auto config = run_dir / files::kConfig;
+  const auto config = run_dir / layout::kConfig.name;
   if (fs::exists(config)) {
     if (read_file(config) != run.config_text) {
       throw std::runtime_error(

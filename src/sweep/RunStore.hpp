@@ -21,16 +21,16 @@ namespace granclock::sweep {
 enum class RunStatus { Pending, Complete, Failed };
 [[nodiscard]] const char* to_string(RunStatus s);
 
+// The sweep's own files; a run's config.toml and its out/ directory's files are named in
+// io/OutputLayout.hpp.
 namespace files {
 inline constexpr const char* kRuns = "runs";
-inline constexpr const char* kConfig = "config.toml";
 inline constexpr const char* kOut = "out";
 inline constexpr const char* kLog = "log.txt";
 inline constexpr const char* kHistory = "history.log";
 inline constexpr const char* kComplete = "complete.json";
 inline constexpr const char* kFailed = "failed.json";
 inline constexpr const char* kLock = "lock";
-inline constexpr const char* kSummary = "summary.json";  // the model's, inside out/
 inline constexpr const char* kPlanCopy = "plan.toml";
 inline constexpr const char* kManifest = "runs.csv";
 }  // namespace files

@@ -19,7 +19,7 @@
 #include "SmallMdRun.hpp"
 #include "core/Config.hpp"
 #include "io/ConfigFile.hpp"
-#include "io/MdCheckpoint.hpp"
+#include "io/MdOutputs.hpp"
 #include "io/OutputLayout.hpp"
 #include "md/MdSystem.hpp"
 

@@ -15,7 +15,7 @@
 #include "SmallMdRun.hpp"
 #include "core/ConfigKeys.hpp"
 #include "io/ConfigFile.hpp"
-#include "io/MdCheckpoint.hpp"
+#include "io/MdOutputs.hpp"
 #include "io/OutputLayout.hpp"
 #include "render/ViewerPage.hpp"
 

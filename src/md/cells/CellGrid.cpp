@@ -6,23 +6,29 @@
 
 namespace granclock::md {
 
+namespace {
+
+// n rounded down to a multiple of x_multiple, then up to at_least.
+int aligned_x(int n, int at_least, int x_multiple) {
+  const int m = (n / x_multiple) * x_multiple;
+  return m >= at_least ? m : ((at_least + x_multiple - 1) / x_multiple) * x_multiple;
+}
+
+}  // namespace
+
 CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, double min_cell, std::size_t particles,
                    const std::vector<int>& layer_factors, int x_multiple)
     : L_(extent), periodic_(periodic) {
   if (x_multiple < 1) throw std::invalid_argument("cell grid: x_multiple must be at least 1");
   // Cells along x come in whole multiples of x_multiple, so that every compartment boundary is a
   // cell face in every plane (a change of compartment is a cell transit).
-  const auto aligned_x = [&](int n, int at_least) {  // n rounded down to a multiple, then up to at_least
-    const int m = (n / x_multiple) * x_multiple;
-    return m >= at_least ? m : ((at_least + x_multiple - 1) / x_multiple) * x_multiple;
-  };
   std::array<int, 3> n{};
   for (int d = 0; d < 3; ++d) {
     n[d] = std::max(1, static_cast<int>(std::floor(extent[d] / min_cell)));
     if (d == 0) {
       if (n[0] < x_multiple)
         throw std::invalid_argument("cell grid: a compartment is narrower than one cell (sigma or md.cell_size)");
-      n[0] = aligned_x(n[0], 1);
+      n[0] = aligned_x(n[0], 1, x_multiple);
     }
     // Periodic axes and the wrapped z need three distinct layers so that the neighbours of a cell
     // are distinct and the minimum image is unique.
@@ -46,52 +52,73 @@ CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, d
     factors.push_back(factors.back());
   }
 
-  const auto plane_for = [&](int k) {
-    std::array<int, 2> m{};
-    for (int a = 0; a < 2; ++a) m[a] = std::max(periodic[a] ? 3 : 1, base_n_[a] / k);
-    m[0] = aligned_x(base_n_[0] / k, periodic[0] ? 3 : 1);
-    for (std::size_t p = 0; p < planes_.size(); ++p)
-      if (planes_[p].n == m) return static_cast<int>(p);
-    Plane pl;
-    pl.n = m;
-    for (int a = 0; a < 2; ++a) {
-      pl.a[a] = extent[a] / m[a];
-      pl.inv_a[a] = 1.0 / pl.a[a];
-    }
-    for (int a = 0; a < 2; ++a) pl.pad[a] = periodic[a] ? 0 : 1;
-    pl.row = m[0] + 2 * pl.pad[0];
-    pl.size = static_cast<std::uint32_t>(pl.row * (m[1] + 2 * pl.pad[1]));
-    const std::int32_t sx = 1, sy = pl.row, sz = static_cast<std::int32_t>(pl.size);
-    int k27 = 0;
-    for (int dz = -1; dz <= 1; ++dz) {
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) pl.offset27[static_cast<std::size_t>(k27++)] = dz * sz + dy * sy + dx * sx;
-    }
-    const std::array<std::int32_t, 3> stride{sx, sy, sz};
-    for (int axis = 0; axis < 3; ++axis) {
-      for (int up = 0; up < 2; ++up) {
-        // Layer at +-1 along `axis` (relative to the new cell), the 3 x 3 cells of the other two
-        // axes in the order of the general path (z outer, x inner).
-        const int dir = up != 0 ? 1 : -1;
-        int k9 = 0;
-        for (int dz = -1; dz <= 1; ++dz) {
-          for (int dy = -1; dy <= 1; ++dy) {
-            for (int dx = -1; dx <= 1; ++dx) {
-              const std::array<int, 3> d{dx, dy, dz};
-              if (d[static_cast<std::size_t>(axis)] != dir) continue;
-              pl.offset9[2 * static_cast<std::size_t>(axis) + static_cast<std::size_t>(up)]
-                        [static_cast<std::size_t>(k9++)] = d[0] * stride[0] + d[1] * stride[1] + d[2] * stride[2];
-            }
+  stack_layers(factors, x_multiple);
+  classify_layers();
+  const int nl = static_cast<int>(layers_.size());
+  z_images_ = periodic[2] && nl < 5 ? 4 : 0;
+  narrow_ = particles <= 0xFFFF;
+  if (narrow_) {
+    narrow_blocks_.assign(cells_ * stride_ + 4, 0);
+  } else {
+    wide_blocks_.assign(cells_ * stride_ + 4, 0);
+  }
+  if (layers_.size() > 65535 || planes_.size() > 65535) throw std::invalid_argument("cell grid: too many layers");
+  member_.assign(particles, Membership{{0, 0, 0}, 0, 0, 0, 0});
+  build_reach(min_cell);
+}
+
+CellGrid::Plane CellGrid::make_plane(std::array<int, 2> m) const {
+  Plane pl;
+  pl.n = m;
+  for (int a = 0; a < 2; ++a) {
+    pl.a[a] = L_[a] / m[a];
+    pl.inv_a[a] = 1.0 / pl.a[a];
+  }
+  for (int a = 0; a < 2; ++a) pl.pad[a] = periodic_[a] ? 0 : 1;
+  pl.row = m[0] + 2 * pl.pad[0];
+  pl.size = static_cast<std::uint32_t>(pl.row * (m[1] + 2 * pl.pad[1]));
+  const std::int32_t sx = 1, sy = pl.row, sz = static_cast<std::int32_t>(pl.size);
+  int k27 = 0;
+  for (int dz = -1; dz <= 1; ++dz) {
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) pl.offset27[static_cast<std::size_t>(k27++)] = dz * sz + dy * sy + dx * sx;
+  }
+  const std::array<std::int32_t, 3> stride{sx, sy, sz};
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int up = 0; up < 2; ++up) {
+      // Layer at +-1 along `axis` (relative to the new cell), the 3 x 3 cells of the other two
+      // axes in the order of the general path (z outer, x inner).
+      const int dir = up != 0 ? 1 : -1;
+      int k9 = 0;
+      for (int dz = -1; dz <= 1; ++dz) {
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            const std::array<int, 3> d{dx, dy, dz};
+            if (d[static_cast<std::size_t>(axis)] != dir) continue;
+            pl.offset9[2 * static_cast<std::size_t>(axis) + static_cast<std::size_t>(up)]
+                      [static_cast<std::size_t>(k9++)] = d[0] * stride[0] + d[1] * stride[1] + d[2] * stride[2];
           }
         }
       }
     }
-    for (int a = 0; a < 2; ++a)
-      if (periodic[a] && m[a] < 5) pl.images |= 1 << a;
-    planes_.push_back(pl);
-    return static_cast<int>(planes_.size()) - 1;
-  };
+  }
+  for (int a = 0; a < 2; ++a)
+    if (periodic_[a] && m[a] < 5) pl.images |= 1 << a;
+  return pl;
+}
 
+int CellGrid::plane_for(int factor, int x_multiple) {
+  std::array<int, 2> m{};
+  for (int a = 0; a < 2; ++a) m[a] = std::max(periodic_[a] ? 3 : 1, base_n_[a] / factor);
+  m[0] = aligned_x(base_n_[0] / factor, periodic_[0] ? 3 : 1, x_multiple);
+  for (std::size_t p = 0; p < planes_.size(); ++p)
+    if (planes_[p].n == m) return static_cast<int>(p);
+  planes_.push_back(make_plane(m));
+  return static_cast<int>(planes_.size()) - 1;
+}
+
+// The layers from the floor up, each `factor` base layers tall, in consecutive cell blocks.
+void CellGrid::stack_layers(const std::vector<int>& factors, int x_multiple) {
   std::uint32_t base = 0;
   int b = 0;
   for (int f : factors) {
@@ -99,7 +126,7 @@ CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, d
     s.lo = b * base_z_;
     s.h = f * base_z_;
     s.base = base;
-    s.plane = plane_for(f);
+    s.plane = plane_for(f, x_multiple);
     s.factor = f;
     s.n = planes_[static_cast<std::size_t>(s.plane)].n;
     s.a = planes_[static_cast<std::size_t>(s.plane)].a;
@@ -110,11 +137,15 @@ CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, d
   }
   base_layers_ = b;
   top_z_ = b * base_z_;
+  cells_ = base;
+}
+
+void CellGrid::classify_layers() {
   const int nl = static_cast<int>(layers_.size());
   top_first_ = nl - 1;
   while (top_first_ > 0 && layers_[static_cast<std::size_t>(top_first_ - 1)].factor == layers_.back().factor)
     --top_first_;
-  if (periodic[2]) top_first_ = 0;
+  if (periodic_[2]) top_first_ = 0;
   top_h_ = layers_.back().factor * base_z_;
   inv_top_h_ = 1.0 / top_h_;
   for (int l = 0; l < nl; ++l) {
@@ -125,20 +156,9 @@ CellGrid::CellGrid(std::array<double, 3> extent, std::array<bool, 3> periodic, d
       return layers_[static_cast<std::size_t>(m)].plane == s.plane ? kSame : kOther;
     };
     s.around = {kind(l - 1), kSame, kind(l + 1)};
-    s.offsets = !periodic[2] || (l >= 1 && l + 1 < nl);
+    s.offsets = !periodic_[2] || (l >= 1 && l + 1 < nl);
     s.regular = s.offsets && s.around[0] == kSame && s.around[2] == kSame;
   }
-  z_images_ = periodic[2] && nl < 5 ? 4 : 0;
-  cells_ = base;
-  narrow_ = particles <= 0xFFFF;
-  if (narrow_) {
-    narrow_blocks_.assign(cells_ * stride_ + 4, 0);
-  } else {
-    wide_blocks_.assign(cells_ * stride_ + 4, 0);
-  }
-  if (layers_.size() > 65535 || planes_.size() > 65535) throw std::invalid_argument("cell grid: too many layers");
-  member_.assign(particles, Membership{{0, 0, 0}, 0, 0, 0, 0});
-  build_reach(min_cell);
 }
 
 void CellGrid::build_reach(double range) {

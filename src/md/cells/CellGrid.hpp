@@ -268,6 +268,11 @@ class CellGrid {
   CellSet entering_general(const std::array<int, 3>& from, const std::array<int, 3>& to, int axis, int dir,
                            std::uint32_t* out) const;
   void build_reach(double sigma);
+  // The plane of n[0] x n[1] cells over the x-y extent: cell sides, padding, neighbour offsets.
+  [[nodiscard]] Plane make_plane(std::array<int, 2> m) const;
+  int plane_for(int factor, int x_multiple);  // the plane of layers of this factor (made once)
+  void stack_layers(const std::vector<int>& factors, int x_multiple);
+  void classify_layers();  // each layer's neighbours along z: same plane, another, or none
   // Slot blocks of either width: add sphere i to a cell (returns its slot), take the occupant of a
   // slot out (the last occupant fills the hole; returns it, i itself when it was last).
   template <class Word>

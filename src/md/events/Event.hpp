@@ -2,8 +2,9 @@
 // Event kinds. Each sphere holds exactly one pending event (its earliest predicted one, kept with
 // its predictions in Simulation::Prediction); system events (end of a segment, time re-basing)
 // live in one extra slot of the queue.
-// Part 2 adds partition faces, rims and edges as new *boundaries* (geometry/Container), which the
-// scheduler already handles as EventKind::Boundary with a boundary id.
+// The kinds are a closed set: every wall (floor, side and end walls, partitions with their rims and
+// window edges) is a *boundary* of geometry/Container, handled as EventKind::Boundary with a
+// boundary id, so a new wall type needs no new event kind.
 #include <cstdint>
 
 #include "md/Kinematics.hpp"
