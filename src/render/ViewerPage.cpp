@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "core/ConfigKeys.hpp"
+#include "core/HtmlEscape.hpp"
 #include "io/ConfigFile.hpp"
 #include "io/CountsCsv.hpp"
 #include "io/OutputLayout.hpp"
@@ -163,30 +164,6 @@ json page_meta(const fs::path& run_dir, const Config& cfg, const std::vector<Xyz
   m["info"] = fmt::format("{} frames (of {} snapshots), {} spheres: {} bytes of positions ({} as base64). {}.",
                           info.frames, info.snapshots, info.spheres, info.data_bytes, info.base64_bytes, info.packing);
   return m;
-}
-
-// Text in the page's <title>.
-std::string html_escape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 // JSON inside <script>: "</" would end the element early, "<\/" is the same JSON string.

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/HtmlEscape.hpp"
+
 namespace granclock::report {
 
 struct FigureFiles {
@@ -53,6 +55,6 @@ class Document {
 
 // Inline markup to HTML (escaped): **bold**, `code`, [text](href).
 [[nodiscard]] std::string inline_html(const std::string& text);
-[[nodiscard]] std::string html_escape(const std::string& text);
+using granclock::html_escape;
 
 }  // namespace granclock::report
