@@ -76,7 +76,7 @@ nlohmann::json MdRunFiles::finish(const md::Run& run) {
   crossings_.flush();
   const md::BoxShape& box = run.box();
   write_profiles_csv(dir_ / layout::kProfiles.name, run.record().profiles, box.compartment_length * box.Y);
-  const auto summary = write_run_outputs(dir_, run.config(), run.record().counts, "md", md_run_stats(run, wall));
+  auto summary = write_run_outputs(dir_, run.config(), run.record().counts, "md", md_run_stats(run, wall));
   fs::remove(checkpoint_file_);                              // the outputs are complete
   fs::remove(fs::path(checkpoint_file_.string() + ".tmp"));  // a crashed write's leftover
   return summary;

@@ -250,10 +250,12 @@ class SequentialAddition {
   [[nodiscard]] bool fits(const double p[3], const std::vector<SphereInit>& placed) const {
     int c[3];
     for (int d = 0; d < 3; ++d) c[d] = coord(d, p[d]);
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
         for (int dz = -1; dz <= 1; ++dz)
           if (!fits_in_cell({c[0] + dx, c[1] + dy, c[2] + dz}, p, placed)) return false;
+      }
+    }
     return true;
   }
 

@@ -222,15 +222,16 @@ PYBIND11_MODULE(_core, m) {
   using namespace granclock::python;
   m.doc() = "granclock's C++ core; use the granclock package, not this module";
   static py::exception<ConfigError> config_error(m, "ConfigError", PyExc_ValueError);
-  py::register_exception_translator([](std::exception_ptr p) {
-    try {
-      if (p) std::rethrow_exception(p);
-    } catch (const ConfigError& e) {
-      config_error(e.what());
-    } catch (const std::invalid_argument& e) {  // the MD's own checks name the key as well
-      config_error(e.what());
-    }
-  });
+  py::register_exception_translator(
+      [](std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param): pybind11's translator type
+        try {
+          if (p) std::rethrow_exception(p);
+        } catch (const ConfigError& e) {
+          config_error(e.what());
+        } catch (const std::invalid_argument& e) {  // the MD's own checks name the key as well
+          config_error(e.what());
+        }
+      });
 
   py::class_<Config>(m, "Config")
       .def(

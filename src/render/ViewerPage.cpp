@@ -45,9 +45,10 @@ Config load_cell_config(const fs::path& run_dir) {
   src.file = file;
   src.ignored_sections = {"sweep"};
   Config cfg = load_config(src);
-  if (cfg.md.geometry != MdGeometry::Cell)
+  if (cfg.md.geometry != MdGeometry::Cell) {
     throw ConfigError(
         fmt::format("{}: md.geometry is \"periodic\", not a compartment cell; the viewer shows cells", file.string()));
+  }
   return cfg;
 }
 
@@ -77,7 +78,7 @@ json frame_counts(const XyzSnapshot& s, const CellGeometry& g) {
   std::vector<int> c(2 * static_cast<std::size_t>(g.K), 0);  // Nl_1..Nl_K, Nh_1..Nh_K
   for (const auto& sp : s.spheres) {
     const int k = std::clamp(static_cast<int>(std::floor(sp.position[0] / g.Lx)), 0, g.K - 1);
-    ++c[static_cast<std::size_t>(sp.species * g.K + k)];
+    ++c[static_cast<std::size_t>(sp.species) * static_cast<std::size_t>(g.K) + static_cast<std::size_t>(k)];
   }
   return c;
 }
@@ -199,14 +200,16 @@ std::string fill_template(std::string_view tpl, const std::map<std::string, std:
 std::vector<fs::path> list_snapshots(const fs::path& run_dir) {
   const fs::path dir = run_dir / layout::kSnapshots.name;
   std::vector<std::pair<long long, fs::path>> found;
-  if (fs::is_directory(dir))
+  if (fs::is_directory(dir)) {
     for (const auto& e : fs::directory_iterator(dir))
       if (const long long k = snapshot_number(e.path().filename().string()); k >= 0) found.emplace_back(k, e.path());
-  if (found.empty())
+  }
+  if (found.empty()) {
     throw ConfigError(
         fmt::format("{} holds no snapshots ({}/snapshot_<k>.xyz): run granclock md with "
                     "--set md.snapshot_every=N (a snapshot every N samples)",
                     run_dir.string(), layout::kSnapshots.name));
+  }
   std::sort(found.begin(), found.end());
   std::vector<fs::path> files;
   files.reserve(found.size());
@@ -224,7 +227,7 @@ std::vector<std::size_t> pick_frames(std::size_t available, const ViewerOptions&
   // m evenly spaced of n: round(i (n - 1) / (m - 1)), distinct since m <= n, first and last included.
   std::vector<std::size_t> picked;
   picked.reserve(m);
-  const double n1 = static_cast<double>(strided.size() - 1);
+  const auto n1 = static_cast<double>(strided.size() - 1);
   for (std::size_t i = 0; i < m; ++i)
     picked.push_back(strided[static_cast<std::size_t>(std::lround(static_cast<double>(i) * n1 / double(m - 1)))]);
   return picked;
@@ -247,9 +250,10 @@ PackedFrames pack_positions(const std::vector<XyzSnapshot>& frames) {
   p.lo = {INFINITY, INFINITY, INFINITY};
   p.hi = {-INFINITY, -INFINITY, -INFINITY};
   for (const auto& f : frames) {
-    if (f.spheres.size() != first.size())
+    if (f.spheres.size() != first.size()) {
       throw ConfigError(fmt::format("snapshot at t = {} holds {} spheres, the first one {}: not one run's snapshots",
                                     f.time, f.spheres.size(), first.size()));
+    }
     for (std::size_t i = 0; i < first.size(); ++i) {
       if (f.spheres[i].species != first[i].species)
         throw ConfigError(fmt::format("sphere {} changes species at t = {}: not one run's snapshots", i, f.time));
@@ -262,11 +266,13 @@ PackedFrames pack_positions(const std::vector<XyzSnapshot>& frames) {
   for (std::size_t a = 0; a < 3; ++a)
     if (!(p.hi[a] > p.lo[a])) p.hi[a] = p.lo[a] + 1.0;  // one value on this axis (or no spheres)
   p.q.reserve(frames.size() * first.size() * 3);
-  for (const auto& f : frames)
-    for (const auto& s : f.spheres)
+  for (const auto& f : frames) {
+    for (const auto& s : f.spheres) {
       for (std::size_t a = 0; a < 3; ++a)
         p.q.push_back(
             static_cast<std::uint16_t>(std::lround((s.position[a] - p.lo[a]) / (p.hi[a] - p.lo[a]) * kQuantMax)));
+    }
+  }
   return p;
 }
 
