@@ -156,12 +156,11 @@ class PyMdRun {
   // "finished" or "stopped"; raises KeyboardInterrupt after a Ctrl-C has stopped the run.
   std::string run(PythonObserver::SampleCallback on_sample) {
     observer_.on_sample_cb = std::move(on_sample);
-    observer_.stop_asked = stop_requested_ = false;
-    bool interrupted = false;
-    run_->set_stop_request([this, &interrupted] {
+    observer_.stop_asked = stop_requested_ = interrupted_ = false;
+    run_->set_stop_request([this] {
       const py::gil_scoped_acquire gil;
-      if (PyErr_CheckSignals() != 0) interrupted = true;  // the exception stays set, raised below
-      return interrupted || stop_requested_ || observer_.stop_asked;
+      if (PyErr_CheckSignals() != 0) interrupted_ = true;  // the exception stays set, raised below
+      return interrupted_ || stop_requested_ || observer_.stop_asked;
     });
     md::RunEnd end{};
     {
@@ -169,7 +168,7 @@ class PyMdRun {
       end = run_->run();
     }
     observer_.on_sample_cb = nullptr;
-    if (interrupted) throw py::error_already_set();
+    if (interrupted_) throw py::error_already_set();
     if (end == md::RunEnd::Finished && files_ && !written_) {
       summary_ = files_->finish(*run_);
       written_ = true;
@@ -196,7 +195,7 @@ class PyMdRun {
   std::unique_ptr<md::Run> run_;
   std::unique_ptr<MdRunFiles> files_;
   PythonObserver observer_;
-  bool stop_requested_ = false, written_ = false;
+  bool stop_requested_ = false, interrupted_ = false, written_ = false;
   nlohmann::json summary_;
 };
 
