@@ -5,8 +5,11 @@ pybind11_add_module(granclock_python MODULE Module.cpp)
 target_link_libraries(granclock_python PRIVATE granclock::io granclock::warnings)
 set_target_properties(granclock_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY
                                                   ${CMAKE_BINARY_DIR}/python/granclock)
-# The package's Python file, copied next to the extension at build time.
+# The package's Python file, copied next to the extension whenever it changes.
+set(_package_init ${CMAKE_BINARY_DIR}/python/granclock/__init__.py)
 add_custom_command(
-  TARGET granclock_python POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/granclock/__init__.py
-          ${CMAKE_BINARY_DIR}/python/granclock/__init__.py)
+  OUTPUT ${_package_init}
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/granclock/__init__.py ${_package_init}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/granclock/__init__.py)
+add_custom_target(granclock_python_package ALL DEPENDS ${_package_init})
+add_dependencies(granclock_python granclock_python_package)

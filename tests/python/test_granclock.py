@@ -62,6 +62,10 @@ def test_config_reads_back_and_takes_overrides():
     assert cfg2["gas.phi_h"] == 0.3 and cfg2["drive.v_prime"] == 0.65 and cfg["gas.phi_h"] == 0.2
     with pytest.raises(KeyError, match="gas.nope"):
         cfg["gas.nope"]
+    text = granclock.config(toml="[drive]\nv_prime = 0.55\n", set={"gas.N0": 500})
+    assert text["drive.v_prime"] == 0.55 and text["gas.N0"] == 500
+    with pytest.raises(granclock.ConfigError, match="v_prime"):
+        granclock.config(toml="[drive]\nv_prime = -1\n")
 
 
 def test_md_run_equals_the_cli_bit_for_bit(tmp_path):

@@ -66,8 +66,9 @@ class Config:
                 f"v_prime={d['drive']['v_prime']}, t_end={d['run']['t_end']})")
 
 
-def config(file=None, set=None, base=None):
-    """A configuration from a TOML file (None: the defaults of docs/MODEL.md) with overrides.
+def config(file=None, set=None, base=None, toml=None):
+    """A configuration from a TOML file, or TOML text (`toml`; neither: the defaults of
+    docs/MODEL.md), with overrides.
 
     `set` is a dict {"section.key": value} or a list of "section.key=value" strings, applied like
     the CLI's --set. Raises ConfigError naming the key, the value and the allowed range.
@@ -77,9 +78,9 @@ def config(file=None, set=None, base=None):
         overrides = [f"{k}={_value_text(v)}" for k, v in set.items()]
     elif set is not None:
         overrides = [str(s) for s in set]
-    if base is not None and file is not None:
-        raise ValueError("give either file or base, not both")
-    text = None if base is None else base.toml()  # every key of the base, re-validated with the overrides
+    if sum(x is not None for x in (file, base, toml)) > 1:
+        raise ValueError("give one of file, toml and base")
+    text = toml if base is None else base.toml()  # a base: every key of it, re-validated with the overrides
     return Config(_core.load_config(None if file is None else os.fspath(file), overrides, text))
 
 
