@@ -168,16 +168,26 @@ void write_md_snapshot(const std::filesystem::path& file, const md::Simulation& 
   write_file_atomic(file, text);
 }
 
-void write_profiles_csv(const std::filesystem::path& file, const md::ProfileAccumulator& p, double area) {
-  std::string text = header(layout::profile_columns());
+std::vector<ProfileRow> profile_rows(const md::ProfileAccumulator& p, double area) {
+  std::vector<ProfileRow> rows;
+  rows.reserve(static_cast<std::size_t>(2 * p.K) * p.bins());
   for (int c = 0; c < p.K; ++c) {
     for (int s = 0; s < 2; ++s) {
       for (std::size_t b = 0; b < p.bins(); ++b) {
-        text += fmt::format("{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", c + 1, layout::species_name(s),
-                            static_cast<double>(b) * p.dz, static_cast<double>(b + 1) * p.dz, p.density(b, c, s, area),
-                            p.temperature(b, c, s), p.count[md::ProfileAccumulator::index(b, p.K, c, s)]);
+        rows.push_back({c + 1, s, static_cast<double>(b) * p.dz, static_cast<double>(b + 1) * p.dz,
+                        p.density(b, c, s, area), p.temperature(b, c, s),
+                        p.count[md::ProfileAccumulator::index(b, p.K, c, s)]});
       }
     }
+  }
+  return rows;
+}
+
+void write_profiles_csv(const std::filesystem::path& file, const md::ProfileAccumulator& p, double area) {
+  std::string text = header(layout::profile_columns());
+  for (const auto& r : profile_rows(p, area)) {
+    text += fmt::format("{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", r.compartment,
+                        layout::species_name(r.species), r.z_lo, r.z_hi, r.n, r.T, r.count);
   }
   write_file_atomic(file, text);
 }

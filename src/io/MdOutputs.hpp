@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "analysis/WindowNoise.hpp"
 #include "md/observables/Observables.hpp"
@@ -55,6 +56,14 @@ struct CrossingRecord {
 
 // A snapshot of every sphere: extended XYZ (layout::kSnapshotColumns), written atomically, exact (%.17g).
 void write_md_snapshot(const std::filesystem::path& file, const md::Simulation& sim);
+
+// One row of profiles.csv (layout::profile_columns()): compartment 1-based, species 0 light / 1 heavy.
+struct ProfileRow {
+  int compartment = 0, species = 0;
+  double z_lo = 0, z_hi = 0, n = 0, T = 0, count = 0;
+};
+// The rows of profiles.csv in its order (compartment, species, bin); `area` = Lx Ly.
+[[nodiscard]] std::vector<ProfileRow> profile_rows(const md::ProfileAccumulator& p, double area);
 
 // profiles.csv: one row per compartment, species and z bin (layout::profile_columns()).
 void write_profiles_csv(const std::filesystem::path& file, const md::ProfileAccumulator& p, double area);

@@ -93,28 +93,30 @@ py::dict crossings_arrays(const std::vector<CrossingRecord>& rows) {
   return d;
 }
 
-// profiles.csv's rows as arrays, in its order (compartment, species, bin).
+// profiles.csv's rows as arrays, in its order (io::profile_rows).
 py::dict profile_arrays(const md::ProfileAccumulator& p, double area) {
-  std::vector<int> comp, species;
-  std::vector<double> z_lo, z_hi, n, T, count;
-  for (int c = 0; c < p.K; ++c) {
-    for (int s = 0; s < 2; ++s) {
-      for (std::size_t b = 0; b < p.bins(); ++b) {
-        comp.push_back(c + 1);
-        species.push_back(s);
-        z_lo.push_back(static_cast<double>(b) * p.dz);
-        z_hi.push_back(static_cast<double>(b + 1) * p.dz);
-        n.push_back(p.density(b, c, s, area));
-        T.push_back(p.temperature(b, c, s));
-        count.push_back(p.count[md::ProfileAccumulator::index(b, p.K, c, s)]);
-      }
-    }
+  const auto rows = profile_rows(p, area);
+  const auto n = static_cast<py::ssize_t>(rows.size());
+  py::array_t<int> comp(n), species(n);
+  py::array_t<double> z_lo(n), z_hi(n), dens(n), T(n), count(n);
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const auto& r = rows[static_cast<std::size_t>(i)];
+    comp.mutable_at(i) = r.compartment;
+    species.mutable_at(i) = r.species;
+    z_lo.mutable_at(i) = r.z_lo;
+    z_hi.mutable_at(i) = r.z_hi;
+    dens.mutable_at(i) = r.n;
+    T.mutable_at(i) = r.T;
+    count.mutable_at(i) = r.count;
   }
   py::dict d;
-  d["compartment"] = py::array_t<int>(static_cast<py::ssize_t>(comp.size()), comp.data());
-  d["species"] = py::array_t<int>(static_cast<py::ssize_t>(species.size()), species.data());
-  for (auto [key, v] : {std::pair{"z_lo", &z_lo}, {"z_hi", &z_hi}, {"n", &n}, {"T", &T}, {"count", &count}})
-    d[key] = py::array_t<double>(static_cast<py::ssize_t>(v->size()), v->data());
+  d["compartment"] = comp;
+  d["species"] = species;
+  d["z_lo"] = z_lo;
+  d["z_hi"] = z_hi;
+  d["n"] = dens;
+  d["T"] = T;
+  d["count"] = count;
   return d;
 }
 
