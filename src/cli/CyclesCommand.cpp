@@ -13,6 +13,7 @@
 #include "flux/Hopping.hpp"
 #include "io/OutputLayout.hpp"
 #include "io/Summary.hpp"
+#include "io/SummaryKeys.hpp"
 #include "sweep/LocalRunner.hpp"
 
 namespace granclock::cli {
@@ -183,9 +184,9 @@ std::vector<double> md_dwell_times(const std::vector<std::string>& dirs) {
     } catch (const std::exception& e) {
       throw ConfigError(fmt::format("--md-runs: cannot read {} ({})", file.string(), e.what()));
     }
-    if (!j.contains("dwell_times") || !j["dwell_times"].is_array())
+    if (!j.contains(summary_key::kDwellTimes) || !j[summary_key::kDwellTimes].is_array())
       throw ConfigError(fmt::format("--md-runs: {} has no dwell_times (not a run's summary)", file.string()));
-    for (const auto& x : j["dwell_times"]) all.push_back(x.get<double>());
+    for (const auto& x : j[summary_key::kDwellTimes]) all.push_back(x.get<double>());
   }
   if (!dirs.empty() && all.empty()) throw ConfigError("--md-runs: the runs have no dwell times (no two switches)");
   return all;

@@ -10,6 +10,7 @@
 #include "flux/Stability.hpp"
 #include "io/Plot.hpp"
 #include "io/RunOutput.hpp"
+#include "io/SummaryKeys.hpp"
 #include "sweep/LocalRunner.hpp"
 
 namespace granclock::cli {
@@ -66,8 +67,8 @@ void register_flux_command(CLI::App& app) {
     const Config cfg = load_config(opt->source());
     refuse_used_out_dir(opt->out_dir, cfg, *force, false);
     const auto s = run_flux_to_dir(cfg, opt->out_dir, !*no_plot, true);
-    fmt::print("{}: state {}, {} switches, sequence {}\n", opt->out_dir, s["state"].get<std::string>(),
-               s["switches"].get<int>(), s["sequence"].dump());
+    fmt::print("{}: state {}, {} switches, sequence {}\n", opt->out_dir, s[summary_key::kState].get<std::string>(),
+               s[summary_key::kSwitches].get<int>(), s[summary_key::kSequence].dump());
   });
 }
 

@@ -21,6 +21,7 @@
 #include "io/OutputLayout.hpp"
 #include "io/Plot.hpp"
 #include "io/RunOutput.hpp"
+#include "io/SummaryKeys.hpp"
 #include "md/MdSystem.hpp"
 #include "md/Run.hpp"
 #include "sweep/LocalRunner.hpp"
@@ -196,7 +197,8 @@ void register_md_command(CLI::App& app) {
     const auto& st = run->simulation().stats();
     fmt::print("{}: t = {:.6g}, {} events ({} pair collisions, TC {} + {} at walls), {:.3g} events/s, state {}\n",
                opt->out_dir, run->simulation().time(), st.total(), st.pairs(), st.tc_fired, st.tc_wall_fired,
-               static_cast<double>(st.total()) / run->wall_seconds(), summary.value("state", std::string("?")));
+               static_cast<double>(st.total()) / run->wall_seconds(),
+               summary.value(summary_key::kState, std::string("?")));
   });
 }
 

@@ -22,6 +22,7 @@
 #include "flux/Stability.hpp"
 #include "io/ConfigFile.hpp"
 #include "io/Summary.hpp"
+#include "io/SummaryKeys.hpp"
 #include "report/FluxModelTest.hpp"
 #include "report/ReproduceReport.hpp"
 #include "sweep/LocalRunner.hpp"
@@ -343,7 +344,7 @@ void reproduce(const ReproduceOptions& o) {
   // the flux model with the temperature the MD measured (its T / Eq. (3) ratio in the oscillating run).
   for (const auto& r : d.md_states) {
     if (!r.complete) continue;
-    const std::string state = r.summary.value("state", std::string("undecided"));
+    const std::string state = r.summary.value(summary_key::kState, std::string("undecided"));
     d.flux_comparisons.push_back(
         report::compare_flux_model(r.out, r.config, fmt::format("v' = {:g} ({})", r.config.drive.v_prime, state)));
     const double ratio = d.flux_comparisons.back().T_ratio;

@@ -4,6 +4,7 @@
 #include "io/CountsCsv.hpp"
 #include "io/OutputLayout.hpp"
 #include "io/Summary.hpp"
+#include "io/SummaryKeys.hpp"
 
 namespace granclock {
 
@@ -11,9 +12,9 @@ nlohmann::json run_summary(const Config& cfg, const CountSeries& counts, const s
                            const nlohmann::json& run_stats) {
   const auto clustering = analysis::analyse_clustering(counts, clustering_params(cfg));
   auto j = clustering_json(clustering);
-  j["dissolutions"] = dissolutions_json(analysis::cluster_dissolutions(counts, clustering));
-  j["model"] = model;
-  j["run"] = run_stats;
+  j[summary_key::kDissolutions] = dissolutions_json(analysis::cluster_dissolutions(counts, clustering));
+  j[summary_key::kModel] = model;
+  j[summary_key::kRun] = run_stats;
   return j;
 }
 
@@ -40,7 +41,7 @@ nlohmann::json reanalyse_run(const std::filesystem::path& dir) {
   const auto counts = read_counts_csv(dir / layout::kCounts.name);
   const auto clustering = analysis::analyse_clustering(counts, clustering_params(cfg));
   auto j = clustering_json(clustering);
-  j["dissolutions"] = dissolutions_json(analysis::cluster_dissolutions(counts, clustering));
+  j[summary_key::kDissolutions] = dissolutions_json(analysis::cluster_dissolutions(counts, clustering));
   const auto old_path = dir / layout::kSummary.name;
   if (std::filesystem::exists(old_path)) {
     const auto old = read_json(old_path);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "io/ConfigFile.hpp"
+#include "io/SummaryKeys.hpp"
 
 namespace granclock {
 
@@ -31,22 +32,22 @@ nlohmann::json optional_number(const std::optional<double>& v) {
 nlohmann::json series_lifetimes(const analysis::SeriesClustering& s) {
   auto complete = nlohmann::json::array(), censored = nlohmann::json::array();
   for (const auto& e : s.episodes) (e.complete() ? complete : censored).push_back(e.duration());
-  return {{"complete", complete}, {"censored", censored}};
+  return {{summary_key::kComplete, complete}, {summary_key::kCensored, censored}};
 }
 
 // The fields every series has: all spheres at the top level, each species under "light" / "heavy".
 void series_json(nlohmann::json& j, const analysis::SeriesClustering& s) {
-  j["switches"] = s.switches;
-  j["sequence"] = s.sequence;
-  j["steps"] = s.steps;
-  j["reversal_fraction"] = optional_number(s.reversal_fraction);
-  j["mean_dwell"] = optional_number(s.mean_dwell);
-  j["dwell_times"] = s.dwell_times;
+  j[summary_key::kSwitches] = s.switches;
+  j[summary_key::kSequence] = s.sequence;
+  j[summary_key::kSteps] = s.steps;
+  j[summary_key::kReversalFraction] = optional_number(s.reversal_fraction);
+  j[summary_key::kMeanDwell] = optional_number(s.mean_dwell);
+  j[summary_key::kDwellTimes] = s.dwell_times;
   auto times = nlohmann::json::array();
   for (const auto& sw : s.switch_list) times.push_back(sw.t);
-  j["switch_times"] = times;
-  j["clustered_fraction"] = s.clustered_fraction;
-  j["mean_max_fraction"] = s.mean_max_fraction;
+  j[summary_key::kSwitchTimes] = times;
+  j[summary_key::kClusteredFraction] = s.clustered_fraction;
+  j[summary_key::kMeanMaxFraction] = s.mean_max_fraction;
   j["anchored"] = s.anchored();
   j["changes"] = s.changes();
   auto episodes = nlohmann::json::array();
@@ -65,10 +66,10 @@ void series_json(nlohmann::json& j, const analysis::SeriesClustering& s) {
 
 nlohmann::json clustering_json(const analysis::ClusteringSummary& s) {
   nlohmann::json j;
-  j["state"] = analysis::to_string(s.state);
-  j["state_rule"] = s.rule;
+  j[summary_key::kState] = analysis::to_string(s.state);
+  j[summary_key::kStateRule] = s.rule;
   series_json(j, s);
-  for (const auto& [name, sp] : {std::pair{"light", &s.light}, std::pair{"heavy", &s.heavy}}) {
+  for (const auto& [name, sp] : {std::pair{summary_key::kLight, &s.light}, std::pair{summary_key::kHeavy, &s.heavy}}) {
     if (!*sp) continue;
     nlohmann::json sj;
     sj["N"] = (*sp)->N;
@@ -78,20 +79,20 @@ nlohmann::json clustering_json(const analysis::ClusteringSummary& s) {
   // The run's cluster lifetimes, from the series MODEL.md §6.2 names: what ensembles pool.
   nlohmann::json lifetimes = series_lifetimes(s.lifetime_source());
   lifetimes["series"] = s.lifetime_series;
-  j["cluster_lifetimes"] = lifetimes;
+  j[summary_key::kClusterLifetimes] = lifetimes;
   j["samples"] = s.samples;
-  j["t_analysed"] = {s.t_first, s.t_last};
+  j[summary_key::kTAnalysed] = {s.t_first, s.t_last};
   return j;
 }
 
 analysis::ReplicaResult replica_result(const nlohmann::json& summary) {
   analysis::ReplicaResult r;
-  r.state = summary.value("state", "undecided");
-  if (summary.contains("cluster_lifetimes")) {
-    r.complete = summary["cluster_lifetimes"].value("complete", std::vector<double>{});
-    r.censored = summary["cluster_lifetimes"].value("censored", std::vector<double>{});
+  r.state = summary.value(summary_key::kState, "undecided");
+  if (summary.contains(summary_key::kClusterLifetimes)) {
+    r.complete = summary[summary_key::kClusterLifetimes].value(summary_key::kComplete, std::vector<double>{});
+    r.censored = summary[summary_key::kClusterLifetimes].value(summary_key::kCensored, std::vector<double>{});
   }
-  const auto t = summary.value("t_analysed", std::vector<double>{});
+  const auto t = summary.value(summary_key::kTAnalysed, std::vector<double>{});
   if (t.size() == 2) r.analysed = t[1] - t[0];
   return r;
 }
@@ -116,7 +117,7 @@ nlohmann::json dissolutions_json(const std::vector<analysis::Dissolution>& list)
       if (d.t_light_half < d.t_heavy_half) ++light_first;
     }
   }
-  return {{"list", entries}, {"light_half_first", light_first}, {"decided", decided}};
+  return {{summary_key::kList, entries}, {summary_key::kLightHalfFirst, light_first}, {summary_key::kDecided, decided}};
 }
 
 void write_json(const nlohmann::json& j, const std::filesystem::path& file) {

@@ -10,7 +10,9 @@ add_library(granclock_md STATIC
   events/EventCalendar.cpp
   cells/CellGrid.cpp
   cells/GridPlan.cpp
+  cells/BoundaryFiling.cpp
   geometry/PartitionWall.cpp
+  geometry/CellWalls.cpp
   observables/Observables.cpp)
 add_library(granclock::md ALIAS granclock_md)
 target_link_libraries(granclock_md PUBLIC granclock::core random123 PRIVATE granclock::warnings)

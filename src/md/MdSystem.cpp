@@ -137,6 +137,18 @@ void check_md_config(const Config& cfg) {
   }
 }
 
+CellShape cell_shape(const Config& cfg) {
+  CellShape c;
+  c.K = cfg.cell.K;
+  c.cyclic = cfg.cell.cyclic;
+  c.Lx = cfg.cell.Lx;
+  c.Ly = cfg.cell.Ly;
+  c.window_h = cfg.cell.window_h;
+  c.window_H = cfg.cell.window_H;
+  c.window_width = cfg.cell.window_width;
+  return c;
+}
+
 SimulationSetup make_setup(const Config& cfg) {
   check_md_config(cfg);
   const BoxShape b = box_shape(cfg);
@@ -160,31 +172,8 @@ SimulationSetup make_setup(const Config& cfg) {
     return s;
   }
   s.periodic = {cfg.cell.cyclic, false, false};
-  const double ew = cfg.gas.e_wall;
-  PlaneWall floor{
-      2, 0.0, +1, BoundaryCategory::Floor, cfg.md.floor == FloorKind::Sawtooth, ew, cfg.drive.plate_speed()};
-  s.container.add(floor);
-  s.container.add(PlaneWall{1, 0.0, +1, BoundaryCategory::LateralWall, false, ew, 0.0});
-  s.container.add(PlaneWall{1, b.Y, -1, BoundaryCategory::LateralWall, false, ew, 0.0});
-  if (!cfg.cell.cyclic) {
-    s.container.add(PlaneWall{0, 0.0, +1, BoundaryCategory::EndWall, false, ew, 0.0});
-    s.container.add(PlaneWall{0, b.X, -1, BoundaryCategory::EndWall, false, ew, 0.0});
-  }
-  // Partition walls with their window: on a ring at every k Lx (the one at x = 0 is also the one
-  // at x = K Lx), on a line between neighbours only.
-  const double width = cfg.cell.window_b();
-  for (int k = cfg.cell.cyclic ? 0 : 1; k < b.K; ++k) {
-    PartitionWall w;
-    w.x_w = k * b.compartment_length;
-    w.period = cfg.cell.cyclic ? b.X : 0.0;
-    w.z_lo = cfg.cell.window_h;
-    w.z_hi = cfg.cell.window_h + cfg.cell.window_H;
-    w.narrow = width < b.Y;
-    w.y_lo = w.narrow ? 0.5 * (b.Y - width) : 0.0;
-    w.y_hi = w.narrow ? 0.5 * (b.Y + width) : b.Y;
-    w.e_w = ew;
-    s.container.add(w);
-  }
+  s.container =
+      cell_walls(cell_shape(cfg), {cfg.gas.e_wall, cfg.md.floor == FloorKind::Sawtooth, cfg.drive.plate_speed()});
   return s;
 }
 

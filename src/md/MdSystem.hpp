@@ -7,6 +7,7 @@
 
 #include "core/Config.hpp"
 #include "md/Simulation.hpp"
+#include "md/geometry/CellWalls.hpp"
 
 namespace granclock::md {
 
@@ -25,9 +26,10 @@ struct BoxShape {
 // and the allowed range.
 void check_md_config(const Config& cfg);
 
-// The engine's setup: grid, gravity, rules, and walls. Cell: floor (saw-tooth or fixed), lateral
-// walls at y = 0 and y = Ly, end walls (non-cyclic) and partition walls at every compartment
-// boundary: PartitionWall with its window slot (cell.window_h, cell.window_H, cell.window_width).
+// The cell's walls as the config sets them (geometry/CellWalls.hpp).
+[[nodiscard]] CellShape cell_shape(const Config& cfg);
+
+// The engine's setup: grid, gravity, rules, and the walls of cell_walls(cell_shape(cfg)).
 [[nodiscard]] SimulationSetup make_setup(const Config& cfg);
 
 // Random non-overlapping positions (random sequential addition), exactly round(phi_h N0) heavy

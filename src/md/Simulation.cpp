@@ -31,26 +31,6 @@ const char* to_string(EventKind k) {
   return "?";
 }
 
-const char* to_string(BoundaryCategory c) {
-  switch (c) {
-    case BoundaryCategory::Floor:
-      return "floor";
-    case BoundaryCategory::LateralWall:
-      return "lateral_wall";
-    case BoundaryCategory::EndWall:
-      return "end_wall";
-    case BoundaryCategory::Partition:
-      return "partition";
-    case BoundaryCategory::Rim:
-      return "rim";
-    case BoundaryCategory::WindowEdge:
-      return "window_edge";
-    case BoundaryCategory::Count:
-      break;
-  }
-  return "?";
-}
-
 std::uint64_t EventStats::total() const {
   std::uint64_t s = 0;
   for (int k = 0; k < static_cast<int>(EventKind::Count); ++k)
@@ -120,7 +100,7 @@ void Simulation::allocate(const std::vector<SphereInit>& spheres) {
   count_.assign(n, 0);
   last_contact_.assign(n, -kNever);
   pred_.assign(n, Prediction{});
-  file_boundaries();
+  filing_ = BoundaryFiling(grid_, setup_.container, setup_.radius);
   scan_kernel_ = std::min(setup_.scan_kernel, widest_scan_kernel());
   for (std::size_t i = 0; i < n; ++i) {
     const auto& s = spheres[i];
@@ -382,76 +362,14 @@ void Simulation::schedule(std::uint32_t i) {
 // prediction, as for pairs). A boundary can only be touched from the layers of its contact range,
 // so after a transit along an axis only the new layer of that axis needs examining.
 void Simulation::find_boundaries(std::uint32_t i, int axis) {
-  const std::array<int, 3>& c = grid_.coord(i);
-  const BoundaryFiling& f =
-      axis == 2 ? z_filing_
-                : xy_filing_[2 * static_cast<std::size_t>(grid_.plane_of_sphere(i)) + static_cast<std::size_t>(axis)];
-  const auto layer = static_cast<std::size_t>(c[axis]);
-  if (layer + 1 >= f.start.size()) return;  // above every filed layer (the unbounded z)
-  for (std::uint32_t k = f.start[layer]; k < f.start[layer + 1]; ++k) {
-    const std::uint16_t b = f.ids[k];
+  const auto layer = static_cast<std::size_t>(grid_.coord(i)[axis]);
+  for (const std::uint16_t b : filing_.at(axis, static_cast<std::size_t>(grid_.plane_of_sphere(i)), layer)) {
     const double dt = setup_.container.contact_time(b, kin_[i], setup_.radius, setup_.g);
     if (now_ + dt < pred_[i].wall_t) {
       pred_[i].wall_t = now_ + dt;
       pred_[i].wall_id = b;
     }
   }
-}
-
-// Files every boundary under the cell layers (along the axis of its contact range; along x and y
-// in every plane of the grid) from which a sphere can touch it. The range is widened by a
-// round-off margin, so a contact exactly on a cell face is filed under both layers.
-void Simulation::file_boundaries() {
-  const std::size_t planes = grid_.planes();
-  // One plane's layers along x or y are given by a layer of that plane (layers of one plane cut x
-  // and y alike): the first layer using it.
-  std::vector<int> layer_of_plane(planes, -1);
-  for (int l = grid_.cells(2) - 1; l >= 0; --l) layer_of_plane[static_cast<std::size_t>(grid_.plane_of(l))] = l;
-  std::vector<std::vector<std::vector<std::uint16_t>>> by_layer(2 * planes + 1);  // [2 plane + axis], z last
-  for (std::size_t bb = 0; bb < setup_.container.size(); ++bb) {
-    const auto b = static_cast<std::uint16_t>(bb);
-    const Container::ContactRange full = setup_.container.contact_range(b, setup_.radius);
-    const double margin = 1e-9 * std::max({1.0, std::abs(full.lo), std::abs(full.hi)});
-    // On a periodic axis a range past either end is also filed at the other end.
-    std::vector<Container::ContactRange> parts{full};
-    if (grid_.periodic(full.axis)) {
-      const double L = grid_.extent(full.axis);
-      if (full.lo - margin < 0.0) parts.push_back({full.axis, full.lo + L, L});
-      if (full.hi + margin >= L) parts.push_back({full.axis, 0.0, full.hi - L});
-    }
-    for (const Container::ContactRange& cr : parts) {
-      for (std::size_t p = 0; p < (cr.axis == 2 ? 1 : planes); ++p) {
-        int from = 0, to = 0;
-        std::vector<std::vector<std::uint16_t>>* layers = nullptr;
-        if (cr.axis == 2) {
-          from = grid_.layer_at(cr.lo - margin);
-          to = grid_.layer_at(cr.hi + margin);
-          layers = &by_layer.back();
-        } else {
-          const int l = layer_of_plane[p];
-          from = grid_.coordinate(cr.axis, cr.lo - margin, l);
-          to = grid_.coordinate(cr.axis, cr.hi + margin, l);
-          layers = &by_layer[2 * p + static_cast<std::size_t>(cr.axis)];
-        }
-        if (layers->size() <= static_cast<std::size_t>(to)) layers->resize(static_cast<std::size_t>(to) + 1);
-        for (int l = from; l <= to; ++l) {
-          auto& ids = (*layers)[static_cast<std::size_t>(l)];
-          if (std::find(ids.begin(), ids.end(), b) == ids.end()) ids.push_back(b);
-        }
-      }
-    }
-  }
-  const auto compress = [](const std::vector<std::vector<std::uint16_t>>& rows, BoundaryFiling& f) {
-    f.start.assign(1, 0);
-    f.ids.clear();
-    for (const auto& ids : rows) {
-      f.ids.insert(f.ids.end(), ids.begin(), ids.end());
-      f.start.push_back(static_cast<std::uint32_t>(f.ids.size()));
-    }
-  };
-  xy_filing_.assign(2 * planes, BoundaryFiling{});
-  for (std::size_t k = 0; k < 2 * planes; ++k) compress(by_layer[k], xy_filing_[k]);
-  compress(by_layer.back(), z_filing_);
 }
 
 // The grid for the spheres' current heights: on a non-periodic z with grading on, the layer plan
@@ -485,7 +403,7 @@ void Simulation::plan_grid() {
   if (plan == grid_plan_ && extent[2] == grid_.extent(2)) return;
   grid_ = CellGrid(extent, setup_.periodic, cell, kin_.size(), plan, setup_.compartments);
   grid_plan_ = std::move(plan);
-  file_boundaries();
+  filing_ = BoundaryFiling(grid_, setup_.container, setup_.radius);
   tabulate_compartments();
 }
 

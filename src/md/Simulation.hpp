@@ -11,6 +11,7 @@
 
 #include "md/Kinematics.hpp"
 #include "md/PairScan.hpp"
+#include "md/cells/BoundaryFiling.hpp"
 #include "md/cells/CellGrid.hpp"
 #include "md/events/Event.hpp"
 #include "md/events/EventCalendar.hpp"
@@ -202,7 +203,6 @@ class Simulation {
   void find_face(std::uint32_t i);
   void rescan_pairs(std::uint32_t i);
   void find_boundaries(std::uint32_t i, int axis);
-  void file_boundaries();
   // The compartment of a cell: a table per plane of the grid (a transit pays one load, no division).
   [[nodiscard]] int compartment_of_cell(const std::array<int, 3>& c) const {
     return compartment_of_x_[plane_offset_[static_cast<std::size_t>(grid_.plane_of(c[2]))] +
@@ -264,15 +264,7 @@ class Simulation {
     std::uint8_t next_axis = 0;  // CellTransit: the axis
   };
   std::vector<Prediction> pred_;
-  // The boundaries that can be touched from each cell layer along an axis (compressed rows: the
-  // ids of layer l are ids[start[l] .. start[l + 1])): along x and y per plane of the grid (its
-  // cells differ), along z by layer.
-  struct BoundaryFiling {
-    std::vector<std::uint32_t> start;
-    std::vector<std::uint16_t> ids;
-  };
-  std::vector<BoundaryFiling> xy_filing_;  // [2 plane + axis]
-  BoundaryFiling z_filing_;
+  BoundaryFiling filing_;                        // the boundaries under each cell layer, rebuilt with the grid
   std::vector<int> grid_plan_;                   // the layer factors of the current grid (empty: uniform)
   std::vector<std::uint32_t> scan_buffer_;       // the gathered candidates of one neighbour scan
   ScanKernel scan_kernel_ = ScanKernel::Scalar;  // setup_.scan_kernel, or narrower where the CPU lacks it

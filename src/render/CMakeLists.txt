@@ -13,6 +13,6 @@ endif()
 
 add_library(granclock_render STATIC CellRender.cpp XyzSnapshot.cpp ViewerPage.cpp ViewerTemplate.cpp)
 add_library(granclock::render ALIAS granclock_render)
-target_link_libraries(granclock_render PUBLIC granclock::core PRIVATE granclock::io fmt::fmt granclock::warnings)
+target_link_libraries(granclock_render PUBLIC granclock::core granclock::md PRIVATE granclock::io fmt::fmt granclock::warnings)
 set_source_files_properties(ViewerPage.cpp PROPERTIES COMPILE_DEFINITIONS
   "GRANCLOCK_THREE_JS=\"${GRANCLOCK_THREE_JS}\";GRANCLOCK_ORBIT_CONTROLS_JS=\"${GRANCLOCK_ORBIT_CONTROLS_JS}\"")

@@ -17,19 +17,15 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "md/MdSystem.hpp"
+
 namespace granclock::render {
 
 namespace fs = std::filesystem;
 
 CellGeometry cell_geometry(const Config& cfg) {
   CellGeometry g;
-  g.K = cfg.cell.K;
-  g.cyclic = cfg.cell.cyclic;
-  g.Lx = cfg.cell.Lx;
-  g.Ly = cfg.cell.Ly;
-  g.window_h = cfg.cell.window_h;
-  g.window_H = cfg.cell.window_H;
-  g.window_width = cfg.cell.window_width;
+  static_cast<md::CellShape&>(g) = md::cell_shape(cfg);
   return g;
 }
 
@@ -53,35 +49,25 @@ double framed_height(const CellGeometry& geometry, const std::vector<SnapshotSph
 }
 
 std::vector<WallPane> wall_panes(const CellGeometry& geometry, double z_top) {
-  const auto& g = geometry;
-  const double t = kPaneThickness;
-  const double L = g.length();
+  const md::Container walls = md::cell_walls(geometry);
   std::vector<WallPane> panes;
-  const auto add = [&](WallPane::Kind kind, double wall_x, std::array<double, 3> lo, std::array<double, 3> hi) {
-    if (lo[0] < hi[0] && lo[1] < hi[1] && lo[2] < hi[2]) panes.push_back({kind, wall_x, lo, hi});
-  };
-  // A partition: solid below the slot, above it and (narrow window) beside it.
-  const double y0 = 0.5 * (g.Ly - g.window_b());
-  const double y1 = 0.5 * (g.Ly + g.window_b());
-  const double slot_lo = std::min(g.window_h, z_top);
-  const double slot_hi = std::min(g.window_h + g.window_H, z_top);
-  const auto partition = [&](double x) {
-    const double a = x - 0.5 * t;
-    const double b = x + 0.5 * t;
-    add(WallPane::Kind::Partition, x, {a, 0, 0}, {b, g.Ly, slot_lo});
-    add(WallPane::Kind::Partition, x, {a, 0, slot_hi}, {b, g.Ly, z_top});
-    add(WallPane::Kind::Partition, x, {a, 0, slot_lo}, {b, y0, slot_hi});
-    add(WallPane::Kind::Partition, x, {a, y1, slot_lo}, {b, g.Ly, slot_hi});
-  };
-  if (g.cyclic) {
-    // The unrolled ring shows the wall at x = 0 = K Lx at both ends.
-    for (int k = 0; k <= g.K; ++k) partition(k * g.Lx);
-  } else {
-    add(WallPane::Kind::End, 0, {-t, 0, 0}, {0, g.Ly, z_top});
-    for (int k = 1; k < g.K; ++k) partition(k * g.Lx);
-    add(WallPane::Kind::End, L, {L, 0, 0}, {L + t, g.Ly, z_top});
+  for (const md::SolidBox& box : walls.solid({{geometry.length(), geometry.Ly, z_top}, z_top, kPaneThickness})) {
+    WallPane::Kind kind = WallPane::Kind::Partition;
+    switch (box.category) {
+      case md::BoundaryCategory::EndWall:
+        kind = WallPane::Kind::End;
+        break;
+      case md::BoundaryCategory::LateralWall:
+        if (box.wall_position == 0.0) continue;  // the front wall would hide the gas
+        kind = WallPane::Kind::Back;
+        break;
+      case md::BoundaryCategory::Floor:
+        continue;  // drawn as the floor plate
+      default:
+        break;
+    }
+    panes.push_back({kind, kind == WallPane::Kind::Back ? 0.0 : box.wall_position, box.lo, box.hi});
   }
-  add(WallPane::Kind::Back, 0, {0, g.Ly, 0}, {L, g.Ly + t, z_top});
   return panes;
 }
 
@@ -269,20 +255,21 @@ std::string cell_scene(const CellGeometry& geometry, const std::vector<SnapshotS
   append_edge(s, {0, g.Ly, 0}, {0, g.Ly, z_top}, edge, "T_edge");
   append_edge(s, {L, g.Ly, 0}, {L, g.Ly, z_top}, edge, "T_edge");
   append_edge(s, {0, g.Ly, z_top}, {L, g.Ly, z_top}, edge, "T_edge");
-  const double y0 = 0.5 * (g.Ly - g.window_b());
-  const double y1 = 0.5 * (g.Ly + g.window_b());
   for (int k = 0; k <= g.K; ++k) {
     const double x = k * g.Lx;
     append_edge(s, {x, 0, 0}, {x, 0, z_top}, edge, "T_edge");
     append_edge(s, {x, 0, z_top}, {x, g.Ly, z_top}, edge, "T_edge");
-    const bool has_window = g.cyclic || (k > 0 && k < g.K);
-    if (!has_window || g.window_h >= z_top) continue;
-    const double top = std::min(g.window_h + g.window_H, z_top);
-    append_edge(s, {x, y0, g.window_h}, {x, y1, g.window_h}, 2 * edge, "T_rim");
-    append_edge(s, {x, y0, top}, {x, y1, top}, 2 * edge, "T_rim");
-    if (y0 > 0) {
-      append_edge(s, {x, y0, g.window_h}, {x, y0, top}, 1.5 * edge, "T_rim");
-      append_edge(s, {x, y1, g.window_h}, {x, y1, top}, 1.5 * edge, "T_rim");
+  }
+  for (const md::PartitionWall& w : md::cell_walls(g).partitions()) {
+    if (w.z_lo >= z_top) continue;
+    const double top = std::min(w.z_hi, z_top);
+    for (const double x : w.images(L)) {
+      append_edge(s, {x, w.y_lo, w.z_lo}, {x, w.y_hi, w.z_lo}, 2 * edge, "T_rim");
+      append_edge(s, {x, w.y_lo, top}, {x, w.y_hi, top}, 2 * edge, "T_rim");
+      if (w.narrow) {
+        append_edge(s, {x, w.y_lo, w.z_lo}, {x, w.y_lo, top}, 1.5 * edge, "T_rim");
+        append_edge(s, {x, w.y_hi, w.z_lo}, {x, w.y_hi, top}, 1.5 * edge, "T_rim");
+      }
     }
   }
 

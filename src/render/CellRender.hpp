@@ -17,22 +17,14 @@
 #include <vector>
 
 #include "core/Config.hpp"
+#include "md/geometry/CellWalls.hpp"
 #include "render/XyzSnapshot.hpp"
 
 namespace granclock::render {
 
-struct CellGeometry {
-  int K = 3;
-  bool cyclic = true;              // ring (walls at x = k Lx, k = 0..K-1) or line (end walls at 0 and K Lx)
-  double Lx = 60.0;                // compartment length along x
-  double Ly = 60.0;                // width along y
-  double window_h = 65.0;          // lower edge of the window slot
-  double window_H = 6.0;           // height of the slot
-  double window_width = 0.0;       // 0: the full wall width Ly; else a centred window of this width
+// The cell's shape (the walls the engine builds from it, md::cell_walls) and the framed height.
+struct CellGeometry : md::CellShape {
   std::optional<double> z_extent;  // top of the framed region; unset: framed_height(spheres)
-
-  [[nodiscard]] double window_b() const { return window_width > 0.0 ? window_width : Ly; }
-  [[nodiscard]] double length() const { return K * Lx; }
 };
 
 [[nodiscard]] CellGeometry cell_geometry(const Config& cfg);
@@ -58,9 +50,10 @@ struct RenderOptions {
 // outside the picture.
 [[nodiscard]] double framed_height(const CellGeometry& geometry, const std::vector<SnapshotSphere>& spheres);
 
-// The solid part of a wall as an axis-aligned box [lo, hi] in cell coordinates (x, y, z). A
-// partition is split around its window slot: below it, above it (up to the framed height) and,
-// for a narrow window, beside it, so the slot is an opening in the picture.
+// The solid part of a wall as an axis-aligned box [lo, hi] in cell coordinates (x, y, z), from the
+// walls of md::cell_walls (Container::solid). A partition is split around its window slot: below
+// it, above it (up to the framed height) and, for a narrow window, beside it, so the slot is an
+// opening in the picture. The floor is drawn as a plate and the front wall (y = 0) not at all.
 struct WallPane {
   enum class Kind { Partition, End, Back };
   Kind kind = Kind::Partition;

@@ -18,6 +18,7 @@
 #include "io/MdOutputs.hpp"
 #include "io/OutputLayout.hpp"
 #include "io/Summary.hpp"
+#include "io/SummaryKeys.hpp"
 #include "render/CellRender.hpp"
 #include "render/ViewerPage.hpp"
 #include "render/XyzSnapshot.hpp"
@@ -35,24 +36,25 @@ std::string verdict_cell(Verdict v) {
 }
 
 std::vector<int> steps_of(const RunResult& r) {
-  if (!r.complete || !r.summary.contains("steps")) return {};
-  return r.summary["steps"].get<std::vector<int>>();
+  if (!r.complete || !r.summary.contains(summary_key::kSteps)) return {};
+  return r.summary[summary_key::kSteps].get<std::vector<int>>();
 }
 
 std::vector<double> dwell_of(const RunResult& r) {
-  if (!r.complete || !r.summary.contains("dwell_times")) return {};
-  return r.summary["dwell_times"].get<std::vector<double>>();
+  if (!r.complete || !r.summary.contains(summary_key::kDwellTimes)) return {};
+  return r.summary[summary_key::kDwellTimes].get<std::vector<double>>();
 }
 
 std::string state_of(const RunResult& r) {
-  return r.complete ? r.summary.value("state", std::string("undecided")) : std::string("pending");
+  return r.complete ? r.summary.value(summary_key::kState, std::string("undecided")) : std::string("pending");
 }
 
 std::string sequence_text(const RunResult& r, std::size_t max_items = 40) {
-  if (!r.complete || !r.summary.contains("sequence") || r.summary["sequence"].empty()) return "–";
+  if (!r.complete || !r.summary.contains(summary_key::kSequence) || r.summary[summary_key::kSequence].empty())
+    return "–";
   std::string s;
   std::size_t n = 0;
-  for (const auto& c : r.summary["sequence"]) {
+  for (const auto& c : r.summary[summary_key::kSequence]) {
     if (n++ == max_items) {
       s += "-…";
       break;
@@ -73,7 +75,7 @@ const RunResult* oscillating_state_run(const ReproduceData& d) {
   for (const auto& r : d.md_states) {
     if (!r.complete) continue;
     if (state_of(r) == "OSC") return &r;
-    if (!best || r.summary.value("switches", 0) > best->summary.value("switches", 0)) best = &r;
+    if (!best || r.summary.value(summary_key::kSwitches, 0) > best->summary.value(summary_key::kSwitches, 0)) best = &r;
   }
   return best;
 }
@@ -118,8 +120,10 @@ struct KeyMoment {
 
 std::vector<KeyMoment> key_moments(const RunResult& r) {
   std::vector<KeyMoment> m;
-  const auto& dis = r.summary.contains("dissolutions") ? r.summary["dissolutions"]["list"] : nlohmann::json::array();
-  const auto seq = r.summary.value("sequence", std::vector<int>{});
+  const auto& dis = r.summary.contains(summary_key::kDissolutions)
+                        ? r.summary[summary_key::kDissolutions][summary_key::kList]
+                        : nlohmann::json::array();
+  const auto seq = r.summary.value(summary_key::kSequence, std::vector<int>{});
   const auto num = [](const nlohmann::json& j, const char* k) {
     return j.contains(k) && !j[k].is_null() ? j[k].get<double>() : std::nan("");
   };
@@ -133,7 +137,7 @@ std::vector<KeyMoment> key_moments(const RunResult& r) {
     m.push_back({dis.size() >= 3 ? num(dis[2], "t_full") : num(d1, "t_switch"),
                  fmt::format("clustered in compartment {}", seq[2])});
   } else {
-    const auto t = r.summary.value("t_analysed", std::vector<double>{0.0, 0.0});
+    const auto t = r.summary.value(summary_key::kTAnalysed, std::vector<double>{0.0, 0.0});
     for (int k = 0; k < 5; ++k)
       m.push_back({t[0] + (t[1] - t[0]) * k / 4.0, "no switch in this run: evenly spaced moments"});
   }
@@ -162,8 +166,8 @@ void viewer_of_run(Document& doc, const fs::path& dir, const RunResult& r) {
                               "(about one every {:.0f} time units), {} spheres; drag to orbit, scroll to zoom, play or "
                               "move the slider; the counts plot under it follows the frame. The page is {:.1f} MB, "
                               "three.js inlined (how the positions are packed: the page's footer).",
-                              r.config.run.t_end, r.summary.value("switches", 0), info.frames, info.snapshots, frame_dt,
-                              info.spheres, static_cast<double>(info.page_bytes) / 1e6));
+                              r.config.run.t_end, r.summary.value(summary_key::kSwitches, 0), info.frames,
+                              info.snapshots, frame_dt, info.spheres, static_cast<double>(info.page_bytes) / 1e6));
 }
 
 void fig2_section(Document& doc, const fs::path& dir, const ReproduceData& d) {
@@ -182,7 +186,7 @@ void fig2_section(Document& doc, const fs::path& dir, const ReproduceData& d) {
       "blue; the partition walls are the translucent panes, their window slots ({:g} ≤ z ≤ {:g}) the openings. The "
       "moments are taken from the run's own analysis: when a cluster was fullest, when half of its light spheres "
       "had left, and the next cluster.",
-      r->config.gas.phi_h, r->config.drive.v_prime, state_of(*r), r->summary.value("switches", 0),
+      r->config.gas.phi_h, r->config.drive.v_prime, state_of(*r), r->summary.value(summary_key::kSwitches, 0),
       r->config.cell.window_h, r->config.cell.window_h + r->config.cell.window_H));
   std::string csv = "frame,t,id,species,x,y,z\n";
   char letter = 'a';
@@ -256,7 +260,8 @@ void window_noise_section(Document& doc, const ReproduceData& d) {
   };
   int short_dt = 0, near_one = 0;  // estimates at dt <= 100, and those within 5 % of 1
   for (const auto& r : d.md_states) {
-    const std::string state = r.complete ? r.summary.value("state", std::string("undecided")) : std::string();
+    const std::string state =
+        r.complete ? r.summary.value(summary_key::kState, std::string("undecided")) : std::string();
     if (!r.complete || std::find(seen.begin(), seen.end(), state) != seen.end()) continue;
     std::vector<analysis::WindowNoiseRow> noise;
     try {
@@ -459,7 +464,7 @@ void undecided_section(Document& doc, const ReproduceData& d) {
   for (const auto* r : all_md_runs(d)) {
     ++runs;
     if (state_of(*r) != "undecided") continue;
-    rows.push_back({r->label, r->summary.value("state_rule", std::string("–"))});
+    rows.push_back({r->label, r->summary.value(summary_key::kStateRule, std::string("–"))});
   }
   if (runs == 0) return;
   doc.paragraph(fmt::format("Runs the state rules could not name: {} of {} MD runs{}", rows.size(), runs,
@@ -472,8 +477,8 @@ void undecided_section(Document& doc, const ReproduceData& d) {
 // censored stretch.
 void add_dwells(analysis::SurvivalSample& s, const RunResult& r) {
   if (!r.complete) return;
-  const auto sw = r.summary.value("switch_times", std::vector<double>{});
-  const auto t = r.summary.value("t_analysed", std::vector<double>{0.0, 0.0});
+  const auto sw = r.summary.value(summary_key::kSwitchTimes, std::vector<double>{});
+  const auto t = r.summary.value(summary_key::kTAnalysed, std::vector<double>{0.0, 0.0});
   if (t.size() != 2) return;
   if (sw.empty()) {
     s.time.push_back(t[1] - t[0]);
@@ -574,7 +579,7 @@ std::string made_by_text(const ReproduceData& d) {
 
 std::string run_row_state(const RunResult& r) {
   if (!r.complete) return "pending";
-  return fmt::format("{} ({} switches)", state_of(r), r.summary.value("switches", 0));
+  return fmt::format("{} ({} switches)", state_of(r), r.summary.value(summary_key::kSwitches, 0));
 }
 
 }  // namespace
@@ -604,9 +609,9 @@ std::vector<ClaimRow> evaluate_claims(const ReproduceData& d) {
   rows.push_back({"MD: no oscillation for φ_h > 0.5 (Fig. 1d)", no_oscillation_above(md_pts, 0.5)});
   int light_first = 0, decided = 0;
   for (const auto* r : all_md_runs(d)) {
-    if (!r->summary.contains("dissolutions")) continue;
-    light_first += r->summary["dissolutions"].value("light_half_first", 0);
-    decided += r->summary["dissolutions"].value("decided", 0);
+    if (!r->summary.contains(summary_key::kDissolutions)) continue;
+    light_first += r->summary[summary_key::kDissolutions].value(summary_key::kLightHalfFirst, 0);
+    decided += r->summary[summary_key::kDissolutions].value(summary_key::kDecided, 0);
   }
   rows.push_back(
       {"MD: light spheres leave a cluster before the heavy ones (Fig. 2)", light_leave_first(light_first, decided)});

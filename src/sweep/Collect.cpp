@@ -10,6 +10,7 @@
 #include "io/ConfigFile.hpp"
 #include "io/Plot.hpp"
 #include "io/Summary.hpp"
+#include "io/SummaryKeys.hpp"
 
 namespace granclock::sweep {
 
@@ -328,12 +329,13 @@ CollectResult collect(const SweepPlan& plan, const std::vector<SweepRun>& runs, 
     };
     table += fmt::format("{},{},{},{}", run.index, run.point, run.replica, run.id);
     for (const auto& v : run.axis_values) table.append(",").append(csv_field(value_text(v)));
-    table +=
-        fmt::format(",{},{},{},{},{},{},{},{},{},{},{},{}\n", run.seed, csv_field(replica.state),
-                    cell(field(summary, "switches")), cell(field(summary, "reversal_fraction")),
-                    cell(field(summary, "mean_dwell")), cell(field(summary, "clustered_fraction")),
-                    cell(field(summary, "mean_max_fraction")), species_switches("light"), species_switches("heavy"),
-                    replica.complete.size(), replica.censored.size(), cell(field(completion, "wall_seconds")));
+    table += fmt::format(
+        ",{},{},{},{},{},{},{},{},{},{},{},{}\n", run.seed, csv_field(replica.state),
+        cell(field(summary, summary_key::kSwitches)), cell(field(summary, summary_key::kReversalFraction)),
+        cell(field(summary, summary_key::kMeanDwell)), cell(field(summary, summary_key::kClusteredFraction)),
+        cell(field(summary, summary_key::kMeanMaxFraction)), species_switches(summary_key::kLight),
+        species_switches(summary_key::kHeavy), replica.complete.size(), replica.censored.size(),
+        cell(field(completion, "wall_seconds")));
     replicas[run.point].push_back(replica);
     ++res.rows;
   }

@@ -8,6 +8,7 @@
 
 #include "analysis/Ensemble.hpp"
 #include "io/ConfigFile.hpp"
+#include "io/SummaryKeys.hpp"
 
 namespace granclock::sweep {
 
@@ -100,7 +101,7 @@ std::map<int, std::string> point_majorities(const std::vector<SweepRun>& runs, c
   for (const auto& r : runs) {
     if (store.status(r) != RunStatus::Complete) continue;
     const auto summary = nlohmann::json::parse(read_file(store.summary_file(r)));
-    states[r.point].push_back(summary.value("state", "undecided"));
+    states[r.point].push_back(summary.value(summary_key::kState, "undecided"));
   }
   std::map<int, std::string> out;
   for (const auto& [p, s] : states) out[p] = analysis::majority_state(s);

@@ -3,6 +3,7 @@ granclock_add_test(test_config_fuzz SOURCES test_config_fuzz.cpp LIBS granclock:
 granclock_add_test(test_counts_csv SOURCES test_counts_csv.cpp LIBS granclock::io LABELS io)
 granclock_add_test(test_crossings_csv SOURCES test_crossings_csv.cpp LIBS granclock::io LABELS io)
 granclock_add_test(test_output_layout SOURCES test_output_layout.cpp LIBS granclock::io LABELS io)
+granclock_add_test(test_summary SOURCES test_summary.cpp LIBS granclock::io LABELS io)
 
 # test_xyz_snapshot reads an MD snapshot with ASE (python3-ase, scripts/install-deps). Debian's
 # package installs into /usr/bin/python3's dist-packages, which another python3 earlier on PATH

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "md/rules/WallRules.hpp"
 
@@ -174,6 +175,32 @@ PartitionWall::Nearest PartitionWall::nearest(const Kinematics& k) const {
   }
   if (best.distance == 0.0) best.nx = 1.0;  // a centre on a line (never in a valid state): any normal
   return best;
+}
+
+std::vector<double> PartitionWall::images(double x_extent) const {
+  std::vector<double> xs{x_w};
+  if (period > 0.0 && x_w + period <= x_extent) xs.push_back(x_w + period);
+  return xs;
+}
+
+void PartitionWall::append_solid(const SolidBounds& within, std::vector<SolidBox>& out) const {
+  const double Y = within.extent[1];
+  const double top = within.z_top;
+  const double slot_lo = std::min(z_lo, top);
+  const double slot_hi = std::min(z_hi, top);
+  const double y0 = std::clamp(y_lo, 0.0, Y);
+  const double y1 = std::clamp(y_hi, 0.0, Y);
+  for (const double x : images(within.extent[0])) {
+    const double a = x - 0.5 * within.thickness;
+    const double b = x + 0.5 * within.thickness;
+    const auto add = [&](double ylo, double zlo, double yhi, double zhi) {
+      if (ylo < yhi && zlo < zhi) out.push_back({BoundaryCategory::Partition, x, {a, ylo, zlo}, {b, yhi, zhi}});
+    };
+    add(0.0, 0.0, Y, slot_lo);
+    add(0.0, slot_hi, Y, top);
+    add(0.0, slot_lo, y0, slot_hi);
+    add(y1, slot_lo, Y, slot_hi);
+  }
 }
 
 double PartitionWall::clearance(const Kinematics& k, double r) const {

@@ -22,8 +22,10 @@
 // the first decreasing piece on which it reaches 0 is bisected to the last bit. Every function is
 // evaluated from the geometry (no expanded coefficients), so nothing cancels near contact.
 #include <cstdint>
+#include <vector>
 
 #include "md/Kinematics.hpp"
+#include "md/geometry/Boundary.hpp"
 #include "md/rules/WallRules.hpp"
 
 namespace granclock::md {
@@ -54,6 +56,17 @@ struct PartitionWall {
   // Whether the point (x_w, y, z) of the plane belongs to the solid part (closed set).
   [[nodiscard]] bool solid_at(double y, double z) const { return !(z > z_lo && z < z_hi && y > y_lo && y < y_hi); }
 
+  // The solid face; a contact with a rim or an edge is told apart by resolve().
+  [[nodiscard]] BoundaryCategory category() const { return BoundaryCategory::Partition; }
+  // The slab |x - x_w| <= r (on a periodic x it may reach past either end).
+  [[nodiscard]] ContactRange contact_range(double r) const { return {0, x_w - r, x_w + r}; }
+  // The wall's x positions within [0, x_extent]: x_w and, on a ring, its image x_w + period (the
+  // wall at x = 0 is also the one at x = K Lx).
+  [[nodiscard]] std::vector<double> images(double x_extent) const;
+  // The solid part of every image, as up to four boxes each (below the window, above it up to
+  // within.z_top and, for a narrow window, beside it), centred on the plane.
+  void append_solid(const SolidBounds& within, std::vector<SolidBox>& out) const;
+
   // Time from k.t until the sphere first touches the wall (the image of the wall nearest the
   // centre now, on a periodic x: the engine asks only from the cell layers next to the wall); kNever
   // if it does not. Never negative.
@@ -74,6 +87,18 @@ struct PartitionWall {
   WallFeature collide(Kinematics& k) const {
     WallContact plain;
     return collide(k, plain);
+  }
+  // collide() for the Container: the category of the feature touched.
+  BoundaryCategory resolve(Kinematics& k, WallContact& c) const {
+    switch (collide(k, c)) {
+      case WallFeature::Rim:
+        return BoundaryCategory::Rim;
+      case WallFeature::Edge:
+        return BoundaryCategory::WindowEdge;
+      case WallFeature::Face:
+        break;
+    }
+    return BoundaryCategory::Partition;
   }
 };
 
