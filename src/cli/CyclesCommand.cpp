@@ -136,6 +136,25 @@ void register_cycles_command(CLI::App& app) {
                    spec->key, e.at.p, e.critical.real(), e.critical.imag(), e.at.unstable);
         j["homogeneous"].push_back({{"kind", e.kind}, {"p", e.at.p}, {"unstable_after", e.at.unstable}});
       }
+      const auto cluster = flux::continue_cluster_state(cfg, spec->key, spec->from, spec->to);
+      fmt::print("  one-cluster state over {} in [{}, {}]: {}; {} points to {} = {:.8g}\n", spec->key, spec->from,
+                 spec->to, cluster.note, cluster.branch.points.size(), spec->key,
+                 cluster.branch.points.empty() ? std::nan("") : cluster.branch.points.back().p);
+      nlohmann::json jc{{"found_at", cluster.p_found},
+                        {"note", cluster.note},
+                        {"events", nlohmann::json::array()},
+                        {"fold", {{"p", cluster.p_fold}, {"state", cluster.fold_state}}}};
+      for (const auto& e : cluster.branch.events) {
+        fmt::print("    {} at {} = {:.8g} (eigenvalue {:+.3e}{:+.3e}i; {} unstable directions after)\n", e.kind,
+                   spec->key, e.at.p, e.critical.real(), e.critical.imag(), e.at.unstable);
+        jc["events"].push_back({{"kind", e.kind}, {"p", e.at.p}, {"unstable_after", e.at.unstable}});
+      }
+      for (const auto& pt : cluster.branch.points) {
+        nlohmann::json re = nlohmann::json::array();
+        for (const auto& ev : pt.spectrum) re.push_back({ev.real(), ev.imag()});
+        jc["points"].push_back({{"p", pt.p}, {"unstable", pt.unstable}, {"eigenvalues", re}});
+      }
+      j["cluster"] = jc;
       for (const auto& c : att.cycles) {
         const auto t0 = std::chrono::steady_clock::now();
         const auto b = flux::continue_flux_cycle(

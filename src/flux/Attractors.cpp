@@ -94,7 +94,34 @@ Vec settled_equilibrium(const AutonomousSystem& sys, const Vec& z, double t) {
 // heteroclinic cycle between the symmetric clusters) when they exist already while the cycle does.
 // Decided by continuing the equilibrium found just beyond the end back towards the cycle: a fold
 // within reach of the end means SNIC, none means the equilibrium coexists with the cycle.
-void classify_period_divergence(const SystemFamily& family, const Branch& br, CycleEnd& end) {
+// No stable state within reach beyond the end: where the clusters are born instead, from the far end
+// of the range (continue_cluster_state). A fold of theirs between that end and the cycle's last
+// point, with the homogeneous state unstable all the way, leaves the cycle nothing to end on but
+// that saddle-node: a SNIC there (MODEL.md §5.6 gives the integrations that show the cycle passing
+// through the fold's state as p nears it).
+bool clusters_born_beyond(const Config& cfg, const KeySpec& spec, const BranchPoint& last, double p_limit,
+                          const std::string& fit_text, CycleEnd& end) {
+  const double lo = std::min(p_limit, last.p), hi = std::max(p_limit, last.p);
+  const int towards_end = last.p > p_limit ? +1 : -1;
+  const ClusterBranch cb = continue_cluster_state(cfg, spec.name, lo, hi, towards_end);
+  if (std::isnan(cb.p_fold) || (cb.p_fold - last.p) * towards_end > 0) return false;
+  constexpr int kChecks = 8;
+  for (int n = 0; n <= kChecks; ++n) {
+    const double p = cb.p_fold + (last.p - cb.p_fold) * n / kChecks;
+    if (homogeneous_stability(with_value(cfg, spec, p)).growth_rate <= 0) return false;
+  }
+  end.kind = "SNIC";
+  end.p = cb.p_fold;
+  end.evidence = fmt::format(
+      "period {:.4g} at p = {:.6g}, and beyond it the trajectory from the cycle settles on no equilibrium; the stable "
+      "clusters (found at p = {:.6g}) are born in a saddle-node at p = {:.8g}, and between there and the cycle the "
+      "homogeneous state is unstable, so the saddle-node appears on the cycle; {}",
+      last.T, last.p, cb.p_found, cb.p_fold, fit_text);
+  return true;
+}
+
+void classify_period_divergence(const Config& cfg, const KeySpec& spec, const SystemFamily& family, const Branch& br,
+                                double p_limit, CycleEnd& end) {
   const auto& last = br.points.back();
   const double dir = last.p > br.points.front().p ? 1 : -1;
   const std::vector<BranchPoint> tail(br.points.end() - std::min<std::ptrdiff_t>(8, br.points.size()), br.points.end());
@@ -114,6 +141,7 @@ void classify_period_divergence(const SystemFamily& family, const Branch& br, Cy
     eq = settled_equilibrium(family(p_beyond), last.x, 4 * last.T);
   }
   if (eq.size() == 0) {
+    if (clusters_born_beyond(cfg, spec, last, p_limit, fit_text, end)) return;
     end.kind = "period divergence";
     end.evidence = fmt::format("period {:.4g} at p = {:.6g}; no stable equilibrium reached up to p = {:.6g}; {}",
                                last.T, last.p, p_beyond, fit_text);
@@ -152,7 +180,8 @@ void classify_period_divergence(const SystemFamily& family, const Branch& br, Cy
   }
 }
 
-CycleEnd classify_end(const Config& cfg, const KeySpec& spec, const SystemFamily& family, const Branch& br) {
+CycleEnd classify_end(const Config& cfg, const KeySpec& spec, const SystemFamily& family, const Branch& br,
+                      double p_limit) {
   CycleEnd end;
   const auto& last = br.points.back();
   end.p = last.p;
@@ -175,7 +204,7 @@ CycleEnd classify_end(const Config& cfg, const KeySpec& spec, const SystemFamily
     return end;
   }
   if (br.end == "period_max" || (br.end == "step" && last.T > 3 * br.points.front().T)) {
-    classify_period_divergence(family, br, end);
+    classify_period_divergence(cfg, spec, family, br, p_limit, end);
     return end;
   }
   end.kind = br.end == "p_max" || br.end == "p_min" ? "beyond range" : "not converged";
@@ -268,8 +297,8 @@ FluxCycleBranch continue_flux_cycle(const Config& cfg, const std::string& key, d
   out.points.insert(out.points.end(), up.points.begin() + 1, up.points.end());
   out.events = down.events;
   out.events.insert(out.events.end(), up.events.begin(), up.events.end());
-  out.upper = classify_end(cfg, spec, family, up);
-  out.lower = classify_end(cfg, spec, family, down);
+  out.upper = classify_end(cfg, spec, family, up, p_max);
+  out.lower = classify_end(cfg, spec, family, down, p_min);
   return out;
 }
 
@@ -289,6 +318,79 @@ std::vector<BifurcationEvent> homogeneous_bifurcations(const Config& cfg, const 
     z(start.cell.K - 1 + k) = n_heavy / start.cell.K;
   }
   return continue_equilibria(flux_family(cfg, key), p_min, z, +1, opt).events;
+}
+
+ClusterBranch continue_cluster_state(const Config& cfg, const std::string& key, double p_min, double p_max,
+                                     int direction) {
+  const KeySpec& spec = real_key(key);
+  const auto family = flux_family(cfg, key);
+  ClusterBranch out;
+  out.p_found = std::nan("");
+  constexpr int kScan = 20;
+  constexpr double kSettle = 2e6;  // long: near the edge the cluster's slowest rates are ~1e-11
+  Vec eq;
+  for (int n = 0; n <= kScan && eq.size() == 0; ++n) {
+    const double p = direction > 0 ? p_min + (p_max - p_min) * n / kScan : p_max - (p_max - p_min) * n / kScan;
+    const Config c = with_value(cfg, spec, p);
+    const auto sys = family(p);
+    Vec z = settled_equilibrium(sys, reduce_state(initial_state(c)), kSettle);
+    if (z.size() == 0) continue;
+    const State y = expand_state(z, c.gas.N0 - c.gas.phi_h * c.gas.N0, c.gas.phi_h * c.gas.N0);
+    double top = 0;
+    for (int k = 0; k < c.cell.K; ++k) top = std::max(top, (y[k] + y[c.cell.K + k]) / c.gas.N0);
+    if (top < 1.0 / c.cell.K + 0.1) continue;  // homogeneous (or nearly)
+    eq = z;
+    out.p_found = p;
+  }
+  if (eq.size() == 0) {
+    out.note = fmt::format("the start settles on no stable cluster within t = {:g} at {} of {} in [{}, {}]", kSettle,
+                           kScan + 1, key, p_min, p_max);
+    return out;
+  }
+  // The time scale: the fastest rate of the stable cluster (its largest |eigenvalue|).
+  const Eigen::EigenSolver<Mat> es(family(out.p_found).J(eq), false);
+  const double rate = es.eigenvalues().cwiseAbs().maxCoeff();
+  const SystemFamily scaled = [family, rate](double p) {
+    AutonomousSystem s = family(p);
+    AutonomousSystem r = s;
+    r.rhs = [s, rate](const Vec& z, Vec& d) {
+      s.rhs(z, d);
+      d /= rate;
+    };
+    r.jacobian = [s, rate](const Vec& z, Mat& J) {
+      s.jacobian(z, J);
+      J /= rate;
+    };
+    return r;
+  };
+  ContinuationOptions opt;
+  opt.p_min = p_min;
+  opt.p_max = p_max;
+  opt.x_scale = cfg.gas.N0;
+  opt.ds = 1e-3;
+  opt.ds_max = (p_max - p_min) / 100;
+  opt.max_points = 2000;
+  opt.tolerance = 1e-11;
+  opt.points_after_event = 12;
+  out.branch = continue_equilibria(scaled, out.p_found, eq, direction, opt);
+  for (auto& pt : out.branch.points)
+    for (auto& ev : pt.spectrum) ev *= rate;  // eigenvalues in the model's own time
+  for (auto& e : out.branch.events) {
+    for (auto& ev : e.at.spectrum) ev *= rate;
+    e.critical *= rate;
+  }
+  out.p_fold = std::nan("");
+  for (const auto& e : out.branch.events) {
+    if (e.kind != "fold") continue;
+    const Config c = with_value(cfg, spec, e.at.p);
+    out.p_fold = e.at.p;
+    out.fold_state = expand_state(e.at.x, c.gas.N0 - c.gas.phi_h * c.gas.N0, c.gas.phi_h * c.gas.N0);
+    break;
+  }
+  out.note =
+      fmt::format("stable cluster found at {} = {:.6g} (fastest rate {:.3g}), continued towards {} (stopped: {})", key,
+                  out.p_found, rate, direction > 0 ? "larger" : "smaller", out.branch.end);
+  return out;
 }
 
 AttractorLyapunov flux_lyapunov_over_periods(const Config& cfg, double period) {

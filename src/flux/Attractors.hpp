@@ -40,9 +40,13 @@ struct FluxAttractors {
 // Where a stable cycle ends as the parameter moves one way, and by which bifurcation:
 //   "Hopf": the cycle shrinks onto the homogeneous state (checked: that state's oscillatory mode
 //           crosses zero growth rate near there);
-//   "SNIC" / "homoclinic": the period diverges; SNIC when no equilibrium lies near the orbit's
-//           slowest point at its last p (a saddle-node is about to appear on it) and the period
-//           fits 1/sqrt|p - p_c| better than ln|p - p_c|, homoclinic when a saddle is there;
+//   "SNIC" / "homoclinic": the period diverges. The stable state just beyond the end, continued
+//           back towards the cycle: born in a saddle-node there means SNIC, existing alongside the
+//           cycle means homoclinic (a heteroclinic cycle between the symmetric clusters). When no
+//           state settles within reach beyond the end: SNIC if the stable clusters, continued from
+//           the range's far end, are born in a saddle-node between it and the cycle with the
+//           homogeneous state unstable in between (the saddle-node can only appear on the cycle);
+//           else "period divergence". The evidence gives the period law T(p) fitted as well;
 //   "fold of cycles": the branch turns back (a saddle-node of cycles: it meets an unstable cycle);
 //   "torus", "period doubling", "branch point of cycles": a multiplier leaves the unit circle;
 //   "beyond range": still stable at the end of the range; "not converged": continuation failed.
@@ -63,6 +67,22 @@ struct FluxCycleBranch {
 [[nodiscard]] FluxCycleBranch continue_flux_cycle(const Config& cfg, const std::string& key, double p_min, double p_max,
                                                   const FluxCycle& start, const ContinuationProgress& progress = {},
                                                   double period_max = 0);
+
+// The one-cluster state (ASY) continued in a key: found where the paper's start settles on a stable
+// equilibrium that is not homogeneous, scanning p up from p_min (or down from p_max, direction
+// -1), then followed on the same way through its fold (the saddle-node where it meets the saddle
+// between clusters) and a few points along the saddle. The time scale does not change equilibria
+// or folds, so the family is divided by the stable state's fastest rate: its fluxes are tiny where
+// the heavy spheres barely leave a cluster, and Newton's residuals would be below any tolerance.
+struct ClusterBranch {
+  double p_found = 0;  // where the stable cluster was found (NaN: nowhere in the range)
+  Branch branch;       // from p_found; branch.events holds the fold, if any
+  std::string note;    // what was tried, in words
+  double p_fold = 0;   // the first fold (NaN: none in the range) ...
+  State fold_state;    // ... and its state [N_l,1..K, N_h,1..K]
+};
+[[nodiscard]] ClusterBranch continue_cluster_state(const Config& cfg, const std::string& key, double p_min,
+                                                   double p_max, int direction = +1);
 
 // The homogeneous state N_s,k = N_s / K continued in a key over [p_min, p_max]: where it changes
 // stability, and how (a real eigenvalue: "branch point", the onset of clustering; a complex pair: "Hopf").
