@@ -61,8 +61,14 @@ void stage(int k, const std::string& what) {
 void flux_scan(const Config& base, const std::vector<double>& phis, const std::vector<double>& vs, unsigned workers,
                std::vector<report::StatePoint>& states, std::vector<report::StatePoint>& stability,
                double temperature_scale = 1.0) {
-  for (double p : phis)
-    for (double v : vs) states.push_back({v, p, ""});
+  for (double p : phis) {
+    for (double v : vs) {
+      report::StatePoint point;
+      point.v_prime = v;
+      point.phi_h = p;
+      states.push_back(point);
+    }
+  }
   stability = states;
   std::atomic<std::size_t> next{0}, done{0};
   auto work = [&] {
@@ -194,7 +200,7 @@ std::vector<report::RunResult> md_sweep(const fs::path& dir, const report::MdSwe
       }
       if (spec.refine_v_step <= 0) break;
       const auto refine = sweep::parse_refine(fmt::format("drive.v_prime:{}", spec.refine_v_step), plan);
-      const auto fresh = sweep::refinement_points(plan, runs, sweep::point_majorities(runs, store), refine);
+      const auto fresh = sweep::refinement_points(runs, sweep::point_majorities(runs, store), refine);
       if (fresh.empty()) break;
       fmt::print(stderr, "reproduce: {}: refine round {}: {} new point(s) in v' (down to {:g})\n", spec.name, round + 1,
                  fresh.size(), spec.refine_v_step);

@@ -202,7 +202,7 @@ void run_refine(const SweepOptions& o, const SweepPlan& plan, const RunStore& st
     fmt::print(stderr, "sweep: refine round {}: {} runs ({} points x {} replicas)\n", round, runs.size(),
                runs.size() / static_cast<std::size_t>(plan.replicas), plan.replicas);
     finish_local(plan, runs, store, run_local(plan, runs, store, lo));
-    const auto fresh = refinement_points(plan, runs, point_majorities(runs, store), spec);
+    const auto fresh = refinement_points(runs, point_majorities(runs, store), spec);
     if (fresh.empty()) {
       fmt::print("refined along {} down to {:g}: {} points\n", plan.axes[static_cast<std::size_t>(spec.axis)].key,
                  spec.step, runs.size() / static_cast<std::size_t>(plan.replicas));

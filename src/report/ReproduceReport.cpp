@@ -409,7 +409,10 @@ std::vector<LifetimePoint> md_point_ensembles(const ReproduceData& d) {
 
 // A point as the claims and the phase diagram see it: its majority, or "pending" without a complete run.
 StatePoint state_point(const LifetimePoint& p) {
-  StatePoint s{p.v_prime, p.phi_h, "pending"};
+  StatePoint s;
+  s.v_prime = p.v_prime;
+  s.phi_h = p.phi_h;
+  s.state = "pending";
   const auto& e = p.ensemble;
   if (e.replicas == 0) return s;
   s.state = e.majority;

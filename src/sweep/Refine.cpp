@@ -108,7 +108,7 @@ std::map<int, std::string> point_majorities(const std::vector<SweepRun>& runs, c
   return out;
 }
 
-std::vector<std::vector<ConfigValue>> refinement_points(const SweepPlan& plan, const std::vector<SweepRun>& runs,
+std::vector<std::vector<ConfigValue>> refinement_points(const std::vector<SweepRun>& runs,
                                                         const std::map<int, std::string>& majority,
                                                         const RefineSpec& spec) {
   const auto ax = static_cast<std::size_t>(spec.axis);

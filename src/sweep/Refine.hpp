@@ -31,8 +31,7 @@ struct RefineSpec {
 
 // The midpoints one round adds: for each line of points along the axis (the other axes fixed),
 // between neighbours with known, different majorities more than STEP apart. Pure.
-[[nodiscard]] std::vector<std::vector<ConfigValue>> refinement_points(const SweepPlan& plan,
-                                                                      const std::vector<SweepRun>& runs,
+[[nodiscard]] std::vector<std::vector<ConfigValue>> refinement_points(const std::vector<SweepRun>& runs,
                                                                       const std::map<int, std::string>& majority,
                                                                       const RefineSpec& spec);
 

@@ -166,8 +166,12 @@ TEST(Engine, GradedGridGivesTheCollisionsOfTheUniformGrid) {
       const std::vector<Hit> graded = first_collisions(c, &planes);
       const std::string setting =
           "max_cell_factor " + std::to_string(factor) + ", grid_height " + std::to_string(height);
-      if (factor == 16) EXPECT_GE(planes, 4u) << setting << ": the plan should use cells of 4 sizes at least";
-      if (factor == 1) EXPECT_EQ(planes, 1u) << setting;
+      if (factor == 16) {
+        EXPECT_GE(planes, 4u) << setting << ": the plan should use cells of 4 sizes at least";
+      }
+      if (factor == 1) {
+        EXPECT_EQ(planes, 1u) << setting;
+      }
       for (std::size_t k = 0; k < uniform.size(); ++k) {
         ASSERT_EQ(uniform[k].i, graded[k].i) << setting << ", collision " << k;
         ASSERT_EQ(uniform[k].j, graded[k].j) << setting << ", collision " << k;

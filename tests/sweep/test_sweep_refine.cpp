@@ -60,15 +60,15 @@ TEST(SweepRefine, MidpointsOnlyWhereNeighbouringMajoritiesDifferAndAreFartherTha
   const auto runs = expand_plan(plan);
   // phi 0.2: ASY 0.6 | OSC 0.8 | OSC 1.0 ; phi 0.5: HOM, HOM, unknown (no run complete).
   const std::map<int, std::string> majority{{0, "ASY"}, {1, "OSC"}, {2, "OSC"}, {3, "HOM"}, {4, "HOM"}};
-  auto fresh = refinement_points(plan, runs, majority, parse_refine("drive.v_prime:0.05", plan));
+  auto fresh = refinement_points(runs, majority, parse_refine("drive.v_prime:0.05", plan));
   ASSERT_EQ(fresh.size(), 1u);
   EXPECT_DOUBLE_EQ(std::get<double>(fresh[0][0]), 0.2);
   EXPECT_DOUBLE_EQ(v_of(fresh[0]), 0.7);  // rounded: not 0.7000000000000001
-  EXPECT_TRUE(refinement_points(plan, runs, majority, parse_refine("drive.v_prime:0.2", plan)).empty());  // gap = step
+  EXPECT_TRUE(refinement_points(runs, majority, parse_refine("drive.v_prime:0.2", plan)).empty());  // gap = step
   // An undecided majority is a state like any other: a boundary worth resolving.
   auto m2 = majority;
   m2[2] = "undecided";
-  EXPECT_EQ(refinement_points(plan, runs, m2, parse_refine("drive.v_prime:0.05", plan)).size(), 2u);
+  EXPECT_EQ(refinement_points(runs, m2, parse_refine("drive.v_prime:0.05", plan)).size(), 2u);
 }
 
 TEST(SweepRefine, RefinedPointsAreRunsThatALaterCallFindsAgain) {
@@ -80,7 +80,7 @@ TEST(SweepRefine, RefinedPointsAreRunsThatALaterCallFindsAgain) {
   const char* states[] = {"ASY", "OSC", "OSC", "HOM", "HOM", "HOM"};
   for (const auto& r : runs) complete(store, r, states[r.point]);
   const auto spec = parse_refine("drive.v_prime:0.05", plan);
-  auto fresh = refinement_points(plan, runs, point_majorities(runs, store), spec);
+  auto fresh = refinement_points(runs, point_majorities(runs, store), spec);
   ASSERT_EQ(fresh.size(), 1u);
   add_refined_points(plan, store, fresh);
   runs = all_runs(plan, store);
@@ -97,13 +97,13 @@ TEST(SweepRefine, RefinedPointsAreRunsThatALaterCallFindsAgain) {
   EXPECT_EQ(direct[2].seed, runs[20].seed);
   // The next round: 0.7 is OSC, so the boundary is (0.6, 0.7]: 0.65 next, then nothing below 0.05.
   for (int i = 18; i < 21; ++i) complete(store, runs[static_cast<std::size_t>(i)], "OSC");
-  fresh = refinement_points(plan, runs, point_majorities(runs, store), spec);
+  fresh = refinement_points(runs, point_majorities(runs, store), spec);
   ASSERT_EQ(fresh.size(), 1u);
   EXPECT_DOUBLE_EQ(v_of(fresh[0]), 0.65);
   add_refined_points(plan, store, fresh);
   runs = all_runs(plan, store);
   for (int i = 21; i < 24; ++i) complete(store, runs[static_cast<std::size_t>(i)], "ASY");
-  EXPECT_TRUE(refinement_points(plan, runs, point_majorities(runs, store), spec).empty());
+  EXPECT_TRUE(refinement_points(runs, point_majorities(runs, store), spec).empty());
   // Another plan's file is refused, not silently misread.
   const auto other = parse_plan("[sweep]\nmodel = \"flux\"\naxes.drive.v_prime = [0.6]\n", "o.toml");
   EXPECT_THROW((void)all_runs(other, store), std::runtime_error);
