@@ -23,9 +23,11 @@ CountSeries hopping_clusters() {
     return n;
   };
   int t = 0;
-  for (int stretch = 0; stretch < 8; ++stretch)
-    for (int i = 0; i < 400; ++i, ++t)
+  for (int stretch = 0; stretch < 8; ++stretch) {
+    for (int i = 0; i < 400; ++i, ++t) {
       c.push(t, spread(300, stretch % 3), spread(100, (stretch + (i < 100 ? 2 : 0)) % 3), std::vector<double>(3, 1.0));
+    }
+  }
   return c;
 }
 
