@@ -12,6 +12,7 @@
 #include "flux/FluxRun.hpp"
 #include "flux/Stability.hpp"
 #include "io/Summary.hpp"
+#include "test_systems.hpp"
 
 using namespace granclock;
 using namespace granclock::flux;
@@ -27,16 +28,6 @@ std::string integrated_state(Config cfg, double v_prime) {
   cfg.flux.integrator = IntegratorKind::Adaptive;
   const auto res = run_flux_model(cfg);
   return to_string(analysis::analyse_clustering(res.counts, clustering_params(cfg)).state);
-}
-
-Config eggers(double B) {
-  Config c;
-  c.flux.law = FluxLawKind::Eggers;
-  c.flux.A = 1.0;
-  c.flux.B = B;
-  c.gas.phi_h = 0.0;
-  c.flux.initial_asymmetry = 0;
-  return c;
 }
 
 }  // namespace
@@ -88,18 +79,18 @@ TEST(FluxAttractors, StableCycleEndsInAFoldOfCyclesThatIntegrationConfirms) {
 TEST(FluxAttractors, EggersClusterStateFoundFromTheStartFoldsAtTheExactSaddleNode) {
   // continue_cluster_state scans down from B = 12, where the start settles on a cluster, and
   // follows it down through the saddle-node.
-  const auto cb = continue_cluster_state(eggers(8), "flux.B", 5, 12, -1);
+  const auto cb = continue_cluster_state(testsys::eggers_config(8), "flux.B", 5, 12, -1);
   EXPECT_DOUBLE_EQ(cb.p_found, 12.0) << cb.note;
   const auto sn = eggers_one_cluster_saddle_node(3);
   ASSERT_FALSE(std::isnan(cb.p_fold)) << cb.note;
   EXPECT_NEAR(cb.p_fold, sn.B, 1e-6);
   ASSERT_EQ(cb.fold_state.size(), 6U);
-  const double N0 = eggers(8).gas.N0;
+  const double N0 = testsys::eggers_config(8).gas.N0;
   double top = 0;
   for (int k = 0; k < 3; ++k) top = std::max(top, cb.fold_state[static_cast<std::size_t>(k)] / N0);
   EXPECT_NEAR(top, sn.n1, 1e-4);
   EXPECT_EQ(cb.branch.points.back().unstable, 1);  // past the fold: the saddle
   // Below the fold the start settles on no cluster: none is found scanning up from there.
-  const auto none = continue_cluster_state(eggers(8), "flux.B", 1, 6, +1);
+  const auto none = continue_cluster_state(testsys::eggers_config(8), "flux.B", 1, 6, +1);
   EXPECT_TRUE(std::isnan(none.p_found)) << none.note;
 }

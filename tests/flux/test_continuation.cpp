@@ -18,18 +18,8 @@ using std::numbers::pi;
 
 namespace {
 
-Config eggers(double B) {
-  Config c;
-  c.flux.law = FluxLawKind::Eggers;
-  c.flux.A = 1.0;
-  c.flux.B = B;
-  c.gas.phi_h = 0.0;
-  c.flux.initial_asymmetry = 0;
-  return c;
-}
-
 SystemFamily eggers_family() {
-  return [](double B) { return reduced_flux_system(eggers(B)); };
+  return [](double B) { return reduced_flux_system(testsys::eggers_config(B)); };
 }
 
 const BifurcationEvent* first_of(const Branch& br, const std::string& kind) {
@@ -41,7 +31,7 @@ const BifurcationEvent* first_of(const Branch& br, const std::string& kind) {
 }  // namespace
 
 TEST(Continuation, EggersHomogeneousStateBranchesAtBEqualsKSquared) {
-  const Config c = eggers(5);
+  const Config c = testsys::eggers_config(5);
   ContinuationOptions opt{.p_min = 0, .p_max = 12, .x_scale = double(c.gas.N0)};
   const auto br = continue_equilibria(eggers_family(), 5, homogeneous_reduced_state(c), +1, opt);
   EXPECT_EQ(br.end, "p_max");
@@ -53,7 +43,7 @@ TEST(Continuation, EggersHomogeneousStateBranchesAtBEqualsKSquared) {
 
 TEST(Continuation, EggersOneClusterStateFoldsAtTheExactSaddleNode) {
   const double B0 = 8;
-  const Config c = eggers(B0);
+  const Config c = testsys::eggers_config(B0);
   const auto sys = reduced_flux_system(c);
   // The cluster: from all spheres in compartment 1, run to rest.
   const Vec cluster = find_equilibrium(sys, flow(sys, reduce_state(initial_state(c)), 2e4));

@@ -9,25 +9,10 @@
 #include "flux/FluxRun.hpp"
 #include "flux/Stability.hpp"
 #include "io/Summary.hpp"
+#include "test_systems.hpp"
 
 using namespace granclock;
 using namespace granclock::flux;
-
-namespace {
-
-Config eggers(double B, int K = 3, bool cyclic = true) {
-  Config c;
-  c.flux.law = FluxLawKind::Eggers;
-  c.flux.A = 1.0;
-  c.flux.B = B;
-  c.cell.K = K;
-  c.cell.cyclic = cyclic;
-  c.gas.phi_h = 0.0;
-  c.flux.initial_asymmetry = 0;
-  return c;
-}
-
-}  // namespace
 
 TEST(Stability, SystemJacobianIsMinusLaplacianTimesFluxJacobian) {
   Config c;  // paper law at its defaults
@@ -56,9 +41,9 @@ TEST(EggersBifurcation, HomogeneousStateLosesStabilityWhereFPrimeVanishes) {
       const double Bc = eggers_homogeneous_critical_B(K);
       const EggersFluxLaw law(1, Bc, 1);
       EXPECT_NEAR(law.dF(1.0 / K), 0.0, 1e-15);
-      EXPECT_EQ(homogeneous_stability(eggers(Bc * (1 - 1e-6), K, cyclic)).prediction, "stable");
-      EXPECT_EQ(homogeneous_stability(eggers(Bc * (1 + 1e-6), K, cyclic)).prediction, "clustering");
-      EXPECT_NEAR(homogeneous_stability(eggers(Bc, K, cyclic)).growth_rate, 0.0, 1e-12);
+      EXPECT_EQ(homogeneous_stability(testsys::eggers_config(Bc * (1 - 1e-6), K, cyclic)).prediction, "stable");
+      EXPECT_EQ(homogeneous_stability(testsys::eggers_config(Bc * (1 + 1e-6), K, cyclic)).prediction, "clustering");
+      EXPECT_NEAR(homogeneous_stability(testsys::eggers_config(Bc, K, cyclic)).growth_rate, 0.0, 1e-12);
     }
   }
 }
@@ -75,7 +60,7 @@ TEST(EggersBifurcation, SaddleNodeSatisfiesItsDefiningEquations) {
 TEST(EggersBifurcation, RunsJustBelowAndAboveTheSaddleNode) {
   const auto sn = eggers_one_cluster_saddle_node(3);
   for (double rel : {-0.01, 0.01}) {
-    Config c = eggers(sn.B * (1 + rel));
+    Config c = testsys::eggers_config(sn.B * (1 + rel));
     c.run.t_end = 4000;
     c.run.dt_sample = 1;
     c.run.t_skip = 3000;
@@ -93,7 +78,7 @@ TEST(EggersBifurcation, RunsJustBelowAndAboveTheSaddleNode) {
 }
 
 TEST(LinearNoise, StationaryVarianceMatchesOrnsteinUhlenbeck) {
-  Config c = eggers(2.0);  // strongly stable homogeneous state: relaxation rate ~ 1.2
+  Config c = testsys::eggers_config(2.0);  // strongly stable homogeneous state: relaxation rate ~ 1.2
   c.flux.noise_K = 2.8;
   c.flux.dt = 0.002;  // Euler-Maruyama bias on the variance ~ lambda dt / 2 ~ 0.1 %
   c.run.t_end = 20000;

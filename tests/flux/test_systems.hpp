@@ -2,6 +2,7 @@
 // Small systems with exact or published answers, for the tests of the dynamical-systems tools.
 #include <cmath>
 
+#include "core/Config.hpp"
 #include "flux/Dynamics.hpp"
 
 namespace granclock::testsys {
@@ -9,6 +10,20 @@ namespace granclock::testsys {
 using flux::AutonomousSystem;
 using flux::Mat;
 using flux::Vec;
+
+// Eggers' law F(n) = A n^2 exp(-B n^2) (A = 1) on K compartments, one species, no initial asymmetry:
+// its bifurcations are known exactly (flux/Stability.hpp).
+inline Config eggers_config(double B, int K = 3, bool cyclic = true) {
+  Config c;
+  c.flux.law = FluxLawKind::Eggers;
+  c.flux.A = 1.0;
+  c.flux.B = B;
+  c.cell.K = K;
+  c.cell.cyclic = cyclic;
+  c.gas.phi_h = 0.0;
+  c.flux.initial_asymmetry = 0;
+  return c;
+}
 
 // Supercritical Hopf normal form in the (x, y) plane and a decoupled axis w' = -lambda w: for mu > 0
 // a cycle of radius sqrt(mu) and period 2 pi / omega with multipliers exp(-2 mu T), exp(-lambda T).
