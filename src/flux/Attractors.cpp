@@ -94,10 +94,28 @@ Vec settled_equilibrium(const AutonomousSystem& sys, const Vec& z, double t) {
 // heteroclinic cycle between the symmetric clusters) when they exist already while the cycle does.
 // Decided by continuing the equilibrium found just beyond the end back towards the cycle: a fold
 // within reach of the end means SNIC, none means the equilibrium coexists with the cycle.
+// The family with time measured in units of 1 / rate: the same equilibria, folds and eigenvalue
+// signs, with residuals of order one where the model's own rates are tiny.
+SystemFamily time_scaled(const SystemFamily& family, double rate) {
+  return [family, rate](double p) {
+    const AutonomousSystem s = family(p);
+    AutonomousSystem r = s;
+    r.rhs = [s, rate](const Vec& z, Vec& d) {
+      s.rhs(z, d);
+      d /= rate;
+    };
+    r.jacobian = [s, rate](const Vec& z, Mat& J) {
+      s.jacobian(z, J);
+      J /= rate;
+    };
+    return r;
+  };
+}
+
 // No stable state within reach beyond the end: where the clusters are born instead, from the far end
 // of the range (continue_cluster_state). A fold of theirs between that end and the cycle's last
 // point, with the homogeneous state unstable all the way, leaves the cycle nothing to end on but
-// that saddle-node: a SNIC there (MODEL.md §5.6 gives the integrations that show the cycle passing
+// that saddle-node: a SNIC there (MODEL.md §5.9 gives the integrations that show the cycle passing
 // through the fold's state as p nears it).
 bool clusters_born_beyond(const Config& cfg, const KeySpec& spec, const BranchPoint& last, double p_limit,
                           const std::string& fit_text, CycleEnd& end) {
@@ -350,19 +368,7 @@ ClusterBranch continue_cluster_state(const Config& cfg, const std::string& key, 
   // The time scale: the fastest rate of the stable cluster (its largest |eigenvalue|).
   const Eigen::EigenSolver<Mat> es(family(out.p_found).J(eq), false);
   const double rate = es.eigenvalues().cwiseAbs().maxCoeff();
-  const SystemFamily scaled = [family, rate](double p) {
-    AutonomousSystem s = family(p);
-    AutonomousSystem r = s;
-    r.rhs = [s, rate](const Vec& z, Vec& d) {
-      s.rhs(z, d);
-      d /= rate;
-    };
-    r.jacobian = [s, rate](const Vec& z, Mat& J) {
-      s.jacobian(z, J);
-      J /= rate;
-    };
-    return r;
-  };
+  const SystemFamily scaled = time_scaled(family, rate);
   ContinuationOptions opt;
   opt.p_min = p_min;
   opt.p_max = p_max;
