@@ -71,9 +71,8 @@ ReproduceScale reproduce_scale(const std::string& name) {
     s.md_grid.t_skip = 1e4;
     s.md_grid.replicas = 3;
     s.md_grid.refine_v_step = 0.0125;  // resolves the OSC window (one column of the 0.05 grid before)
-    // The oscillating point's replicas give the order statistics their step pairs: 10 replicas of 1e5
-    // gave 48 (4.8 per run, 2026-12-21), so 24 give about 115, above the 100 a reversal fraction
-    // needs to be known to +-0.1.
+    // The oscillating point's replicas give the order statistics their step pairs: 24 replicas of 1e5
+    // gave 117 (2026-12-21), above the 100 a reversal fraction needs to be known to +-0.1.
     s.md_states.replicas = 24;
     s.cycle_period_factor = 30;
     s.hopping_K = {0, 0.25, 0.5, 1, 1.5, 2, 2.8, 4, 5};
