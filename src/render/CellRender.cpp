@@ -260,7 +260,8 @@ std::string cell_scene(const CellGeometry& geometry, const std::vector<SnapshotS
     append_edge(s, {x, 0, 0}, {x, 0, z_top}, edge, "T_edge");
     append_edge(s, {x, 0, z_top}, {x, g.Ly, z_top}, edge, "T_edge");
   }
-  for (const md::PartitionWall& w : md::cell_walls(g).partitions()) {
+  const md::Container walls = md::cell_walls(g);  // kept alive: the loop reads its partitions
+  for (const md::PartitionWall& w : walls.partitions()) {
     if (w.z_lo >= z_top) continue;
     const double top = std::min(w.z_hi, z_top);
     for (const double x : w.images(L)) {
