@@ -66,57 +66,39 @@ py::dict counts_arrays(const CountSeries& c) {
   return d;
 }
 
+// One column of a table of rows as a numpy array of T: rows[i].*field, in the rows' order.
+template <class T, class Row, class Field>
+py::array_t<T> column(const std::vector<Row>& rows, Field Row::*field) {
+  py::array_t<T> a(static_cast<py::ssize_t>(rows.size()));
+  auto out = a.template mutable_unchecked<1>();
+  for (py::ssize_t i = 0; i < out.shape(0); ++i) out(i) = static_cast<T>(rows[static_cast<std::size_t>(i)].*field);
+  return a;
+}
+
 // crossings.csv's columns as arrays (compartments 1-based, species 0 light / 1 heavy).
 py::dict crossings_arrays(const std::vector<CrossingRecord>& rows) {
-  const auto n = static_cast<py::ssize_t>(rows.size());
-  py::array_t<double> t(n), y(n), z(n);
-  py::array_t<std::uint32_t> id(n);
-  py::array_t<std::int32_t> species(n), from(n), to(n);
-  for (py::ssize_t i = 0; i < n; ++i) {
-    const auto& r = rows[static_cast<std::size_t>(i)];
-    t.mutable_at(i) = r.t;
-    id.mutable_at(i) = r.id;
-    species.mutable_at(i) = r.species;
-    from.mutable_at(i) = r.from;
-    to.mutable_at(i) = r.to;
-    y.mutable_at(i) = r.y;
-    z.mutable_at(i) = r.z;
-  }
   py::dict d;
-  d["t"] = t;
-  d["id"] = id;
-  d["species"] = species;
-  d["from"] = from;
-  d["to"] = to;
-  d["y"] = y;
-  d["z"] = z;
+  d["t"] = column<double>(rows, &CrossingRecord::t);
+  d["id"] = column<std::uint32_t>(rows, &CrossingRecord::id);
+  d["species"] = column<std::int32_t>(rows, &CrossingRecord::species);
+  d["from"] = column<std::int32_t>(rows, &CrossingRecord::from);
+  d["to"] = column<std::int32_t>(rows, &CrossingRecord::to);
+  d["y"] = column<double>(rows, &CrossingRecord::y);
+  d["z"] = column<double>(rows, &CrossingRecord::z);
   return d;
 }
 
 // profiles.csv's rows as arrays, in its order (io::profile_rows).
 py::dict profile_arrays(const md::ProfileAccumulator& p, double area) {
   const auto rows = profile_rows(p, area);
-  const auto n = static_cast<py::ssize_t>(rows.size());
-  py::array_t<int> comp(n), species(n);
-  py::array_t<double> z_lo(n), z_hi(n), dens(n), T(n), count(n);
-  for (py::ssize_t i = 0; i < n; ++i) {
-    const auto& r = rows[static_cast<std::size_t>(i)];
-    comp.mutable_at(i) = r.compartment;
-    species.mutable_at(i) = r.species;
-    z_lo.mutable_at(i) = r.z_lo;
-    z_hi.mutable_at(i) = r.z_hi;
-    dens.mutable_at(i) = r.n;
-    T.mutable_at(i) = r.T;
-    count.mutable_at(i) = r.count;
-  }
   py::dict d;
-  d["compartment"] = comp;
-  d["species"] = species;
-  d["z_lo"] = z_lo;
-  d["z_hi"] = z_hi;
-  d["n"] = dens;
-  d["T"] = T;
-  d["count"] = count;
+  d["compartment"] = column<int>(rows, &ProfileRow::compartment);
+  d["species"] = column<int>(rows, &ProfileRow::species);
+  d["z_lo"] = column<double>(rows, &ProfileRow::z_lo);
+  d["z_hi"] = column<double>(rows, &ProfileRow::z_hi);
+  d["n"] = column<double>(rows, &ProfileRow::n);
+  d["T"] = column<double>(rows, &ProfileRow::T);
+  d["count"] = column<double>(rows, &ProfileRow::count);
   return d;
 }
 
