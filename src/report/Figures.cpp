@@ -148,7 +148,7 @@ FigureFiles phase_diagrams_figure(const fs::path& report_dir, const std::string&
   const std::string axes = fmt::format(
       "set datafile separator ','\nset grid\nset xrange [{}:{}]\nset yrange [0.03:0.67]\n"
       "set xlabel \"driving velocity v'\"\nset ylabel 'heavy fraction {{/Symbol F}}_h'\n"
-      "set key outside below center horizontal maxrows 2 samplen 1 spacing 1.2 width 1\nset bmargin 8\n",
+      "set key outside below center horizontal maxrows 2 samplen 1 spacing 1.2 width 1\nset bmargin 9\n",
       vmin - 0.05, vmax + 0.05);
   std::string body = axes + "set multiplot layout 1,2\n";
   body += fmt::format("set title {} noenhanced\n", gnuplot_quoted(md_title));
@@ -159,8 +159,7 @@ FigureFiles phase_diagrams_figure(const fs::path& report_dir, const std::string&
               ? "set label 1 'no MD point complete yet' at graph 0.3, 0.5\nplot NaN notitle\nunset label 1\n"
               : "plot " + md_plots + "\n";
   body += fmt::format("set title {} noenhanced\n", gnuplot_quoted(flux_title));
-  std::string flux_plots =
-      layer_plots(data, "stability", stability, kStability, std::size(kStability), "linearly unstable: ");
+  std::string flux_plots = layer_plots(data, "stability", stability, kStability, std::size(kStability), "unstable: ");
   const std::string states = layer_plots(data, "flux", flux, kStates, std::size(kStates), "");
   if (!states.empty()) flux_plots += (flux_plots.empty() ? "" : ", \\\n     ") + states;
   body += flux_plots.empty() ? "plot NaN notitle\n" : "plot " + flux_plots + "\n";
@@ -169,7 +168,7 @@ FigureFiles phase_diagrams_figure(const fs::path& report_dir, const std::string&
                "# Fig. 1(d): MD phase diagram (left) and the deterministic flux model's (right), same axes.\n"
                "# Data: " +
                    data + " (model, v', phi_h, state).\n",
-               body, 1400, 640);
+               body, 1400, 660);  // the bottom margin holds up to four rows of the flux panel's key
   auto files = files_of(stem);
   if (pies) files.more.push_back(rel(stem + "_md_pies.csv"));
   return files;
@@ -198,7 +197,8 @@ FigureFiles lifetime_figure(const fs::path& report_dir, const std::string& stem,
   std::string body = fmt::format(
       "set datafile separator ','\nset grid\nset xrange [{}:{}]\nset yrange [0.03:0.67]\n"
       "set xlabel \"driving velocity v'\"\nset ylabel 'heavy fraction {{/Symbol F}}_h'\n"
-      "set title {} noenhanced\nset key outside below center horizontal\nset logscale cb\nset format cb '%g'\n"
+      "set title {} noenhanced\nset key outside below center horizontal\nset bmargin 7\nset logscale cb\n"
+      "set format cb '%g'\n"
       "set cblabel 'mean cluster lifetime (units of sqrt(r/g))' noenhanced\n"
       "set palette defined (0 '#fde725', 1 '#21918c', 2 '#440154')\n",
       vmin - 0.05, vmax + 0.05, gnuplot_quoted(title));

@@ -58,7 +58,7 @@ ReproduceScale reproduce_scale(const std::string& name) {
   } else if (name == "paper") {
     s.summary =
         "Paper scale: MD runs of 1e5 time units (the first 1e4 skipped) on a 9 x 6 grid of v' and phi_h, 3 "
-        "replicas per point, the grid refined in v' down to 0.0125 wherever neighbouring points differ in state; "
+        "replicas per point, the grid refined in v' down to 0.025 wherever neighbouring points differ in state; "
         "24 replicas of each of the three states; a v' step of 0.025 for the flux model.";
     s.flux_v_per_unit = 40;
     s.md_states.t_end = 1e5;
@@ -71,7 +71,10 @@ ReproduceScale reproduce_scale(const std::string& name) {
     s.md_grid.t_end = 1e5;
     s.md_grid.t_skip = 1e4;
     s.md_grid.replicas = 3;
-    s.md_grid.refine_v_step = 0.0125;  // resolves the OSC window (one column of the 0.05 grid before)
+    // Resolves the OSC window (one column of the 0.05 grid before) to 0.025: 2-3 columns at every phi_h.
+    // A round to 0.0125 would add >= 17 points (~3 core-hours) between neighbours whose 3-replica
+    // majorities differ; `granclock sweep --refine drive.v_prime:0.0125` runs it where wanted.
+    s.md_grid.refine_v_step = 0.025;
     // The oscillating point's replicas give the order statistics their step pairs: 24 replicas of 1e5
     // gave 117 (2026-12-21), above the 100 a reversal fraction needs to be known to +-0.1.
     s.md_states.replicas = 24;
