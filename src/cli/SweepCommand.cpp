@@ -122,6 +122,15 @@ void run_collect(const SweepOptions& o, const SweepPlan& plan, const std::vector
   if (res.rows == 0) throw std::runtime_error("nothing to collect: no run of the plan is complete in " + o.out_dir);
 }
 
+// "216 runs (72 points, 18 of them refined, x 3 replicas)": the runs a refinement added included.
+std::string runs_shape(const SweepPlan& plan, const std::vector<SweepRun>& runs) {
+  const std::size_t points = runs.size() / static_cast<std::size_t>(plan.replicas);
+  const std::size_t refined = points - std::min(points, point_count(plan));
+  return fmt::format("{} runs ({} points{} x {} replica{})", runs.size(), points,
+                     refined > 0 ? fmt::format(", {} of them refined,", refined) : std::string(), plan.replicas,
+                     plan.replicas == 1 ? "" : "s");
+}
+
 void run_status(const SweepPlan& plan, const std::vector<SweepRun>& runs, const RunStore& store) {
   int counts[3] = {0, 0, 0};
   std::vector<int> failed;
@@ -130,8 +139,8 @@ void run_status(const SweepPlan& plan, const std::vector<SweepRun>& runs, const 
     ++counts[static_cast<int>(st)];
     if (st == RunStatus::Failed) failed.push_back(static_cast<int>(i));
   }
-  fmt::print("{}: {} runs ({} points x {} replicas): {} complete, {} failed, {} pending\n", store.dir().string(),
-             runs.size(), point_count(plan), plan.replicas, counts[1], counts[2], counts[0]);
+  fmt::print("{}: {}: {} complete, {} failed, {} pending\n", store.dir().string(), runs_shape(plan, runs), counts[1],
+             counts[2], counts[0]);
   report_failures(plan, runs, store, failed);
 }
 
@@ -205,8 +214,7 @@ void run_refine(const SweepOptions& o, const SweepPlan& plan, const RunStore& st
   for (int round = 0;; ++round) {
     const auto runs = all_runs(plan, store);
     store.write_manifest(plan, runs);
-    fmt::print(stderr, "sweep: refine round {}: {} runs ({} points x {} replicas)\n", round, runs.size(),
-               runs.size() / static_cast<std::size_t>(plan.replicas), plan.replicas);
+    fmt::print(stderr, "sweep: refine round {}: {}\n", round, runs_shape(plan, runs));
     finish_local(plan, runs, store, run_local(plan, runs, store, lo));
     const auto fresh = refinement_points(runs, point_majorities(runs, store), spec);
     if (fresh.empty()) {
@@ -280,8 +288,8 @@ void run_sweep(const SweepOptions& o, const CLI::App& app) {
   }
   check_model(plan, app);
   store.write_manifest(plan, runs);
-  fmt::print(stderr, "sweep: {} runs ({} points x {} replicas) of '{}' in {} on {} worker(s)\n", runs.size(),
-             point_count(plan), plan.replicas, plan.model, store.dir().string(), lo.jobs);
+  fmt::print(stderr, "sweep: {} of '{}' in {} on {} worker(s)\n", runs_shape(plan, runs), plan.model,
+             store.dir().string(), lo.jobs);
   const auto r = run_local(plan, runs, store, lo);
   finish_local(plan, runs, store, r);
   fmt::print("all {} runs complete ({} now, {} before)\n", r.total, r.completed, r.complete_before);

@@ -280,6 +280,11 @@ t_skip = 10000.0
   for (const auto& d : fs::directory_iterator(out / "runs")) EXPECT_EQ(history_count(d.path(), "start"), 1) << d.path();
   ASSERT_EQ(run({"sweep", plan, "--out", out.string(), "--collect", "--no-plot"}, tmp).exit_status, 0);
   EXPECT_EQ(slurp(out / "phase_diagram.csv"), table);
+  // --status counts the refined points with the plan's.
+  const auto status = run({"sweep", plan, "--out", out.string(), "--status"}, tmp);
+  EXPECT_NE(status.output.find("4 runs (4 points, 2 of them refined, x 1 replica): 4 complete, 0 failed, 0 pending"),
+            std::string::npos)
+      << status.output;
   // Bad refinements name the option: exit status 2.
   const auto bad = run({"sweep", plan, "--out", out.string(), "--refine", "gas.phi_h:0.1"}, tmp);
   EXPECT_EQ(bad.exit_status, 2);
