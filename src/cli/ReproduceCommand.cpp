@@ -220,23 +220,26 @@ std::vector<report::RunResult> md_sweep(const fs::path& dir, const report::MdSwe
     lo.jobs = jobs;
     lo.redraw = ::isatty(STDERR_FILENO) != 0;
     lo.label = "reproduce: " + spec.name;
-    // With refine_v_step: rounds of bisection in v' where neighbouring majorities differ (sweep --refine).
-    for (int round = 0;; ++round) {
-      const auto r = sweep::run_local(plan, runs, store, lo);
+    const auto report_round = [&](const sweep::LocalResult& r) {
       if (r.signal) stopped(r.signal);
       if (r.failed > 0 || r.failed_before > 0) {
         fmt::print(stderr, "reproduce: {} run(s) of {} failed (see {}); the report shows the others\n",
                    r.failed + r.failed_before, spec.name, store.dir().string());
       }
-      if (spec.refine_v_step <= 0) break;
+    };
+    if (spec.refine_v_step <= 0) {
+      report_round(sweep::run_local(plan, runs, store, lo));
+    } else {
+      // Rounds of bisection in v' where neighbouring majorities differ (sweep --refine).
       const auto refine = sweep::parse_refine(fmt::format("drive.v_prime:{}", spec.refine_v_step), plan);
-      const auto fresh = sweep::refinement_points(runs, sweep::point_majorities(runs, store), refine);
-      if (fresh.empty()) break;
-      fmt::print(stderr, "reproduce: {}: refine round {}: {} new point(s) in v' (down to {:g})\n", spec.name, round + 1,
-                 fresh.size(), spec.refine_v_step);
-      sweep::add_refined_points(plan, store, fresh);
-      runs = sweep::all_runs(plan, store);
-      store.write_manifest(plan, runs);
+      runs = sweep::refine_locally(plan, store, refine, lo, [&](const sweep::RefineRound& r) {
+               report_round(r.result);
+               if (!r.fresh.empty()) {
+                 fmt::print(stderr, "reproduce: {}: refine round {}: {} new point(s) in v' (down to {:g})\n", spec.name,
+                            r.round + 1, r.fresh.size(), spec.refine_v_step);
+               }
+               return true;
+             }).runs;
     }
   }
   if (!o.export_dir.empty()) export_results(plan, store, fs::path(o.export_dir) / spec.name, spec.draws_first_replica);

@@ -211,20 +211,15 @@ void run_slurm(const SweepOptions& o, const SweepPlan& plan, const std::vector<S
 // STEP apart; each round's points are recorded before they run, so a stopped refinement resumes.
 void run_refine(const SweepOptions& o, const SweepPlan& plan, const RunStore& store, const LocalOptions& lo) {
   const RefineSpec spec = parse_refine(o.refine, plan);
-  for (int round = 0;; ++round) {
-    const auto runs = all_runs(plan, store);
-    store.write_manifest(plan, runs);
-    fmt::print(stderr, "sweep: refine round {}: {}\n", round, runs_shape(plan, runs));
-    finish_local(plan, runs, store, run_local(plan, runs, store, lo));
-    const auto fresh = refinement_points(runs, point_majorities(runs, store), spec);
-    if (fresh.empty()) {
-      fmt::print("refined along {} down to {:g}: {} points\n", plan.axes[static_cast<std::size_t>(spec.axis)].key,
-                 spec.step, runs.size() / static_cast<std::size_t>(plan.replicas));
-      run_collect(o, plan, runs, store);
-      return;
-    }
-    add_refined_points(plan, store, fresh);
-  }
+  const auto last = refine_locally(plan, store, spec, lo, [&](const RefineRound& r) {
+    finish_local(plan, r.runs, store, r.result);  // stops (throws) on failures and signals
+    fmt::print(stderr, "sweep: refine round {}: {} complete\n", r.round, runs_shape(plan, r.runs));
+    if (!r.fresh.empty()) fmt::print(stderr, "sweep: refine round {}: {} new point(s)\n", r.round + 1, r.fresh.size());
+    return true;
+  });
+  fmt::print("refined along {} down to {:g}: {} points\n", plan.axes[static_cast<std::size_t>(spec.axis)].key,
+             spec.step, last.runs.size() / static_cast<std::size_t>(plan.replicas));
+  run_collect(o, plan, last.runs, store);
 }
 
 // --import SRC / --export DST: complete runs copied between two directories of the same plan.

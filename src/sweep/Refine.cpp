@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "analysis/Ensemble.hpp"
@@ -164,6 +165,21 @@ void add_refined_points(const SweepPlan& plan, const RunStore& store,
   }
   fs::create_directories(store.dir());
   write_file_atomic(file, text);
+}
+
+RefineRound refine_locally(const SweepPlan& plan, const RunStore& store, const RefineSpec& spec, LocalOptions options,
+                           const std::function<bool(const RefineRound&)>& after_round) {
+  options.busy_grace_s = std::numeric_limits<double>::infinity();
+  for (int round = 0;; ++round) {
+    RefineRound r;
+    r.round = round;
+    r.runs = all_runs(plan, store);
+    store.write_manifest(plan, r.runs);
+    r.result = run_local(plan, r.runs, store, options);
+    if (r.result.signal == 0) r.fresh = refinement_points(r.runs, point_majorities(r.runs, store), spec);
+    if (!after_round(r) || r.fresh.empty()) return r;
+    add_refined_points(plan, store, r.fresh);
+  }
 }
 
 }  // namespace granclock::sweep

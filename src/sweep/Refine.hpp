@@ -4,10 +4,12 @@
 // STEP apart. Refined points are runs like any other (ids and seeds from their configuration), so
 // a refinement resumes like a sweep; their values are kept in DIR/refined_points.csv, which
 // --collect, --status and --slurm read too.
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "sweep/LocalRunner.hpp"
 #include "sweep/Plan.hpp"
 #include "sweep/RunStore.hpp"
 
@@ -42,5 +44,21 @@ struct RefineSpec {
 // Appends points to DIR/refined_points.csv (written atomically).
 void add_refined_points(const SweepPlan& plan, const RunStore& store,
                         const std::vector<std::vector<ConfigValue>>& points);
+
+// One round of refine_locally: its runs and how they went, and the points it adds for the next.
+struct RefineRound {
+  int round = 0;
+  std::vector<SweepRun> runs;
+  LocalResult result;
+  std::vector<std::vector<ConfigValue>> fresh;  // empty: the refinement is done
+};
+
+// Runs every run of the plan (refined points included) locally, then adds the refinement points
+// and runs them, round after round, until a round adds none. Runs another process holds are
+// waited for, however long (their states decide the next round; a claim dies with its process).
+// after_round sees each round before its points are added; returning false stops. Returns the
+// last round.
+RefineRound refine_locally(const SweepPlan& plan, const RunStore& store, const RefineSpec& spec, LocalOptions options,
+                           const std::function<bool(const RefineRound&)>& after_round);
 
 }  // namespace granclock::sweep

@@ -4,6 +4,9 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
+#include <thread>
+
 #include "sweep/Refine.hpp"
 #include "sweep/RunStore.hpp"
 #include "sweep_test_util.hpp"
@@ -107,4 +110,51 @@ TEST(SweepRefine, RefinedPointsAreRunsThatALaterCallFindsAgain) {
   // Another plan's file is refused, not silently misread.
   const auto other = parse_plan("[sweep]\nmodel = \"flux\"\naxes.drive.v_prime = [0.6]\n", "o.toml");
   EXPECT_THROW((void)all_runs(other, store), std::runtime_error);
+}
+
+TEST(SweepRefine, RoundsRunUntilNoBoundaryIsWiderThanTheStepAndWaitForRunsOthersHold) {
+  TempDir tmp;
+  // A fake model: ASY below v' = 0.75, HOM above (the command reads the run's config.toml).
+  const std::string script =
+      "v=$(awk -F' = ' '/^v_prime/{print $2}' \"$2\"); "
+      "s=$(awk -v v=\"$v\" 'BEGIN{print (v < 0.75) ? \"ASY\" : \"HOM\"}'); "
+      "printf '{\"state\": \"%s\"}' \"$s\" > \"$1/summary.json\"";
+  const auto plan = parse_plan("[sweep]\nmodel = \"fake\"\ncommand = [\"sh\", \"-c\", '''" + script +
+                                   "''', \"sh\", \"{out}\", \"{config}\"]\naxes.drive.v_prime = [0.6, 1.0]\n",
+                               "fake.toml");
+  const RunStore store(tmp.path());
+  const auto first = all_runs(plan, store);
+  ASSERT_EQ(first.size(), 2u);
+  // Another process works on the run at 0.6 for a while: its state decides the first round, so the
+  // refinement waits for it (here the claim is then released, and this call runs it itself).
+  auto other = RunClaim::try_claim(store.run_dir(first[0]));
+  ASSERT_TRUE(other.held());
+  std::thread release([&other] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    other = RunClaim();
+  });
+  LocalOptions lo;
+  lo.jobs = 2;
+  lo.progress = nullptr;
+  lo.exe = "/bin/false";  // not used by the fake command
+  lo.busy_grace_s = 0.1;  // what a plain sweep would wait; a refinement waits however long it takes
+  std::vector<std::size_t> fresh_per_round;
+  const auto spec = parse_refine("drive.v_prime:0.1", plan);
+  const auto last = refine_locally(plan, store, spec, lo, [&](const RefineRound& r) {
+    EXPECT_TRUE(r.result.all_complete()) << "round " << r.round;
+    fresh_per_round.push_back(r.fresh.size());
+    return true;
+  });
+  release.join();
+  // 0.6 | 1.0 -> 0.8 (HOM) -> 0.7 (ASY); 0.7 | 0.8 is not wider than 0.1.
+  EXPECT_EQ(fresh_per_round, (std::vector<std::size_t>{1, 1, 0}));
+  EXPECT_EQ(last.round, 2);
+  ASSERT_EQ(last.runs.size(), 4u);
+  for (const auto& r : last.runs) EXPECT_EQ(store.status(r), RunStatus::Complete) << r.id;
+  const auto refined = refined_points(plan, store);
+  ASSERT_EQ(refined.size(), 2u);
+  EXPECT_DOUBLE_EQ(std::get<double>(refined[0][0]), 0.8);
+  EXPECT_DOUBLE_EQ(std::get<double>(refined[1][0]), 0.7);
+  // after_round's false ends the refinement with that round.
+  EXPECT_EQ(refine_locally(plan, store, spec, lo, [](const RefineRound&) { return false; }).round, 0);
 }
