@@ -218,16 +218,23 @@ void LocalSweep::print(const std::string& text) {
   line_open_ = false;
 }
 
+// Runs another worker holds count as complete once their marker is there, so that two workers on
+// one directory show the same count.
 std::string LocalSweep::progress_line() const {
   const double elapsed = std::chrono::duration<double>(Clock::now() - t0_).count();
-  const int done = res_.complete_before + res_.completed;
+  int done_elsewhere = 0;
+  for (const auto& d : deferred_) done_elsewhere += store_.status(runs_[d.position]) == RunStatus::Complete ? 1 : 0;
+  const int elsewhere = static_cast<int>(deferred_.size()) - done_elsewhere;
+  const int done = res_.complete_before + res_.completed + done_elsewhere;
   const int left = res_.total - done - res_.failed - res_.failed_before - res_.busy;  // running included
   std::string eta = "--";
   if (finished_now_ > 0 && left > 0) eta = duration_text(elapsed / finished_now_ * left);
   if (left == 0) eta = "0:00:00";
-  return fmt::format("{}: {}/{} complete, {} running, {} failed, {} to do | {} elapsed, ETA {}", opt_.label, done,
-                     res_.total, running_.size(), res_.failed + res_.failed_before,
-                     left - static_cast<int>(running_.size()), duration_text(elapsed), eta);
+  return fmt::format("{}: {}/{} complete, {} running{}, {} failed, {} to do | {} elapsed, ETA {}", opt_.label, done,
+                     res_.total, running_.size(),
+                     elsewhere > 0 ? fmt::format(" (and {} with another worker)", elsewhere) : std::string(),
+                     res_.failed + res_.failed_before, left - static_cast<int>(running_.size()) - elsewhere,
+                     duration_text(elapsed), eta);
 }
 
 void LocalSweep::show_progress(bool force) {
@@ -375,6 +382,10 @@ void LocalSweep::fill_slots() {
     if (it == deferred_.end()) break;
     Deferred d = *it;
     deferred_.erase(it);
+    if (store_.status(runs_[d.position]) == RunStatus::Complete) {  // the other worker finished it
+      ++res_.complete_before;
+      continue;
+    }
     if (launch(d.position)) continue;
     const bool give_up = running_.empty() && queue_.empty() &&
                          std::chrono::duration<double>(now - d.first_busy).count() > opt_.busy_grace_s;

@@ -201,6 +201,44 @@ TEST(SweepResume, RunsClaimedByAnotherProcessAreLeftToIt) {
   EXPECT_EQ(run_local(plan, runs, store, quiet()).completed, 1);
 }
 
+TEST(SweepResume, ARunAnotherWorkerCompletesCountsAsCompleteWhileItStillHoldsTheClaim) {
+  TempDir tmp;
+  const auto plan = fake_plan();
+  const auto runs = expand_plan(plan);
+  const RunStore store(tmp.path());
+  auto other = RunClaim::try_claim(store.run_dir(runs[4]));
+  ASSERT_TRUE(other.held());
+  // The other worker marks run 4 complete after a second and keeps its claim (it is still tidying
+  // up): this sweep counts the run as complete and ends, instead of waiting for the claim.
+  std::thread worker([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+    const auto d = store.run_dir(runs[4]);
+    prepare_attempt(d, runs[4]);
+    write_text(d / "out" / "summary.json", R"({"state": "OSC"})");
+    mark_complete(d, runs[4], {{"wall_seconds", 1.0}});
+  });
+  std::FILE* log = std::tmpfile();
+  ASSERT_NE(log, nullptr);
+  auto o = quiet();
+  o.progress = log;
+  o.redraw = true;      // a progress line every 250 ms
+  o.busy_grace_s = 60;  // longer than the test may take
+  const auto r = run_local(plan, runs, store, o);
+  worker.join();
+  EXPECT_TRUE(r.all_complete());
+  EXPECT_EQ(r.completed, 5);
+  EXPECT_EQ(r.complete_before, 1);
+  EXPECT_EQ(r.busy, 0);
+  std::rewind(log);
+  std::string text;
+  for (int c = 0; (c = std::fgetc(log)) != EOF;) text += static_cast<char>(c);
+  std::fclose(log);
+  // While it waited, the progress line said where the last run was.
+  EXPECT_NE(text.find("5/6 complete, 0 running (and 1 with another worker), 0 failed, 0 to do"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("6/6 complete, 0 running, 0 failed, 0 to do"), std::string::npos) << text;
+}
+
 TEST(SweepResume, TheClaimLivesAsLongAsTheRunsProcesses) {
   TempDir tmp;
   // The command leaves a process behind (as a shell script that forgot to wait might): until it
