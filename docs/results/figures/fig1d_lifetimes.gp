@@ -11,6 +11,7 @@ set xlabel "driving velocity v'"
 set ylabel 'heavy fraction {/Symbol F}_h'
 set title "MD: mean cluster lifetime over all replicas" noenhanced
 set key outside below center horizontal
+set bmargin 7
 set logscale cb
 set format cb '%g'
 set cblabel 'mean cluster lifetime (units of sqrt(r/g))' noenhanced
@@ -30,6 +31,7 @@ set xlabel "driving velocity v'"
 set ylabel 'heavy fraction {/Symbol F}_h'
 set title "MD: mean cluster lifetime over all replicas" noenhanced
 set key outside below center horizontal
+set bmargin 7
 set logscale cb
 set format cb '%g'
 set cblabel 'mean cluster lifetime (units of sqrt(r/g))' noenhanced
