@@ -398,9 +398,12 @@ void reproduce(const ReproduceOptions& o) {
     fmt::print(stderr, "reproduce: flux model with T x {:.3f} (measured in the MD run at {})\n", ratio, r.label);
     flux_scan(base, {0.2}, vs, static_cast<unsigned>(jobs), d.flux_points_T_md, no_stability, ratio);
   }
-  stage(4, fmt::format("MD phase diagram: {} x {} points, {} run(s) each, t = {:g} (Fig. 1d): {}",
-                       scale.md_grid.v_prime.size(), scale.md_grid.phi_h.size(), scale.md_grid.replicas,
-                       scale.md_grid.t_end, how));
+  stage(4, fmt::format("MD phase diagram: {} x {} points{}, {} run(s) each, t = {:g} (Fig. 1d): {}",
+                       scale.md_grid.v_prime.size(), scale.md_grid.phi_h.size(),
+                       scale.md_grid.refine_v_step > 0
+                           ? fmt::format(" refined in v' down to {:g}", scale.md_grid.refine_v_step)
+                           : std::string(),
+                       scale.md_grid.replicas, scale.md_grid.t_end, how));
   d.md_grid = md_sweep(dir, scale.md_grid, o, jobs);
   if (o.slurm) d.md_note = "the MD runs were submitted to Slurm; run the same command again when they have finished";
   if (o.no_run) d.md_note = "drawn with --no-run from the runs complete at that time";

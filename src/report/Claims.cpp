@@ -103,8 +103,11 @@ ClaimResult three_states(const std::vector<StatePoint>& points) {
   }
   std::string found;
   for (const char* s : {"ASY", "HOM", "OSC"}) {
+    auto& v_of_state = seen[s];  // ascending, each v' once (the states sweep and the grid share some)
+    std::sort(v_of_state.begin(), v_of_state.end());
+    v_of_state.erase(std::unique(v_of_state.begin(), v_of_state.end()), v_of_state.end());
     std::string vs;
-    for (double v : seen[s]) vs += (vs.empty() ? "" : ", ") + fmt::format("{:g}", v);
+    for (double v : v_of_state) vs += (vs.empty() ? "" : ", ") + fmt::format("{:g}", v);
     found += fmt::format("{}{} at v' = {}", found.empty() ? "" : "; ", s, vs.empty() ? "none" : vs);
   }
   found += fmt::format(" ({}; {} pending or undecided)", power_text(points), open);

@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
+#include <tuple>
+#include <utility>
 
 #include "io/ConfigFile.hpp"
 #include "io/Plot.hpp"
@@ -134,7 +137,7 @@ FigureFiles phase_diagrams_figure(const fs::path& report_dir, const std::string&
                                   const std::string& flux_title) {
   const std::string data = stem + ".csv";
   std::string csv = "model,v_prime,phi_h,state\n";
-  double vmin = 0.3, vmax = 1.5;
+  double vmin = std::numeric_limits<double>::infinity(), vmax = -vmin;  // the points' v' range
   for (const auto* set : {&md, &flux, &stability}) {
     const char* model = set == &md ? "md" : set == &flux ? "flux" : "stability";
     for (const auto& p : *set) {
@@ -143,6 +146,7 @@ FigureFiles phase_diagrams_figure(const fs::path& report_dir, const std::string&
       vmax = std::max(vmax, p.v_prime);
     }
   }
+  if (vmin > vmax) std::tie(vmin, vmax) = std::pair(0.3, 1.5);  // no point: the paper's range
   fs::create_directories(report_dir / kFigureDir);
   write_file_atomic(report_dir / kFigureDir / data, csv);
   const std::string axes = fmt::format(
@@ -180,7 +184,7 @@ FigureFiles lifetime_figure(const fs::path& report_dir, const std::string& stem,
   std::string csv = "v_prime,phi_h,lifetime,lifetime_lo,lifetime_hi,complete,censored,run_length,beyond_run,shown\n";
   const auto num = [](double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string("NaN"); };
   bool any_life = false, any_beyond = false, any_none = false;
-  double vmin = 0.3, vmax = 1.5;
+  double vmin = std::numeric_limits<double>::infinity(), vmax = -vmin;  // the points' v' range
   for (const auto& p : points) {
     const auto& e = p.ensemble;
     csv += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", p.v_prime, p.phi_h, num(e.lifetime.mean),
@@ -192,6 +196,7 @@ FigureFiles lifetime_figure(const fs::path& report_dir, const std::string& stem,
     vmin = std::min(vmin, p.v_prime);
     vmax = std::max(vmax, p.v_prime);
   }
+  if (vmin > vmax) std::tie(vmin, vmax) = std::pair(0.3, 1.5);  // no point: the paper's range
   fs::create_directories(report_dir / kFigureDir);
   write_file_atomic(report_dir / kFigureDir / data, csv);
   std::string body = fmt::format(
