@@ -5,7 +5,7 @@ set terminal pngcairo size 900,640 font 'Sans,11'
 set output 'fig1d_lifetimes.png'
 set datafile separator ','
 set grid
-set xrange [0.25:1.55]
+set xrange [0.45:1.05]
 set yrange [0.03:0.67]
 set xlabel "driving velocity v'"
 set ylabel 'heavy fraction {/Symbol F}_h'
@@ -25,7 +25,7 @@ set terminal svg size 900,640 font 'Sans,11' background rgb 'white'
 set output 'fig1d_lifetimes.svg'
 set datafile separator ','
 set grid
-set xrange [0.25:1.55]
+set xrange [0.45:1.05]
 set yrange [0.03:0.67]
 set xlabel "driving velocity v'"
 set ylabel 'heavy fraction {/Symbol F}_h'

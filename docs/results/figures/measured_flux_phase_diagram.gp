@@ -4,7 +4,7 @@ set terminal pngcairo size 1400,660 font 'Sans,11'
 set output 'measured_flux_phase_diagram.png'
 set datafile separator ','
 set grid
-set xrange [0.25:1.55]
+set xrange [0.45:1.05]
 set yrange [0.03:0.67]
 set xlabel "driving velocity v'"
 set ylabel 'heavy fraction {/Symbol F}_h'
@@ -34,7 +34,7 @@ set terminal svg size 1400,660 font 'Sans,11' background rgb 'white'
 set output 'measured_flux_phase_diagram.svg'
 set datafile separator ','
 set grid
-set xrange [0.25:1.55]
+set xrange [0.45:1.05]
 set yrange [0.03:0.67]
 set xlabel "driving velocity v'"
 set ylabel 'heavy fraction {/Symbol F}_h'
