@@ -217,8 +217,8 @@ void run_refine(const SweepOptions& o, const SweepPlan& plan, const RunStore& st
     if (!r.fresh.empty()) fmt::print(stderr, "sweep: refine round {}: {} new point(s)\n", r.round + 1, r.fresh.size());
     return true;
   });
-  fmt::print("refined along {} down to {:g}: {} points\n", plan.axes[static_cast<std::size_t>(spec.axis)].key,
-             spec.step, last.runs.size() / static_cast<std::size_t>(plan.replicas));
+  fmt::print("refined along {} down to {:g}: {}\n", plan.axes[static_cast<std::size_t>(spec.axis)].key, spec.step,
+             runs_shape(plan, last.runs));
   run_collect(o, plan, last.runs, store);
 }
 

@@ -218,14 +218,12 @@ void LocalSweep::print(const std::string& text) {
   line_open_ = false;
 }
 
-// Runs another worker holds count as complete once their marker is there, so that two workers on
-// one directory show the same count.
+// Runs another worker holds are shown as its; fill_slots counts each as complete within half a
+// second of its marker, so that two workers on one directory show the same count.
 std::string LocalSweep::progress_line() const {
   const double elapsed = std::chrono::duration<double>(Clock::now() - t0_).count();
-  int done_elsewhere = 0;
-  for (const auto& d : deferred_) done_elsewhere += store_.status(runs_[d.position]) == RunStatus::Complete ? 1 : 0;
-  const int elsewhere = static_cast<int>(deferred_.size()) - done_elsewhere;
-  const int done = res_.complete_before + res_.completed + done_elsewhere;
+  const int elsewhere = static_cast<int>(deferred_.size());
+  const int done = res_.complete_before + res_.completed;
   const int left = res_.total - done - res_.failed - res_.failed_before - res_.busy;  // running included
   std::string eta = "--";
   if (finished_now_ > 0 && left > 0) eta = duration_text(elapsed / finished_now_ * left);
