@@ -58,7 +58,8 @@ EnsemblePoint summarise_ensemble(const std::vector<ReplicaResult>& replicas) {
   e.significant = e.replicas > 0 && e.majority != "undecided" && wilson_interval(e.majority_runs, e.replicas).lo > 0.5;
   e.lifetime = exponential_lifetime(complete, censored);
   const bool any_cluster = !complete.empty() || !censored.empty();
-  e.lifetime_beyond_run = any_cluster && (e.lifetime.completed == 0 || e.lifetime.ci.lo > e.run_length);
+  e.lifetime_is_bound = any_cluster && e.lifetime.completed == 0;
+  e.lifetime_beyond_run = any_cluster && e.lifetime.ci.lo > e.run_length;
   return e;
 }
 

@@ -38,8 +38,10 @@ struct EnsemblePoint {
   bool significant = false;   // the majority's share has its 95 % interval above 1/2
   LifetimeEstimate lifetime;  // exponential MLE over all replicas' episodes
   double run_length = 0;      // the mean analysed duration of a replica
-  // "ASY" here only says that no change was seen: no episode ended, or the lifetime's lower
-  // bound exceeds the run length.
+  // No cluster ended (there were clusters): the lifetime is only its lower bound.
+  bool lifetime_is_bound = false;
+  // The lifetime's 95 % lower bound exceeds the run length: "ASY" here only says that no change
+  // was seen. A late cluster cut by the run's end leaves a bound shorter than a run: not beyond.
   bool lifetime_beyond_run = false;
 };
 

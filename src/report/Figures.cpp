@@ -181,17 +181,20 @@ FigureFiles phase_diagrams_figure(const fs::path& report_dir, const std::string&
 FigureFiles lifetime_figure(const fs::path& report_dir, const std::string& stem,
                             const std::vector<LifetimePoint>& points, const std::string& title) {
   const std::string data = stem + ".csv";
-  std::string csv = "v_prime,phi_h,lifetime,lifetime_lo,lifetime_hi,complete,censored,run_length,beyond_run,shown\n";
+  std::string csv =
+      "v_prime,phi_h,lifetime,lifetime_lo,lifetime_hi,complete,censored,run_length,beyond_run,shown,bound\n";
   const auto num = [](double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string("NaN"); };
-  bool any_life = false, any_beyond = false, any_none = false;
+  bool any_life = false, any_beyond = false, any_bound = false, any_none = false;
   double vmin = std::numeric_limits<double>::infinity(), vmax = -vmin;  // the points' v' range
   for (const auto& p : points) {
     const auto& e = p.ensemble;
-    csv += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", p.v_prime, p.phi_h, num(e.lifetime.mean),
+    csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", p.v_prime, p.phi_h, num(e.lifetime.mean),
                        num(e.lifetime.ci.lo), num(e.lifetime.ci.hi), e.lifetime.completed, e.lifetime.censored,
-                       e.run_length, e.lifetime_beyond_run ? 1 : 0, num(analysis::shown_lifetime(e)));
+                       e.run_length, e.lifetime_beyond_run ? 1 : 0, num(analysis::shown_lifetime(e)),
+                       e.lifetime_is_bound ? 1 : 0);
     any_life = any_life || std::isfinite(analysis::shown_lifetime(e));
     any_beyond = any_beyond || e.lifetime_beyond_run;
+    any_bound = any_bound || (e.lifetime_is_bound && !e.lifetime_beyond_run);
     any_none = any_none || e.lifetime.completed + e.lifetime.censored == 0;
     vmin = std::min(vmin, p.v_prime);
     vmax = std::max(vmax, p.v_prime);
@@ -209,7 +212,8 @@ FigureFiles lifetime_figure(const fs::path& report_dir, const std::string& stem,
       vmin - 0.05, vmax + 0.05, gnuplot_quoted(title));
   std::string plots;
   const auto add = [&](const std::string& p) { plots += (plots.empty() ? "plot " : ", \\\n     ") + p; };
-  // Colour: the estimate, or its lower bound where no cluster ended (those also get a triangle).
+  // Colour: the estimate, or its lower bound where no cluster ended. A triangle where that bound
+  // exceeds the run, a circle where it does not (a late cluster cut by the run's end).
   if (any_life) {
     add(fmt::format("'{}' skip 1 using ($10 == $10 ? $1 : NaN):2:10 with points pt 5 ps 3 lc palette title 'lifetime'",
                     data));
@@ -218,6 +222,12 @@ FigureFiles lifetime_figure(const fs::path& report_dir, const std::string& stem,
     add(
         fmt::format("'{}' skip 1 using ($9 == 1 ? $1 : NaN):2 with points pt 8 ps 2.5 lw 2 lc rgb 'black' "
                     "title 'exceeds the run: no change seen'",
+                    data));
+  }
+  if (any_bound) {
+    add(
+        fmt::format("'{}' skip 1 using ($11 == 1 && $9 == 0 ? $1 : NaN):2 with points pt 6 ps 2.5 lw 2 lc rgb "
+                    "'black' title 'no cluster ended: colour is a lower bound'",
                     data));
   }
   if (any_none) {
@@ -238,7 +248,9 @@ FigureFiles lifetime_figure(const fs::path& report_dir, const std::string& stem,
 std::string lifetime_text(const analysis::EnsemblePoint& e) {
   const auto& l = e.lifetime;
   if (l.completed + l.censored == 0) return "no cluster";
-  if (l.completed == 0) return fmt::format("> {:.3g} (no cluster ended; {} censored)", l.ci.lo, l.censored);
+  if (l.completed == 0)
+    return fmt::format("> {:.3g} (no cluster ended; {} censored){}", l.ci.lo, l.censored,
+                       e.lifetime_beyond_run ? ": beyond the run" : "");
   return fmt::format("{:.3g} [{:.3g}, {:.3g}] ({} ended, {} censored){}", l.mean, l.ci.lo, l.ci.hi, l.completed,
                      l.censored, e.lifetime_beyond_run ? ": beyond the run" : "");
 }

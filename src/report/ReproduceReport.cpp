@@ -797,9 +797,9 @@ void fig1d_section(Document& doc, const fs::path& dir, const ReproduceData& d) {
              "Fig. 1(d), second panel. The mean lifetime of the MD's clusters (from the first sample above f_c to the "
              "first below f_dissolve), estimated per point from the clusters of all its replicas: the exponential "
              "maximum-likelihood estimate with the clusters cut by the start or end of a run as censored (colour; "
-             "where no cluster ended, its 95 % lower bound). A triangle marks a point where the lifetime exceeds a "
-             "run (no cluster ended, or the 95 % lower bound is longer than a run): there \"ASY\" only says that no "
-             "change was seen.");
+             "where no cluster ended, its 95 % lower bound). A triangle marks a point where that lower bound is longer "
+             "than a run: there \"ASY\" only says that no change was seen. A circle marks a point where no cluster "
+             "ended but the bound is shorter than a run (a cluster that formed late and was cut by the run's end).");
   ensemble_table(doc, ensembles);
   undecided_section(doc, d);
 }

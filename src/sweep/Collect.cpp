@@ -160,16 +160,17 @@ std::string states_table(const SweepPlan& plan, const std::vector<PointSummary>&
   t += ",x,y,state,votes,replicas_complete,significant";
   for (const auto& name : analysis::state_names()) t += fmt::format(",n_{0},frac_{0},lo_{0},hi_{0}", name);
   t += ",lifetime,lifetime_lo,lifetime_hi,lifetimes_complete,lifetimes_censored,run_length,lifetime_beyond_run,"
-       "lifetime_shown\n";
+       "lifetime_shown,lifetime_is_bound\n";
   for (const auto& p : points) {
     const auto& e = p.ensemble;
     t += std::to_string(p.first->point);
     for (const auto& v : p.first->axis_values) t.append(",").append(csv_field(value_text(v)));
     t += fmt::format(",{},{},{},{},{},{}", p.x, p.y, e.majority, e.majority_runs, e.replicas, e.significant ? 1 : 0);
     for (const auto& sh : e.shares) t += fmt::format(",{},{},{},{}", sh.runs, sh.fraction, sh.ci.lo, sh.ci.hi);
-    t += fmt::format(",{},{},{},{},{},{},{},{}\n", number_or_empty(e.lifetime.mean), number_or_empty(e.lifetime.ci.lo),
-                     number_or_empty(e.lifetime.ci.hi), e.lifetime.completed, e.lifetime.censored, e.run_length,
-                     e.lifetime_beyond_run ? 1 : 0, number_or_empty(analysis::shown_lifetime(e)));
+    t += fmt::format(",{},{},{},{},{},{},{},{},{}\n", number_or_empty(e.lifetime.mean),
+                     number_or_empty(e.lifetime.ci.lo), number_or_empty(e.lifetime.ci.hi), e.lifetime.completed,
+                     e.lifetime.censored, e.run_length, e.lifetime_beyond_run ? 1 : 0,
+                     number_or_empty(analysis::shown_lifetime(e)), e.lifetime_is_bound ? 1 : 0);
   }
   return t;
 }
@@ -258,15 +259,16 @@ std::string pies_body(const SweepPlan& plan, const Layout& l, const std::vector<
 }
 
 // The second panel: the mean cluster lifetime (exponential MLE over all replicas' episodes) on a
-// log colour scale; a triangle where it exceeds the run (no cluster ended, or its lower bound is
-// longer than a run), a cross where no replica had a cluster.
+// log colour scale (where no cluster ended, its lower bound); a triangle where the lower bound is
+// longer than a run, a circle where no cluster ended but the bound is shorter (a late cluster cut by
+// the run's end), a cross where no replica had a cluster.
 std::string lifetime_body(const SweepPlan& plan, const Layout& l, const std::vector<PointSummary>& points) {
   std::string body = common_header(plan, l, "mean cluster lifetime (censored exponential MLE over all replicas)");
   body +=
       "set logscale cb\nset cblabel 'mean cluster lifetime, units of sqrt(r/g)' noenhanced\nset format cb '%g'\n"
       "set palette defined (0 '#fde725', 1 '#21918c', 2 '#440154')\n";
   // Columns of states_table(): point, axes..., x, y, state, votes, replicas, significant, 4 per state,
-  // then lifetime, lo, hi, complete, censored, run_length, beyond.
+  // then lifetime, lo, hi, complete, censored, run_length, beyond, shown, bound.
   const int x = static_cast<int>(plan.axes.size()) + 2;
   const int life = x + 6 + 4 * static_cast<int>(analysis::state_names().size());
   std::string plots;
@@ -276,10 +278,13 @@ std::string lifetime_body(const SweepPlan& plan, const Layout& l, const std::vec
   });
   const bool any_beyond =
       std::any_of(points.begin(), points.end(), [](const PointSummary& p) { return p.ensemble.lifetime_beyond_run; });
+  const bool any_bound = std::any_of(points.begin(), points.end(), [](const PointSummary& p) {
+    return p.ensemble.lifetime_is_bound && !p.ensemble.lifetime_beyond_run;
+  });
   const bool any_none = std::any_of(points.begin(), points.end(), [](const PointSummary& p) {
     return p.ensemble.lifetime.completed + p.ensemble.lifetime.censored == 0;
   });
-  // Colour: the estimate, or its lower bound where no cluster ended (those also get a triangle).
+  // Colour: the estimate, or its lower bound where no cluster ended.
   if (any_life) {
     add(
         fmt::format("'{}' skip 1 using (valid({}) ? ${} : NaN):{}:{} with points pt 5 ps 5 lc palette title "
@@ -291,6 +296,12 @@ std::string lifetime_body(const SweepPlan& plan, const Layout& l, const std::vec
         fmt::format("'{}' skip 1 using (${} == 1 ? ${} : NaN):{} with points pt 8 ps 3 lw 2 lc rgb 'black' "
                     "title 'exceeds the run: no change seen'",
                     kStatesFile, life + 6, x, x + 1));
+  }
+  if (any_bound) {
+    add(
+        fmt::format("'{}' skip 1 using (${} == 1 && ${} == 0 ? ${} : NaN):{} with points pt 6 ps 3 lw 2 lc rgb "
+                    "'black' title 'no cluster ended: colour is a lower bound'",
+                    kStatesFile, life + 8, life + 6, x, x + 1));
   }
   if (any_none) {
     add(

@@ -63,18 +63,34 @@ TEST(Ensemble, LifetimesPoolAllReplicasAndSayWhenTheyExceedTheRun) {
   EXPECT_DOUBLE_EQ(e.lifetime.mean, 80.0 / 3);
   EXPECT_DOUBLE_EQ(e.run_length, 100);
   EXPECT_FALSE(e.lifetime_beyond_run);
-  // Clusters that never ended: the estimate is a lower bound, and "ASY" only means no change seen.
-  const auto still = summarise_ensemble(replicas({"ASY", "ASY"}, 1e4));
+  EXPECT_FALSE(e.lifetime_is_bound);
+  // Clusters that never ended: the estimate is a lower bound, 2T / chi2_0.95(2) = T / 2.996. Three
+  // full-run clusters bound it above a run (3e4 / 2.996 > 1e4): "ASY" only means no change seen.
+  const auto still = summarise_ensemble(replicas({"ASY", "ASY", "ASY"}, 1e4));
   EXPECT_TRUE(std::isnan(still.lifetime.mean));
+  EXPECT_TRUE(still.lifetime_is_bound);
+  EXPECT_GT(still.lifetime.ci.lo, 1e4);
   EXPECT_TRUE(still.lifetime_beyond_run);
+  // Two are not enough at 95 % (2e4 / 2.996 < 1e4): a bound, but not beyond the run.
+  const auto two = summarise_ensemble(replicas({"ASY", "ASY"}, 1e4));
+  EXPECT_TRUE(two.lifetime_is_bound);
+  EXPECT_LT(two.lifetime.ci.lo, 1e4);
+  EXPECT_FALSE(two.lifetime_beyond_run);
+  // A cluster that formed late and was cut by the run's end: a short bound, nothing beyond the run.
+  const auto late = summarise_ensemble({{"HOM", {}, {}, 1e4}, {"ASY", {}, {500}, 1e4}, {"HOM", {}, {}, 1e4}});
+  EXPECT_TRUE(late.lifetime_is_bound);
+  EXPECT_NEAR(late.lifetime.ci.lo, 1000 / 5.991464547107979, 1e-9);  // chi2_0.95(2) = 5.9915
+  EXPECT_FALSE(late.lifetime_beyond_run);
   // One ending seen, but the lower bound exceeds a run: also beyond.
   const auto slow = summarise_ensemble({{"SLOW", {9000}, {9e4, 9e4, 9e4}, 1e4}});
   EXPECT_GT(slow.lifetime.ci.lo, 1e4);
   EXPECT_TRUE(slow.lifetime_beyond_run);
+  EXPECT_FALSE(slow.lifetime_is_bound);
   // No cluster at all (HOM): no lifetime, and nothing beyond the run.
   const auto hom = summarise_ensemble({{"HOM", {}, {}, 100}});
   EXPECT_EQ(hom.lifetime.completed + hom.lifetime.censored, 0);
   EXPECT_FALSE(hom.lifetime_beyond_run);
+  EXPECT_FALSE(hom.lifetime_is_bound);
 }
 
 // The flux model's seeds have no summary.json: their result comes from the cluster analysis itself,

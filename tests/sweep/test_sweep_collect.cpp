@@ -161,11 +161,13 @@ TEST(SweepCollect, SharesCarryWilsonIntervalsAndOnlyANearUnanimousMajorityIsSign
   // saw 10 complete lifetimes, total exposure 5 * 45 = 225: mean 22.5.
   EXPECT_EQ(asy.at("lifetime"), "");
   EXPECT_EQ(asy.at("lifetime_beyond_run"), "1");
+  EXPECT_EQ(asy.at("lifetime_is_bound"), "1");
   EXPECT_NEAR(std::stod(asy.at("lifetime_lo")), 500 / 2.995732273553991, 1e-9);  // 2T / chi2_0.95(2)
   EXPECT_DOUBLE_EQ(std::stod(osc.at("lifetime")), 22.5);
   EXPECT_EQ(osc.at("lifetimes_complete"), "10");
   EXPECT_EQ(osc.at("lifetimes_censored"), "5");
   EXPECT_EQ(osc.at("lifetime_beyond_run"), "0");
+  EXPECT_EQ(osc.at("lifetime_is_bound"), "0");
   EXPECT_LT(std::stod(osc.at("lifetime_lo")), 22.5);
   EXPECT_GT(std::stod(osc.at("lifetime_hi")), 22.5);
   // The pies: wedges summing to a full turn per point, and the significant one ringed.
