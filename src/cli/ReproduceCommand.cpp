@@ -11,6 +11,7 @@
 #include <cmath>
 #include <ctime>
 #include <fstream>
+#include <mutex>
 #include <thread>
 
 #include "cli/Commands.hpp"
@@ -59,6 +60,38 @@ void stage(int k, const std::string& what) {
   std::fflush(stderr);
 }
 
+// "reproduce: WHAT d/n points | elapsed, ETA" on stderr while worker threads compute independent
+// points (tick() is called from them): one updating line on a terminal, every 250 ms, else a line
+// every 15 s; finish() prints "reproduce: WHAT n points in T".
+class PointProgress {
+ public:
+  explicit PointProgress(std::string what) : what_(std::move(what)) {}
+  void tick(std::size_t done, std::size_t total) {
+    const std::lock_guard lock(mutex_);
+    const auto now = Clock::now();
+    if (now - last_ < (tty_ ? std::chrono::milliseconds(250) : std::chrono::milliseconds(15000))) return;
+    last_ = now;
+    const double el = std::chrono::duration<double>(now - t0_).count();
+    const std::string eta = done ? sweep::duration_text(el / double(done) * double(total - done)) : "--";
+    fmt::print(stderr, "{}reproduce: {} {}/{} points | {} elapsed, ETA {}{}", tty_ ? "\r\033[K" : "", what_, done,
+               total, sweep::duration_text(el), eta, tty_ ? "" : "\n");
+    std::fflush(stderr);
+  }
+  void finish(std::size_t total) {
+    const std::lock_guard lock(mutex_);
+    if (tty_) fmt::print(stderr, "\r\033[K");
+    fmt::print(stderr, "reproduce: {} {} points in {}\n", what_, total,
+               sweep::duration_text(std::chrono::duration<double>(Clock::now() - t0_).count()));
+    std::fflush(stderr);
+  }
+
+ private:
+  std::string what_;
+  Clock::time_point t0_ = Clock::now(), last_ = t0_;
+  bool tty_ = ::isatty(STDERR_FILENO) != 0;
+  std::mutex mutex_;
+};
+
 // Deterministic flux model over a (phi_h, v') grid on all cores (no files), with the
 // homogeneous state's linear-stability prediction at each point; progress on stderr.
 // temperature_scale != 1: the paper's law with its temperature scaled (no stability then).
@@ -75,6 +108,7 @@ void flux_scan(const Config& base, const std::vector<double>& phis, const std::v
   }
   stability = states;
   std::atomic<std::size_t> next{0}, done{0};
+  PointProgress progress("flux scan");
   auto work = [&] {
     for (std::size_t i; (i = next++) < states.size();) {
       Config c = base;
@@ -84,30 +118,13 @@ void flux_scan(const Config& base, const std::vector<double>& phis, const std::v
                                                 : flux::run_flux_model(c, flux::PaperFluxLaw(c, temperature_scale));
       states[i].state = analysis::to_string(analysis::analyse_clustering(run.counts, clustering_params(c)).state);
       if (temperature_scale == 1.0) stability[i].state = flux::homogeneous_stability(c).prediction;
-      ++done;
+      progress.tick(++done, states.size());
     }
   };
-  const auto t0 = Clock::now();
   std::vector<std::thread> pool;
   for (unsigned w = 0; w < workers; ++w) pool.emplace_back(work);
-  const bool tty = ::isatty(STDERR_FILENO) != 0;
-  auto last = t0;
-  while (done < states.size()) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    const auto now = Clock::now();
-    if (now - last < (tty ? std::chrono::milliseconds(250) : std::chrono::seconds(15))) continue;
-    last = now;
-    const double el = std::chrono::duration<double>(now - t0).count();
-    const std::size_t d = done;
-    const std::string eta = d ? sweep::duration_text(el / double(d) * double(states.size() - d)) : "--";
-    fmt::print(stderr, "{}reproduce: flux scan {}/{} points | {} elapsed, ETA {}{}", tty ? "\r\033[K" : "", d,
-               states.size(), sweep::duration_text(el), eta, tty ? "" : "\n");
-    std::fflush(stderr);
-  }
   for (auto& t : pool) t.join();
-  if (tty) fmt::print(stderr, "\r\033[K");
-  fmt::print(stderr, "reproduce: flux scan {} points in {}\n", states.size(),
-             sweep::duration_text(std::chrono::duration<double>(Clock::now() - t0).count()));
+  progress.finish(states.size());
 }
 
 report::RunResult flux_run(const Config& c, const fs::path& dir, const std::string& label) {
@@ -411,9 +428,14 @@ void reproduce(const ReproduceOptions& o) {
 
   // The flux law measured in the MD (data/flux_surface.csv), at the MD's points with the MD's run length.
   fmt::print(stderr, "reproduce: the flux model with the MD's measured fluxes at the MD's points\n");
-  d.measured_flux = report::gather_measured_flux(
-      base, report::md_phase_points(d), scale.md_grid.t_end, scale.md_grid.t_skip, scale.md_grid.dt_sample,
-      scale.measured_noisy_seeds, d.flux_v_step / 2, static_cast<unsigned>(jobs));
+  {
+    PointProgress progress("measured flux model");
+    d.measured_flux = report::gather_measured_flux(
+        base, report::md_phase_points(d), scale.md_grid.t_end, scale.md_grid.t_skip, scale.md_grid.dt_sample,
+        scale.measured_noisy_seeds, d.flux_v_step / 2, static_cast<unsigned>(jobs),
+        [&progress](std::size_t done, std::size_t total) { progress.tick(done, total); });
+    if (d.measured_flux.computed) progress.finish(d.measured_flux.md.size() + d.measured_flux.scan.size());
+  }
 
   stage(5, "figures, snapshots and the report");
   d.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();

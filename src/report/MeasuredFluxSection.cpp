@@ -338,7 +338,8 @@ LifetimeAgreement compare_lifetimes(const std::vector<LifetimePoint>& md, const 
 }
 
 MeasuredFluxData gather_measured_flux(const Config& base, const std::vector<StatePoint>& md_points, double t_end,
-                                      double t_skip, double dt_sample, int seeds, double v_step, unsigned workers) {
+                                      double t_skip, double dt_sample, int seeds, double v_step, unsigned workers,
+                                      const std::function<void(std::size_t, std::size_t)>& progress) {
   MeasuredFluxData m;
   m.t_end = t_end;
   m.t_skip = t_skip;
@@ -377,6 +378,25 @@ MeasuredFluxData gather_measured_flux(const Config& base, const std::vector<Stat
   // The MD points the table covers (v' within its range).
   for (const auto& p : md_points)
     if (p.v_prime >= vs.front() - 1e-9 && p.v_prime <= vs.back() + 1e-9) m.md.push_back(p);
+  // The phase-diagram figure: v' over the table's range, the MD's phi_h.
+  std::vector<double> phis;
+  for (const auto& p : m.md) {
+    if (std::find_if(phis.begin(), phis.end(), [&](double x) { return std::abs(x - p.phi_h) < 1e-9; }) == phis.end())
+      phis.push_back(p.phi_h);
+  }
+  std::sort(phis.begin(), phis.end());
+  m.scan_v_step = v_step;
+  for (double phi : phis) {
+    for (int k = 0; vs.front() + k * v_step <= vs.back() + 1e-9; ++k)
+      m.scan.push_back(point(vs.front() + k * v_step, phi, ""));
+  }
+  m.scan_stability = m.scan;
+  std::atomic<std::size_t> done{0};
+  const std::size_t total = m.md.size() + m.scan.size();
+  const auto tick = [&] {
+    const std::size_t d = ++done;
+    if (progress) progress(d, total);
+  };
   m.measured.resize(m.md.size());
   m.measured_noisy.resize(m.md.size());
   m.noisy_lifetimes.resize(m.md.size());
@@ -392,27 +412,16 @@ MeasuredFluxData gather_measured_flux(const Config& base, const std::vector<Stat
     Config paper = at;
     paper.flux.law = FluxLawKind::Paper;
     m.paper[i] = point(at.drive.v_prime, at.gas.phi_h, state_of_model(paper));
+    tick();
   });
 
-  // The phase-diagram figure: v' over the table's range, the MD's phi_h.
-  std::vector<double> phis;
-  for (const auto& p : m.md) {
-    if (std::find_if(phis.begin(), phis.end(), [&](double x) { return std::abs(x - p.phi_h) < 1e-9; }) == phis.end())
-      phis.push_back(p.phi_h);
-  }
-  std::sort(phis.begin(), phis.end());
-  m.scan_v_step = v_step;
-  for (double phi : phis) {
-    for (int k = 0; vs.front() + k * v_step <= vs.back() + 1e-9; ++k)
-      m.scan.push_back(point(vs.front() + k * v_step, phi, ""));
-  }
-  m.scan_stability = m.scan;
   parallel_for(m.scan.size(), workers, [&](std::size_t i) {
     Config at = c;
     at.drive.v_prime = m.scan[i].v_prime;
     at.gas.phi_h = m.scan[i].phi_h;
     m.scan[i].state = state_of_model(at);
     m.scan_stability[i].state = flux::homogeneous_stability(at).prediction;
+    tick();
   });
   m.computed = true;
   return m;

@@ -5,6 +5,7 @@
 // points, its agreement with the MD's majorities, with the paper's law scored the same way.
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -55,10 +56,12 @@ struct MeasuredFluxData {  // NOLINT(bugprone-exception-escape): a plain aggrega
 
 // Runs the measured law (deterministic, and noisy with noise_K over `seeds` seeds: their majority)
 // and the paper's law at each MD point with the MD grid's run length, and the measured law over a
-// grid of v' (step v_step, within the table) x the MD's phi_h, on `workers` threads.
-[[nodiscard]] MeasuredFluxData gather_measured_flux(const Config& base, const std::vector<StatePoint>& md_points,
-                                                    double t_end, double t_skip, double dt_sample, int seeds,
-                                                    double v_step, unsigned workers);
+// grid of v' (step v_step, within the table) x the MD's phi_h, on `workers` threads. `progress`, if
+// given, is called from the threads after each point with the points done and the total (both parts).
+[[nodiscard]] MeasuredFluxData gather_measured_flux(
+    const Config& base, const std::vector<StatePoint>& md_points, double t_end, double t_skip, double dt_sample,
+    int seeds, double v_step, unsigned workers,
+    const std::function<void(std::size_t done, std::size_t total)>& progress = {});
 
 // The cluster lifetime against driving, the MD's against the noisy measured model's, point by
 // point (both: the censored exponential estimate over all runs' episodes, docs/MODEL.md §6.4).

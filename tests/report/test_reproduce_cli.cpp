@@ -130,6 +130,10 @@ TEST(ReproduceCli, TestScaleReportIsCompleteAndItsClaimsFollowTheData) {
   ASSERT_EQ(r.status, 0) << r.output;
   // Progress: every stage announced on stderr.
   for (int k = 1; k <= 5; ++k) EXPECT_NE(r.output.find("reproduce [" + std::to_string(k) + "/5]"), std::string::npos);
+  // The steps that compute many points say how many, and how long they took.
+  EXPECT_NE(r.output.find("reproduce: flux scan "), std::string::npos);
+  EXPECT_NE(r.output.find(" points in "), std::string::npos);
+  EXPECT_NE(r.output.find("reproduce: measured flux model "), std::string::npos) << r.output;
 
   // Every file the report refers to exists; every figure has its PNG, SVG, data and script.
   const auto refs = references(dir);
