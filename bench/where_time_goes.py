@@ -23,13 +23,15 @@ The last line is Amdahl's bound: the speed-up if every transit (and its pop) cos
   python3 bench/where_time_goes.py [--freq HZ] [--transit-share S] -- granclock md --set ...
   python3 bench/where_time_goes.py -- build/release/src/cli/granclock bench --case cell3_asy_n1600_v0.6 --repeat 1
 
-Needs `perf` (linux-perf) and permission to sample (root, or kernel.perf_event_paranoid <= 2).
+Needs `perf` (scripts/install-deps --profile) and permission to sample (root, or
+kernel.perf_event_paranoid <= 2).
 """
 import argparse
 import json
 import math
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -85,6 +87,8 @@ def main():
     cmd = a.command[1:] if a.command[:1] == ["--"] else a.command
     if not cmd:
         ap.error("no command to run (after --)")
+    if shutil.which("perf") is None:
+        sys.exit("where_time_goes: perf not found (scripts/install-deps --profile installs it)")
     with tempfile.TemporaryDirectory() as tmp:
         data = os.path.join(tmp, "perf.data")
         run = subprocess.run(["perf", "record", "-q", "-F", str(a.freq), "--call-graph", "dwarf,16384",
