@@ -18,6 +18,7 @@ set cblabel 'mean cluster lifetime (units of sqrt(r/g))' noenhanced
 set palette defined (0 '#fde725', 1 '#21918c', 2 '#440154')
 plot 'fig1d_lifetimes.csv' skip 1 using ($10 == $10 ? $1 : NaN):2:10 with points pt 5 ps 3 lc palette title 'lifetime', \
      'fig1d_lifetimes.csv' skip 1 using ($9 == 1 ? $1 : NaN):2 with points pt 8 ps 2.5 lw 2 lc rgb 'black' title 'exceeds the run: no change seen', \
+     'fig1d_lifetimes.csv' skip 1 using ($11 == 1 && $9 == 0 ? $1 : NaN):2 with points pt 6 ps 2.5 lw 2 lc rgb 'black' title 'no cluster ended: colour is a lower bound', \
      'fig1d_lifetimes.csv' skip 1 using ($6 + $7 == 0 ? $1 : NaN):2 with points pt 2 ps 2 lw 2 lc rgb 'gray50' title 'no cluster'
 
 unset output
@@ -38,5 +39,6 @@ set cblabel 'mean cluster lifetime (units of sqrt(r/g))' noenhanced
 set palette defined (0 '#fde725', 1 '#21918c', 2 '#440154')
 plot 'fig1d_lifetimes.csv' skip 1 using ($10 == $10 ? $1 : NaN):2:10 with points pt 5 ps 3 lc palette title 'lifetime', \
      'fig1d_lifetimes.csv' skip 1 using ($9 == 1 ? $1 : NaN):2 with points pt 8 ps 2.5 lw 2 lc rgb 'black' title 'exceeds the run: no change seen', \
+     'fig1d_lifetimes.csv' skip 1 using ($11 == 1 && $9 == 0 ? $1 : NaN):2 with points pt 6 ps 2.5 lw 2 lc rgb 'black' title 'no cluster ended: colour is a lower bound', \
      'fig1d_lifetimes.csv' skip 1 using ($6 + $7 == 0 ? $1 : NaN):2 with points pt 2 ps 2 lw 2 lc rgb 'gray50' title 'no cluster'
 
