@@ -7,3 +7,7 @@ target_link_libraries(granclock_microbench PRIVATE granclock::md benchmark::benc
 # Instruction counts per collision under callgrind (docs/PERFORMANCE.md).
 add_executable(granclock_instruction_count md_instruction_count.cpp)
 target_link_libraries(granclock_instruction_count PRIVATE granclock::md granclock::warnings)
+
+# A design experiment: corridor registration against cell transits in a dilute gas (docs/PERFORMANCE.md).
+add_executable(granclock_corridor_prototype corridor_prototype.cpp)
+target_link_libraries(granclock_corridor_prototype PRIVATE granclock::warnings)

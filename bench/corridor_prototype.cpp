@@ -12,10 +12,13 @@
 //             to any of them; one renewal event at the horizon instead of the transits.
 // Exactness of the corridor: two spheres touch with centres in adjacent cells, and at the later of
 // their two registrations the earlier one's corridor already covers that moment, so the later scan
-// finds the pair. The program checks it: both engines must give the same first collisions.
+// finds the pair (the one thing to get right: after a collision both spheres forget every pair they
+// had found, whoever's event it was). The program checks it: every engine must give the first 2000
+// collisions of an engine that predicts against all spheres in all nearby periodic images.
 //
 //   granclock_corridor_prototype [N] [phi] [collisions] [cell side] [horizon H ...]
-// prints, per engine, collisions per second and events per collision. Not a test: a measurement.
+// prints, per engine, collisions per second and events per collision (CORRIDOR_DEBUG=1: also the
+// closest pair at the end and the first collision that differs). Not a test: a measurement.
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -35,7 +38,7 @@ constexpr double kSigma2 = 4.0;  // contact distance squared (r = 1)
 
 struct Sphere {
   std::array<double, 3> x{}, v{};
-  double t = 0;  // time of x (lazy updates)
+  double t = 0;             // time of x (lazy updates)
   std::uint32_t count = 0;  // bumps when the velocity changes
 };
 
@@ -541,9 +544,10 @@ void report(const char* name, Engine& e, std::uint64_t n_pairs, const std::vecto
            std::abs((*ref)[same].t - e.collisions[same].t) < 1e-9 * (1 + (*ref)[same].t))
       ++same;
   }
-  std::printf("%-22s %.3g collisions/s  %.2f events per collision (%.2f bookkeeping, %.2f stale)",
-              name, e.pairs / s, double(e.events) / e.pairs, double(e.bookkeeping) / e.pairs,
-              double(e.stale) / e.pairs);
+  const auto pairs = static_cast<double>(e.pairs);
+  std::printf("%-22s %.3g collisions/s  %.2f events per collision (%.2f bookkeeping, %.2f stale)", name, pairs / s,
+              static_cast<double>(e.events) / pairs, static_cast<double>(e.bookkeeping) / pairs,
+              static_cast<double>(e.stale) / pairs);
   if (ref) std::printf("  first %zu collisions as the all-pairs engine's", same);
   if (std::getenv("CORRIDOR_DEBUG")) std::printf("  closest pair at the end %.6f", e.closest());
   if (ref && same < std::min(ref->size(), e.collisions.size()) && std::getenv("CORRIDOR_DEBUG"))
