@@ -248,9 +248,10 @@ FigureFiles lifetime_figure(const fs::path& report_dir, const std::string& stem,
 std::string lifetime_text(const analysis::EnsemblePoint& e) {
   const auto& l = e.lifetime;
   if (l.completed + l.censored == 0) return "no cluster";
-  if (l.completed == 0)
+  if (l.completed == 0) {
     return fmt::format("> {:.3g} (no cluster ended; {} censored){}", l.ci.lo, l.censored,
                        e.lifetime_beyond_run ? ": beyond the run" : "");
+  }
   return fmt::format("{:.3g} [{:.3g}, {:.3g}] ({} ended, {} censored){}", l.mean, l.ci.lo, l.ci.hi, l.completed,
                      l.censored, e.lifetime_beyond_run ? ": beyond the run" : "");
 }
