@@ -1,8 +1,9 @@
 // A design experiment for issue 20 (docs/PERFORMANCE.md): in a dilute gas, is it cheaper to register
 // each sphere in every cell its path will visit (a "corridor" per flight, renewed at a horizon) than
-// to move it from cell to cell at every face crossing (cell transits, what src/md does)?
+// to move it from cell to cell at every face crossing (cell transits, what src/md does)? And in a
+// dense one, do neighbour lists with a skin (no transits, fewer candidates) beat the cells?
 //
-// Two small event-driven engines in one code base, at the same optimisation level and with the same
+// Three small event-driven engines in one code base, at the same optimisation level and with the same
 // event queue, pair prediction and cells, for elastic hard spheres (r = 1) in a periodic cube with
 // no gravity:
 //   transits  each sphere in one cell; an event at every face crossing, which scans only the 9 cells
@@ -10,13 +11,15 @@
 //   corridor  each sphere registered in the cells its centre visits from its last prediction until
 //             a horizon (a path of H radii) or its next collision; a prediction scans the cells next
 //             to any of them; one renewal event at the horizon instead of the transits.
+//   lists     neighbour lists (Donev, Torquato & Stillinger 2005): a sphere predicts against the
+//             spheres whose skins of `s` overlap its own, and an exit from its skin renews them.
 // Exactness of the corridor: two spheres touch with centres in adjacent cells, and at the later of
 // their two registrations the earlier one's corridor already covers that moment, so the later scan
 // finds the pair (the one thing to get right: after a collision both spheres forget every pair they
 // had found, whoever's event it was). The program checks it: every engine must give the first 2000
 // collisions of an engine that predicts against all spheres in all nearby periodic images.
 //
-//   granclock_corridor_prototype [N] [phi] [collisions] [cell side] [horizon H ...]
+//   granclock_corridor_prototype [N] [phi] [collisions] [cell side] [horizon H ...] [/ skin ...]
 // prints, per engine, collisions per second and events per collision (CORRIDOR_DEBUG=1: also the
 // closest pair at the end and the first collision that differs). Not a test: a measurement.
 #include <algorithm>
@@ -532,6 +535,133 @@ class CorridorEngine : public EngineBase {
   std::uint32_t generation_ = 0;
 };
 
+// Neighbour lists (Donev, Torquato & Stillinger, J. Comput. Phys. 202, 737 (2005)): each sphere's
+// centre stays within a distance `skin` of a fixed point, its neighbour-cell centre; two spheres
+// are neighbours when those points are closer than 2 r + 2 skin, and a sphere predicts against its
+// neighbours only. When its centre reaches the edge it gets a new neighbour cell at its position,
+// and new neighbours, from cells of those fixed points (no transits at all).
+class NeighbourListEngine : public EngineBase {
+ public:
+  NeighbourListEngine(std::vector<Sphere> s, double box, double skin)
+      : EngineBase(std::move(s), box, 2.0 + 2.0 * skin), skin_(skin) {
+    const auto n = static_cast<std::uint32_t>(s_.size());
+    centre_.resize(n);
+    coord_.resize(n);
+    slot_.resize(n);
+    nbr_.resize(n);
+    pc_.resize(n);
+    exit_.assign(n, kNever);
+    for (std::uint32_t i = 0; i < n; ++i) place(i);
+    for (std::uint32_t i = 0; i < n; ++i) find_neighbours(i, false);
+    for (std::uint32_t i = 0; i < n; ++i) predict(i);
+  }
+  void run(std::uint64_t max_pairs) {
+    Event e{};
+    while (pairs < max_pairs && pop(e)) {
+      ++events;
+      const std::uint32_t i = e.i;
+      const PairCache p = pc_[i];
+      if (p.t <= exit_[i]) {
+        if (s_[p.partner].count != p.partner_count) {
+          ++stale;
+          predict(i);
+        } else {
+          collide(i, p.partner);
+          predict(i);
+          predict(p.partner);
+        }
+      } else {
+        ++bookkeeping;
+        rebuild(i);
+        predict(i);
+      }
+    }
+  }
+  std::uint64_t list_entries() const {
+    std::uint64_t k = 0;
+    for (const auto& l : nbr_) k += l.size();
+    return k;
+  }
+
+ private:
+  // The neighbour cell at i's position now, filed in the grid of neighbour-cell centres.
+  void place(std::uint32_t i) {
+    s_[i].x = at(i, now_);
+    s_[i].t = now_;
+    for (int k = 0; k < 3; ++k) s_[i].x[k] -= box_ * std::floor(s_[i].x[k] / box_);
+    centre_[i] = s_[i].x;
+    for (int k = 0; k < 3; ++k) coord_[i][k] = std::min(nc_ - 1, static_cast<int>(centre_[i][k] / a_));
+    auto& c = cells_[cell_index(coord_[i])];
+    slot_[i] = static_cast<std::uint32_t>(c.size());
+    c.push_back(i);
+  }
+  void unplace(std::uint32_t i) {
+    auto& c = cells_[cell_index(coord_[i])];
+    const std::uint32_t last = c.back();
+    c[slot_[i]] = last;
+    slot_[last] = slot_[i];
+    c.pop_back();
+  }
+  // Every sphere whose neighbour cell overlaps i's (both lists get the pair when `both`).
+  void find_neighbours(std::uint32_t i, bool both) {
+    const double reach2 = (2.0 + 2.0 * skin_) * (2.0 + 2.0 * skin_);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+          for (const std::uint32_t j : cells_[cell_index({coord_[i][0] + dx, coord_[i][1] + dy, coord_[i][2] + dz})]) {
+            if (j == i) continue;
+            double d2 = 0;
+            for (int k = 0; k < 3; ++k) {
+              double d = centre_[j][k] - centre_[i][k];
+              d -= box_ * std::round(d / box_);
+              d2 += d * d;
+            }
+            if (d2 >= reach2) continue;
+            nbr_[i].push_back(j);
+            if (both) nbr_[j].push_back(i);
+          }
+  }
+  void rebuild(std::uint32_t i) {
+    for (const std::uint32_t j : nbr_[i]) {
+      auto& l = nbr_[j];
+      l.erase(std::find(l.begin(), l.end(), i));
+    }
+    nbr_[i].clear();
+    unplace(i);
+    place(i);
+    find_neighbours(i, true);
+  }
+  void predict(std::uint32_t i) {
+    PairCache& p = pc_[i];
+    p = {};
+    for (const std::uint32_t j : nbr_[i]) {
+      const double dt = pair_time(i, j);
+      if (now_ + dt < p.t) p = {now_ + dt, j, s_[j].count};
+    }
+    // When the centre reaches distance `skin` from its neighbour cell's centre.
+    const auto x = at(i, now_);
+    const auto& v = s_[i].v;
+    double d[3], a = 0, b = 0, c = -skin_ * skin_;
+    for (int k = 0; k < 3; ++k) {
+      d[k] = x[k] - centre_[i][k];
+      d[k] -= box_ * std::round(d[k] / box_);
+      a += v[k] * v[k];
+      b += d[k] * v[k];
+      c += d[k] * d[k];
+    }
+    exit_[i] = a > 0 ? now_ + std::max(0.0, (-b + std::sqrt(std::max(0.0, b * b - a * c))) / a) : kNever;
+    push(i, std::min(p.t, exit_[i]));
+  }
+
+  double skin_;
+  std::vector<std::array<double, 3>> centre_;
+  std::vector<std::array<int, 3>> coord_;
+  std::vector<std::uint32_t> slot_;
+  std::vector<std::vector<std::uint32_t>> nbr_;
+  std::vector<PairCache> pc_;
+  std::vector<double> exit_;
+};
+
 template <class Engine>
 void report(const char* name, Engine& e, std::uint64_t n_pairs, const std::vector<Collision>* ref) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -563,9 +693,17 @@ int main(int argc, char** argv) {
   const double phi = argc > 2 ? std::atof(argv[2]) : 0.0155;
   const auto pairs = static_cast<std::uint64_t>(argc > 3 ? std::atof(argv[3]) : 2e5);
   const double cell = argc > 4 ? std::atof(argv[4]) : 2.0;
-  std::vector<double> horizons;
-  for (int k = 5; k < argc; ++k) horizons.push_back(std::atof(argv[k]));
-  if (horizons.empty()) horizons = {10, 20, 40, 80};
+  // Then corridor horizons H (radii of path), and after a "/" the neighbour lists' skins.
+  std::vector<double> horizons, skins;
+  bool after_slash = false;
+  for (int k = 5; k < argc; ++k) {
+    if (std::string(argv[k]) == "/") {
+      after_slash = true;
+      continue;
+    }
+    (after_slash ? skins : horizons).push_back(std::atof(argv[k]));
+  }
+  if (horizons.empty() && skins.empty()) horizons = {10, 20, 40, 80};
   double box = 0;
   const auto gas = random_gas(n, phi, box, 1);
   std::printf("N = %d, phi = %g (n = %.3g per r^3), box %.1f, %g collisions timed, cell side >= %g\n", n, phi,
@@ -585,6 +723,12 @@ int main(int argc, char** argv) {
     }
     CorridorEngine e(gas, box, cell, h);
     report(("corridor, H " + std::to_string(h).substr(0, 4)).c_str(), e, pairs, &ref.collisions);
+  }
+  for (const double skin : skins) {
+    NeighbourListEngine e(gas, box, skin);
+    const double per = static_cast<double>(e.list_entries()) / n;
+    report(("neighbour lists, s " + std::to_string(skin).substr(0, 4)).c_str(), e, pairs, &ref.collisions);
+    std::printf("  (%.1f neighbours per sphere at the start)\n", per);
   }
   return 0;
 }
