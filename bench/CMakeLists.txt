@@ -8,6 +8,6 @@ target_link_libraries(granclock_microbench PRIVATE granclock::md benchmark::benc
 add_executable(granclock_instruction_count md_instruction_count.cpp)
 target_link_libraries(granclock_instruction_count PRIVATE granclock::md granclock::warnings)
 
-# A design experiment: corridor registration against cell transits in a dilute gas (docs/PERFORMANCE.md).
-add_executable(granclock_corridor_prototype corridor_prototype.cpp)
-target_link_libraries(granclock_corridor_prototype PRIVATE granclock::warnings)
+# A design experiment: cell transits, corridors and neighbour lists in one small code base (docs/PERFORMANCE.md).
+add_executable(granclock_neighbour_search_prototype neighbour_search_prototype.cpp)
+target_link_libraries(granclock_neighbour_search_prototype PRIVATE granclock::warnings)

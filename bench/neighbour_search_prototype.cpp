@@ -19,8 +19,8 @@
 // had found, whoever's event it was). The program checks it: every engine must give the first 2000
 // collisions of an engine that predicts against all spheres in all nearby periodic images.
 //
-//   granclock_corridor_prototype [N] [phi] [collisions] [cell side] [horizon H ...] [/ skin ...]
-// prints, per engine, collisions per second and events per collision (CORRIDOR_DEBUG=1: also the
+//   granclock_neighbour_search_prototype [N] [phi] [collisions] [cell side] [horizon H ...] [/ skin ...]
+// prints, per engine, collisions per second and events per collision (PROTOTYPE_DEBUG=1: also the
 // closest pair at the end and the first collision that differs). Not a test: a measurement.
 #include <algorithm>
 #include <array>
@@ -149,7 +149,7 @@ class EngineBase {
       r[k] -= box_ * std::round(r[k] / box_);
       d2 += r[k] * r[k];
     }
-    if (std::abs(d2 - kSigma2) > 1e-6 && std::getenv("CORRIDOR_DEBUG"))
+    if (std::abs(d2 - kSigma2) > 1e-6 && std::getenv("PROTOTYPE_DEBUG"))
       std::printf("  [collision of %u and %u at %.10g at distance %.9f]\n", i, j, now_, std::sqrt(d2));
     double dv = 0;
     for (int k = 0; k < 3; ++k) dv += (s_[j].v[k] - s_[i].v[k]) * r[k];
@@ -679,8 +679,8 @@ void report(const char* name, Engine& e, std::uint64_t n_pairs, const std::vecto
               static_cast<double>(e.events) / pairs, static_cast<double>(e.bookkeeping) / pairs,
               static_cast<double>(e.stale) / pairs);
   if (ref) std::printf("  first %zu collisions as the all-pairs engine's", same);
-  if (std::getenv("CORRIDOR_DEBUG")) std::printf("  closest pair at the end %.6f", e.closest());
-  if (ref && same < std::min(ref->size(), e.collisions.size()) && std::getenv("CORRIDOR_DEBUG"))
+  if (std::getenv("PROTOTYPE_DEBUG")) std::printf("  closest pair at the end %.6f", e.closest());
+  if (ref && same < std::min(ref->size(), e.collisions.size()) && std::getenv("PROTOTYPE_DEBUG"))
     std::printf("\n  then (%u, %u) at %.17g against (%u, %u) at %.17g", e.collisions[same].i, e.collisions[same].j,
                 e.collisions[same].t, (*ref)[same].i, (*ref)[same].j, (*ref)[same].t);
   std::printf("\n");
