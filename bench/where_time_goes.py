@@ -18,7 +18,8 @@ and prints each share of the samples with its binomial standard error. The calen
 every event alike, and so does the loop: the transits' part of both (by their share of the events,
 from the command's output or, for `granclock md --out DIR`, from DIR/summary.json; else give it
 with --transit-share) is added to theirs.
-The last line is Amdahl's bound: the speed-up if every transit (and its pop) cost nothing.
+The last line is Amdahl's bound: the speed-up if every transit (with its part of the pops and the
+loop) cost nothing.
 
   python3 bench/where_time_goes.py [--freq HZ] [--transit-share S] -- granclock md --set ...
   python3 bench/where_time_goes.py -- build/release/src/cli/granclock bench --case cell3_asy_n1600_v0.6 --repeat 1
