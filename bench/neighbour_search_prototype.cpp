@@ -94,6 +94,7 @@ class EngineBase {
     a_ = box / nc_;
     cells_.resize(static_cast<std::size_t>(nc_) * nc_ * nc_);
     stamp_.assign(s_.size(), 0);
+    slot_.assign(s_.size(), 0);
   }
   std::vector<Collision> collisions;
   // The closest pair now (brute force): below 2 means a collision was missed.
@@ -167,6 +168,19 @@ class EngineBase {
     for (auto& k : c) k = ((k % nc_) + nc_) % nc_;
     return (static_cast<std::size_t>(c[2]) * nc_ + c[1]) * nc_ + c[0];
   }
+  // One sphere per cell slot (transits: its centre's cell; lists: its neighbour cell's centre).
+  void file_in_cell(std::uint32_t i, const std::array<int, 3>& coord) {
+    auto& c = cells_[cell_index(coord)];
+    slot_[i] = static_cast<std::uint32_t>(c.size());
+    c.push_back(i);
+  }
+  void unfile_from_cell(std::uint32_t i, const std::array<int, 3>& coord) {
+    auto& c = cells_[cell_index(coord)];
+    const std::uint32_t last = c.back();
+    c[slot_[i]] = last;
+    slot_[last] = slot_[i];
+    c.pop_back();
+  }
   void push(std::uint32_t i, double t) { queue_.push({t, i, ++stamp_[i]}); }
   // The next valid event (its sphere's latest), with now_ moved to it.
   bool pop(Event& e) {
@@ -185,6 +199,7 @@ class EngineBase {
   double box_, a_ = 1, now_ = 0;
   int nc_ = 3;
   std::vector<std::vector<std::uint32_t>> cells_;
+  std::vector<std::uint32_t> slot_;  // each sphere's place in its cell (file_in_cell)
   std::vector<std::uint32_t> stamp_;
   std::priority_queue<Event, std::vector<Event>, std::greater<>> queue_;
 };
@@ -200,7 +215,6 @@ class TransitEngine : public EngineBase {
   TransitEngine(std::vector<Sphere> s, double box, double cell) : EngineBase(std::move(s), box, cell) {
     const auto n = static_cast<std::uint32_t>(s_.size());
     coord_.resize(n);
-    slot_.resize(n);
     pc_.resize(n);
     face_.resize(n);
     for (std::uint32_t i = 0; i < n; ++i) {
@@ -239,18 +253,8 @@ class TransitEngine : public EngineBase {
     double t = kNever;
     int axis = 0, dir = 0;
   };
-  void insert(std::uint32_t i) {
-    auto& c = cells_[cell_index(coord_[i])];
-    slot_[i] = static_cast<std::uint32_t>(c.size());
-    c.push_back(i);
-  }
-  void remove(std::uint32_t i) {
-    auto& c = cells_[cell_index(coord_[i])];
-    const std::uint32_t last = c.back();
-    c[slot_[i]] = last;
-    slot_[last] = slot_[i];
-    c.pop_back();
-  }
+  void insert(std::uint32_t i) { file_in_cell(i, coord_[i]); }
+  void remove(std::uint32_t i) { unfile_from_cell(i, coord_[i]); }
   [[nodiscard]] std::vector<std::size_t> neighbourhood(const std::array<int, 3>& c) const {
     std::vector<std::size_t> out;
     out.reserve(27);
@@ -325,7 +329,6 @@ class TransitEngine : public EngineBase {
   }
 
   std::vector<std::array<int, 3>> coord_;
-  std::vector<std::uint32_t> slot_;
   std::vector<PairCache> pc_;
   std::vector<Face> face_;
 };
@@ -547,7 +550,6 @@ class NeighbourListEngine : public EngineBase {
     const auto n = static_cast<std::uint32_t>(s_.size());
     centre_.resize(n);
     coord_.resize(n);
-    slot_.resize(n);
     nbr_.resize(n);
     pc_.resize(n);
     exit_.assign(n, kNever);
@@ -591,17 +593,9 @@ class NeighbourListEngine : public EngineBase {
     for (int k = 0; k < 3; ++k) s_[i].x[k] -= box_ * std::floor(s_[i].x[k] / box_);
     centre_[i] = s_[i].x;
     for (int k = 0; k < 3; ++k) coord_[i][k] = std::min(nc_ - 1, static_cast<int>(centre_[i][k] / a_));
-    auto& c = cells_[cell_index(coord_[i])];
-    slot_[i] = static_cast<std::uint32_t>(c.size());
-    c.push_back(i);
+    file_in_cell(i, coord_[i]);
   }
-  void unplace(std::uint32_t i) {
-    auto& c = cells_[cell_index(coord_[i])];
-    const std::uint32_t last = c.back();
-    c[slot_[i]] = last;
-    slot_[last] = slot_[i];
-    c.pop_back();
-  }
+  void unplace(std::uint32_t i) { unfile_from_cell(i, coord_[i]); }
   // Every sphere whose neighbour cell overlaps i's (both lists get the pair when `both`).
   void find_neighbours(std::uint32_t i, bool both) {
     const double reach2 = (2.0 + 2.0 * skin_) * (2.0 + 2.0 * skin_);
@@ -656,7 +650,6 @@ class NeighbourListEngine : public EngineBase {
   double skin_;
   std::vector<std::array<double, 3>> centre_;
   std::vector<std::array<int, 3>> coord_;
-  std::vector<std::uint32_t> slot_;
   std::vector<std::vector<std::uint32_t>> nbr_;
   std::vector<PairCache> pc_;
   std::vector<double> exit_;
