@@ -49,6 +49,12 @@ struct EnsemblePoint {
 // ended; NaN where neither is positive (no cluster, or clusters of no duration).
 [[nodiscard]] double shown_lifetime(const EnsemblePoint& e);
 
+// No cluster ended, and the lower bound is shorter than a run (a late cluster cut by the run's end):
+// where a lifetime figure circles the point instead of marking it as beyond the run.
+[[nodiscard]] inline bool lifetime_bound_within_run(const EnsemblePoint& e) {
+  return e.lifetime_is_bound && !e.lifetime_beyond_run;
+}
+
 // The state more than half of `states` have, else "undecided".
 [[nodiscard]] std::string majority_state(const std::vector<std::string>& states);
 

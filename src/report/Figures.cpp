@@ -6,7 +6,6 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <tuple>
 #include <utility>
 
 #include "io/ConfigFile.hpp"
@@ -25,6 +24,18 @@ std::string rel(const std::string& file) {
 FigureFiles files_of(const std::string& stem) {
   return {rel(stem + ".png"), {rel(stem + ".svg"), rel(stem + ".csv"), rel(stem + ".gp")}};
 }
+
+// The v' axis of a figure: its points' own span, padded; the paper's 0.3 - 1.5 when there is no point.
+struct VPrimeSpan {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  void add(double v) {
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  [[nodiscard]] std::pair<double, double> padded(double pad) const {
+    return lo > hi ? std::pair(0.3 - pad, 1.5 + pad) : std::pair(lo - pad, hi + pad);
+  }
+};
 
 struct StateStyle {
   const char* state;
@@ -137,23 +148,22 @@ FigureFiles phase_diagrams_figure(const fs::path& report_dir, const std::string&
                                   const std::string& flux_title) {
   const std::string data = stem + ".csv";
   std::string csv = "model,v_prime,phi_h,state\n";
-  double vmin = std::numeric_limits<double>::infinity(), vmax = -vmin;  // the points' v' range
+  VPrimeSpan span;
   for (const auto* set : {&md, &flux, &stability}) {
     const char* model = set == &md ? "md" : set == &flux ? "flux" : "stability";
     for (const auto& p : *set) {
       csv += fmt::format("{},{},{},{}\n", model, p.v_prime, p.phi_h, p.state);
-      vmin = std::min(vmin, p.v_prime);
-      vmax = std::max(vmax, p.v_prime);
+      span.add(p.v_prime);
     }
   }
-  if (vmin > vmax) std::tie(vmin, vmax) = std::pair(0.3, 1.5);  // no point: the paper's range
+  const auto [x_lo, x_hi] = span.padded(0.05);
   fs::create_directories(report_dir / kFigureDir);
   write_file_atomic(report_dir / kFigureDir / data, csv);
   const std::string axes = fmt::format(
       "set datafile separator ','\nset grid\nset xrange [{}:{}]\nset yrange [0.03:0.67]\n"
       "set xlabel \"driving velocity v'\"\nset ylabel 'heavy fraction {{/Symbol F}}_h'\n"
       "set key outside below center horizontal maxrows 2 samplen 1 spacing 1.2 width 1\nset bmargin 9\n",
-      vmin - 0.05, vmax + 0.05);
+      x_lo, x_hi);
   std::string body = axes + "set multiplot layout 1,2\n";
   body += fmt::format("set title {} noenhanced\n", gnuplot_quoted(md_title));
   const bool pies = std::any_of(md.begin(), md.end(), [](const StatePoint& p) { return p.replicas > 1; });
@@ -185,7 +195,7 @@ FigureFiles lifetime_figure(const fs::path& report_dir, const std::string& stem,
       "v_prime,phi_h,lifetime,lifetime_lo,lifetime_hi,complete,censored,run_length,beyond_run,shown,bound\n";
   const auto num = [](double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string("NaN"); };
   bool any_life = false, any_beyond = false, any_bound = false, any_none = false;
-  double vmin = std::numeric_limits<double>::infinity(), vmax = -vmin;  // the points' v' range
+  VPrimeSpan span;
   for (const auto& p : points) {
     const auto& e = p.ensemble;
     csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", p.v_prime, p.phi_h, num(e.lifetime.mean),
@@ -194,12 +204,11 @@ FigureFiles lifetime_figure(const fs::path& report_dir, const std::string& stem,
                        e.lifetime_is_bound ? 1 : 0);
     any_life = any_life || std::isfinite(analysis::shown_lifetime(e));
     any_beyond = any_beyond || e.lifetime_beyond_run;
-    any_bound = any_bound || (e.lifetime_is_bound && !e.lifetime_beyond_run);
+    any_bound = any_bound || analysis::lifetime_bound_within_run(e);
     any_none = any_none || e.lifetime.completed + e.lifetime.censored == 0;
-    vmin = std::min(vmin, p.v_prime);
-    vmax = std::max(vmax, p.v_prime);
+    span.add(p.v_prime);
   }
-  if (vmin > vmax) std::tie(vmin, vmax) = std::pair(0.3, 1.5);  // no point: the paper's range
+  const auto [x_lo, x_hi] = span.padded(0.05);
   fs::create_directories(report_dir / kFigureDir);
   write_file_atomic(report_dir / kFigureDir / data, csv);
   std::string body = fmt::format(
@@ -209,7 +218,7 @@ FigureFiles lifetime_figure(const fs::path& report_dir, const std::string& stem,
       "set format cb '%g'\n"
       "set cblabel 'mean cluster lifetime (units of sqrt(r/g))' noenhanced\n"
       "set palette defined (0 '#fde725', 1 '#21918c', 2 '#440154')\n",
-      vmin - 0.05, vmax + 0.05, gnuplot_quoted(title));
+      x_lo, x_hi, gnuplot_quoted(title));
   std::string plots;
   const auto add = [&](const std::string& p) { plots += (plots.empty() ? "plot " : ", \\\n     ") + p; };
   // Colour: the estimate, or its lower bound where no cluster ended. A triangle where that bound

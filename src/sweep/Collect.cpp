@@ -279,7 +279,7 @@ std::string lifetime_body(const SweepPlan& plan, const Layout& l, const std::vec
   const bool any_beyond =
       std::any_of(points.begin(), points.end(), [](const PointSummary& p) { return p.ensemble.lifetime_beyond_run; });
   const bool any_bound = std::any_of(points.begin(), points.end(), [](const PointSummary& p) {
-    return p.ensemble.lifetime_is_bound && !p.ensemble.lifetime_beyond_run;
+    return analysis::lifetime_bound_within_run(p.ensemble);
   });
   const bool any_none = std::any_of(points.begin(), points.end(), [](const PointSummary& p) {
     return p.ensemble.lifetime.completed + p.ensemble.lifetime.censored == 0;
