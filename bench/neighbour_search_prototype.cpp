@@ -168,6 +168,42 @@ class EngineBase {
     for (auto& k : c) k = ((k % nc_) + nc_) % nc_;
     return (static_cast<std::size_t>(c[2]) * nc_ + c[1]) * nc_ + c[0];
   }
+  // Cell indices of a neighbourhood (27) or of the layer a face crossing brings into range (9).
+  struct CellList {
+    std::array<std::size_t, 27> cell{};
+    int n = 0;
+    [[nodiscard]] const std::size_t* begin() const { return cell.data(); }
+    [[nodiscard]] const std::size_t* end() const { return cell.data() + n; }
+  };
+  [[nodiscard]] CellList neighbourhood(const std::array<int, 3>& c) const {
+    CellList out;
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) out.cell[out.n++] = cell_index({c[0] + dx, c[1] + dy, c[2] + dz});
+    return out;
+  }
+  // Entering cell c across a face along `axis` in direction `dir`: the 9 cells one beyond it.
+  [[nodiscard]] CellList entering(const std::array<int, 3>& c, int axis, int dir) const {
+    CellList out;
+    for (int p = -1; p <= 1; ++p)
+      for (int q = -1; q <= 1; ++q) {
+        std::array<int, 3> d = c;
+        d[axis] += dir;
+        d[(axis + 1) % 3] += p;
+        d[(axis + 2) % 3] += q;
+        out.cell[out.n++] = cell_index(d);
+      }
+    return out;
+  }
+  // The event loop: each valid event's sphere to `handle`, until max_pairs collisions.
+  template <class Handle>
+  void run_events(std::uint64_t max_pairs, Handle&& handle) {
+    Event e{};
+    while (pairs < max_pairs && pop(e)) {
+      ++events;
+      handle(e.i);
+    }
+  }
   // One sphere per cell slot (transits: its centre's cell; lists: its neighbour cell's centre).
   void file_in_cell(std::uint32_t i, const std::array<int, 3>& coord) {
     auto& c = cells_[cell_index(coord)];
@@ -224,10 +260,7 @@ class TransitEngine : public EngineBase {
     for (std::uint32_t i = 0; i < n; ++i) predict(i);
   }
   void run(std::uint64_t max_pairs) {
-    Event e{};
-    while (pairs < max_pairs && pop(e)) {
-      ++events;
-      const std::uint32_t i = e.i;
+    run_events(max_pairs, [&](std::uint32_t i) {
       PairCache& p = pc_[i];
       if (p.t <= face_[i].t) {
         if (s_[p.partner].count != p.partner_count) {
@@ -245,7 +278,7 @@ class TransitEngine : public EngineBase {
         ++bookkeeping;
         transit(i);
       }
-    }
+    });
   }
 
  private:
@@ -255,15 +288,7 @@ class TransitEngine : public EngineBase {
   };
   void insert(std::uint32_t i) { file_in_cell(i, coord_[i]); }
   void remove(std::uint32_t i) { unfile_from_cell(i, coord_[i]); }
-  [[nodiscard]] std::vector<std::size_t> neighbourhood(const std::array<int, 3>& c) const {
-    std::vector<std::size_t> out;
-    out.reserve(27);
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) out.push_back(cell_index({c[0] + dx, c[1] + dy, c[2] + dz}));
-    return out;
-  }
-  void scan(std::uint32_t i, const std::vector<std::size_t>& cells) {
+  void scan(std::uint32_t i, const CellList& cells) {
     PairCache& p = pc_[i];
     for (const std::size_t c : cells)
       for (const std::uint32_t j : cells_[c]) {
@@ -313,17 +338,7 @@ class TransitEngine : public EngineBase {
       pc_[i] = {};
       scan(i, neighbourhood(c));
     } else {
-      // Only the layer of 9 cells that has come into range.
-      std::vector<std::size_t> cells;
-      for (int p = -1; p <= 1; ++p)
-        for (int q = -1; q <= 1; ++q) {
-          std::array<int, 3> d = c;
-          d[f.axis] += f.dir;
-          d[(f.axis + 1) % 3] += p;
-          d[(f.axis + 2) % 3] += q;
-          cells.push_back(cell_index(d));
-        }
-      scan(i, cells);
+      scan(i, entering(c, f.axis, f.dir));  // only the layer that has come into range
     }
     schedule(i);
   }
@@ -341,20 +356,17 @@ class BruteEngine : public EngineBase {
     for (std::uint32_t i = 0; i < s_.size(); ++i) predict(i);
   }
   void run(std::uint64_t max_pairs) {
-    Event e{};
-    while (pairs < max_pairs && pop(e)) {
-      ++events;
-      const std::uint32_t i = e.i;
+    run_events(max_pairs, [&](std::uint32_t i) {
       const PairCache p = pc_[i];
       if (s_[p.partner].count != p.partner_count) {
         ++stale;
         predict(i);
-        continue;
+        return;
       }
       collide(i, p.partner);
       predict(i);
       predict(p.partner);
-    }
+    });
   }
 
  private:
@@ -394,10 +406,7 @@ class CorridorEngine : public EngineBase {
     }
   }
   void run(std::uint64_t max_pairs) {
-    Event e{};
-    while (pairs < max_pairs && pop(e)) {
-      ++events;
-      const std::uint32_t i = e.i;
+    run_events(max_pairs, [&](std::uint32_t i) {
       PairCache& p = pc_[i];
       if (p.t <= end_[i]) {
         if (s_[p.partner].count != p.partner_count) {
@@ -416,7 +425,7 @@ class CorridorEngine : public EngineBase {
         ++bookkeeping;
         renew(i);  // the pair found so far stays valid: the trajectory is unchanged
       }
-    }
+    });
   }
   std::uint64_t registrations = 0;
 
@@ -498,25 +507,11 @@ class CorridorEngine : public EngineBase {
   void scan(std::uint32_t i) {
     ++generation_;
     seen_[i] = generation_;
-    for (const auto& r : reg_[i]) {
-      if (r.axis < 0) {
-        for (int dz = -1; dz <= 1; ++dz)
-          for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx) scan_cell(i, {r.coord[0] + dx, r.coord[1] + dy, r.coord[2] + dz});
-        continue;
-      }
-      for (int p = -1; p <= 1; ++p)
-        for (int q = -1; q <= 1; ++q) {
-          std::array<int, 3> d = r.coord;
-          d[r.axis] += r.dir;
-          d[(r.axis + 1) % 3] += p;
-          d[(r.axis + 2) % 3] += q;
-          scan_cell(i, d);
-        }
-    }
+    for (const auto& r : reg_[i])
+      for (const std::size_t c : r.axis < 0 ? neighbourhood(r.coord) : entering(r.coord, r.axis, r.dir))
+        scan_cell(i, c);
   }
-  void scan_cell(std::uint32_t i, const std::array<int, 3>& c) {
-    const std::size_t n = cell_index(c);
+  void scan_cell(std::uint32_t i, std::size_t n) {
     if (cell_seen_[n] == generation_) return;
     cell_seen_[n] = generation_;
     PairCache& p = pc_[i];
@@ -558,10 +553,7 @@ class NeighbourListEngine : public EngineBase {
     for (std::uint32_t i = 0; i < n; ++i) predict(i);
   }
   void run(std::uint64_t max_pairs) {
-    Event e{};
-    while (pairs < max_pairs && pop(e)) {
-      ++events;
-      const std::uint32_t i = e.i;
+    run_events(max_pairs, [&](std::uint32_t i) {
       const PairCache p = pc_[i];
       if (p.t <= exit_[i]) {
         if (s_[p.partner].count != p.partner_count) {
@@ -577,7 +569,7 @@ class NeighbourListEngine : public EngineBase {
         rebuild(i);
         predict(i);
       }
-    }
+    });
   }
   std::uint64_t list_entries() const {
     std::uint64_t k = 0;
